@@ -1,0 +1,6 @@
+# One folder per benchmark program; each builds build/bin/bench/<name>.
+foreach(program depth_camera robot perception)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${program}/CMakeLists.txt)
+    add_subdirectory(${program})
+  endif()
+endforeach()

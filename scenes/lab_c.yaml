@@ -1,0 +1,14 @@
+# Map (c) of the paper's Experiment 2: the simple laboratory tunnel of four parallel walls
+# (plywood and steel sheet in the paper's lab; flat here). Inside 1.2 m x 1.0 m, 4 m long.
+# Use the structured_light noise model to emulate the real sensor of Experiment 2.
+scene:
+  name: lab_c
+  description: simple laboratory tunnel, four parallel walls (paper Fig. 5c)
+  default_view:
+    eye: [0.5, 0.0, 0.5]
+    target: [4.0, 0.0, 0.5]
+  box_girder:
+    tunnel:
+      width: 1.2
+      height: 1.0
+      length: 4.0

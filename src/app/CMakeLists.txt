@@ -1,0 +1,15 @@
+find_package(CLI11 CONFIG REQUIRED)
+
+# One file per subcommand; each adds itself in main.cc through commands.h.
+set(SFNN_APP_SOURCES
+  main.cc
+  options.cc
+  scan_command.cc
+  scan_output.cc
+  scene_command.cc
+  validate_command.cc
+)
+add_executable(sfnn-bench ${SFNN_APP_SOURCES})
+target_compile_options(sfnn-bench PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(sfnn-bench PRIVATE CLI11::CLI11 sfnn::core sfnn::world sfnn::sensor
+                      sfnn::perception sfnn::render)

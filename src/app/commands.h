@@ -1,0 +1,12 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace sfnn::app {
+
+// Each subcommand adds itself to the application; its callback throws sfnn::Error on failure.
+void add_scan_command(CLI::App& app);
+void add_scene_command(CLI::App& app);
+void add_validate_command(CLI::App& app);
+
+}  // namespace sfnn::app

@@ -1,0 +1,54 @@
+#include "app/options.h"
+
+#include "core/config.h"
+#include "core/error.h"
+
+namespace sfnn::app {
+
+void ViewOptions::add_to(CLI::App& command) {
+  command.add_option("--eye", eye, "Camera position X,Y,Z in metres (world frame)");
+  command.add_option("--target", target, "Point X,Y,Z the camera looks at");
+}
+
+world::View ViewOptions::resolve(const world::Scene& scene) const {
+  if (eye.empty() != target.empty()) {
+    throw UsageError("--eye and --target go together: give both or neither");
+  }
+  world::View view = scene.default_view;
+  if (!eye.empty()) {
+    view.eye = parse_vec3_argument("--eye", eye);
+    view.target = parse_vec3_argument("--target", target);
+    if ((view.target - view.eye).norm() < 1e-6) {
+      throw UsageError("--target must differ from --eye");
+    }
+  }
+  return view;
+}
+
+void SensorOptions::add_to(CLI::App& command) {
+  command.add_option("--camera", camera_file,
+                     "Camera intrinsics YAML (default: Structure Sensor, 640x480, 58 deg)");
+  command.add_option("--noise", noise, "Noise model: " + [] {
+    std::string names;
+    for (const auto& m : sensor::noise_models()) {
+      names += std::string(names.empty() ? "" : ", ") + m.name + " (" + m.summary + ")";
+    }
+    return names;
+  }());
+  command.add_option("--noise-config", noise_config, "Noise model YAML with its parameters");
+  command.add_option("--seed", seed, "Seed of every random draw");
+  command.add_option("--threads", threads, "Threads for rendering (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+sensor::Intrinsics SensorOptions::intrinsics() const {
+  return camera_file.empty() ? sensor::Intrinsics::structure_sensor()
+                             : sensor::load_intrinsics(camera_file);
+}
+
+std::unique_ptr<sensor::NoiseModel> SensorOptions::noise_model() const {
+  return noise_config.empty() ? sensor::make_noise_model(noise)
+                              : sensor::load_noise_model(noise_config);
+}
+
+}  // namespace sfnn::app

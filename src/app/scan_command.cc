@@ -1,0 +1,59 @@
+#include <memory>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/options.h"
+#include "app/scan_output.h"
+#include "core/log.h"
+#include "core/random.h"
+#include "core/timer.h"
+#include "sensor/ray_caster.h"
+#include "world/scene.h"
+
+namespace sfnn::app {
+namespace {
+
+struct ScanArgs {
+  std::string scene_file;
+  std::string out_dir;
+  ViewOptions view;
+  SensorOptions sensor;
+};
+
+void run_scan(const ScanArgs& args) {
+  const world::Scene scene = world::load_scene(args.scene_file);
+  const world::View view = args.view.resolve(scene);
+  const sensor::Intrinsics intrinsics = args.sensor.intrinsics();
+  const auto noise = args.sensor.noise_model();
+
+  const Stopwatch clock;
+  const sensor::RayCaster caster(scene.mesh);
+  const double build_s = clock.seconds();
+  sensor::Scan scan = caster.render(intrinsics, look_at(view.eye, view.target), args.sensor.threads);
+  noise->apply(scan, derive_seed(args.sensor.seed, {"scan", scene.name}));
+  const double render_s = clock.seconds() - build_s;
+
+  write_scan_outputs(scan, scene, {args.scene_file, scene.name, noise->name(), args.sensor.seed},
+                     args.out_dir);
+  std::ostringstream line;
+  line.precision(3);
+  line << scene.name << ": " << scan.image.valid_count() << " of " << scan.image.depth.size()
+       << " pixels with depth (" << scene.mesh.triangle_count() << " triangles, BVH "
+       << build_s * 1e3 << " ms, render " << render_s * 1e3 << " ms) -> " << args.out_dir;
+  log_info(line.str());
+}
+
+}  // namespace
+
+void add_scan_command(CLI::App& app) {
+  auto args = std::make_shared<ScanArgs>();
+  CLI::App* command = app.add_subcommand(
+      "scan", "Render one depth image of a scene; write depth, labels, cloud and camera");
+  command->add_option("--scene", args->scene_file, "Scene YAML (scenes/*.yaml)")->required();
+  command->add_option("--out", args->out_dir, "Output folder")->required();
+  args->view.add_to(*command);
+  args->sensor.add_to(*command);
+  command->callback([args] { run_scan(*args); });
+}
+
+}  // namespace sfnn::app

@@ -1,0 +1,74 @@
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "core/config.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "sensor/camera.h"
+#include "sensor/noise.h"
+#include "world/ground_truth.h"
+#include "world/scene.h"
+
+namespace sfnn::app {
+namespace {
+
+// A kind of config file, known by its one top-level key.
+struct ConfigKind {
+  const char* top_key;
+  std::function<std::string(const std::string& path)> check;  // returns a one-line summary
+};
+
+const std::vector<ConfigKind>& config_kinds() {
+  static const std::vector<ConfigKind> kKinds = {
+      {"scene",
+       [](const std::string& path) {
+         const world::Scene scene = world::load_scene(path);
+         return "scene '" + scene.name + "': " + std::to_string(scene.mesh.triangle_count()) +
+                " triangles, " + std::to_string(scene.truth.planes.size()) + " planes, " +
+                std::to_string(scene.truth.manholes.size()) + " manholes";
+       }},
+      {"camera",
+       [](const std::string& path) {
+         const auto k = sensor::load_intrinsics(path);
+         return "camera " + std::to_string(k.width) + "x" + std::to_string(k.height);
+       }},
+      {"noise",
+       [](const std::string& path) { return "noise model " + sensor::load_noise_model(path)->name(); }},
+      {"ground_truth",
+       [](const std::string& path) {
+         const auto truth = world::read_ground_truth(ConfigNode::parse_file(path));
+         return "ground truth: " + std::to_string(truth.parts.size()) + " parts";
+       }},
+  };
+  return kKinds;
+}
+
+std::string validate_file(const std::string& path) {
+  const ConfigNode root = ConfigNode::parse_file(path);
+  std::string known;
+  for (const auto& kind : config_kinds()) known += std::string(known.empty() ? "" : ", ") + kind.top_key;
+  if (root.kind() == ConfigNode::Kind::kMap) {
+    const MapReader top(root);
+    for (const auto& kind : config_kinds()) {
+      if (top.has(kind.top_key)) return kind.check(path);
+    }
+  }
+  root.fail_expected("a config file with one of the top-level keys " + known);
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* command = app.add_subcommand(
+      "validate", "Check config files (scene, camera, noise, ground truth) strictly");
+  command->add_option("files", *files, "YAML files")->required();
+  command->callback([files] {
+    for (const auto& file : *files) log_info(file + ": ok, " + validate_file(file));
+  });
+}
+
+}  // namespace sfnn::app

@@ -1,0 +1,427 @@
+#include "core/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace sfnn {
+
+struct ConfigNode::Impl {
+  YAML::Node node;
+  std::shared_ptr<const std::string> file;
+  std::string path;
+  // Position of the node itself, or of its parent map when the node is a missing key.
+  int line = 0;
+  int column = 0;
+};
+
+namespace {
+
+std::string with_unit(const std::string& base, const std::string& unit) {
+  return unit.empty() ? base : base + " in " + unit;
+}
+
+std::shared_ptr<const ConfigNode::Impl> make_impl(YAML::Node node,
+                                                  std::shared_ptr<const std::string> file,
+                                                  std::string path) {
+  auto impl = std::make_shared<ConfigNode::Impl>();
+  const YAML::Mark mark = node.Mark();
+  impl->line = mark.line >= 0 ? mark.line + 1 : 0;
+  impl->column = mark.column >= 0 ? mark.column + 1 : 0;
+  impl->node = std::move(node);
+  impl->file = std::move(file);
+  impl->path = std::move(path);
+  return impl;
+}
+
+// Parses a whole string as a finite double; YAML's own spellings of infinity and NaN are refused
+// because no config value of this project may be infinite.
+std::optional<double> parse_double(const std::string& text) {
+  double value = 0.0;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string result;
+  for (const auto& item : items) {
+    if (!result.empty()) result += ", ";
+    result += item;
+  }
+  return result;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// NumberRule
+
+bool NumberRule::accepts(double value) const {
+  if (!std::isfinite(value)) return false;
+  if (integer && std::floor(value) != value) return false;
+  if (min_exclusive ? !(value > min) : !(value >= min)) return false;
+  if (max_exclusive ? !(value < max) : !(value <= max)) return false;
+  return true;
+}
+
+NumberRule NumberRule::any(const std::string& unit) {
+  NumberRule rule;
+  rule.expected = with_unit("a number", unit);
+  return rule;
+}
+
+NumberRule NumberRule::positive(const std::string& unit) {
+  NumberRule rule;
+  rule.expected = with_unit("a positive number", unit);
+  rule.min = 0.0;
+  rule.min_exclusive = true;
+  return rule;
+}
+
+NumberRule NumberRule::non_negative(const std::string& unit) {
+  NumberRule rule;
+  rule.expected = with_unit("a number >= 0", unit);
+  rule.min = 0.0;
+  return rule;
+}
+
+NumberRule NumberRule::between(double lo, double hi, const std::string& unit) {
+  NumberRule rule;
+  rule.expected =
+      with_unit("a number from " + format_number(lo) + " to " + format_number(hi), unit);
+  rule.min = lo;
+  rule.max = hi;
+  return rule;
+}
+
+NumberRule NumberRule::positive_integer(const std::string& what) {
+  NumberRule rule;
+  rule.expected = what.empty() ? "a positive integer" : "a positive integer (" + what + ")";
+  rule.min = 1.0;
+  rule.integer = true;
+  return rule;
+}
+
+NumberRule NumberRule::non_negative_integer(const std::string& what) {
+  NumberRule rule;
+  rule.expected = what.empty() ? "an integer >= 0" : "an integer >= 0 (" + what + ")";
+  rule.min = 0.0;
+  rule.integer = true;
+  return rule;
+}
+
+// ---------------------------------------------------------------------------------------------
+// ConfigNode
+
+ConfigNode ConfigNode::parse_string(const std::string& text, const std::string& source_name) {
+  auto file = std::make_shared<const std::string>(source_name);
+  try {
+    return ConfigNode(make_impl(YAML::Load(text), file, ""));
+  } catch (const YAML::ParserException& e) {
+    throw DataError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                    std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+ConfigNode ConfigNode::parse_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw MissingInputError(path + ": cannot open config file: " + std::strerror(errno));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw MissingInputError(path + ": cannot read config file");
+  return parse_string(text.str(), path);
+}
+
+ConfigNode::Kind ConfigNode::kind() const {
+  switch (impl_->node.Type()) {
+    case YAML::NodeType::Scalar: return Kind::kScalar;
+    case YAML::NodeType::Sequence: return Kind::kSequence;
+    case YAML::NodeType::Map: return Kind::kMap;
+    default: return Kind::kNull;
+  }
+}
+
+const std::string& ConfigNode::file() const { return *impl_->file; }
+const std::string& ConfigNode::key_path() const { return impl_->path; }
+int ConfigNode::line() const { return impl_->line; }
+int ConfigNode::column() const { return impl_->column; }
+
+std::string ConfigNode::location() const {
+  std::string loc = file();
+  if (line() > 0) loc += ":" + std::to_string(line()) + ":" + std::to_string(column());
+  return loc;
+}
+
+void ConfigNode::fail(const std::string& what) const {
+  std::string message = location() + ": ";
+  if (!key_path().empty()) message += "key '" + key_path() + "': ";
+  throw DataError(message + what);
+}
+
+void ConfigNode::fail_expected(const std::string& expected) const {
+  fail("expected " + expected + ", got " + describe());
+}
+
+std::string ConfigNode::describe() const {
+  switch (kind()) {
+    case Kind::kNull: return "nothing";
+    case Kind::kSequence: return "a list";
+    case Kind::kMap: return "a map";
+    case Kind::kScalar: break;
+  }
+  const std::string& text = impl_->node.Scalar();
+  const bool quoted = impl_->node.Tag() == "!";
+  if (!quoted && parse_double(text)) return text;
+  return "\"" + text + "\"";
+}
+
+double ConfigNode::to_number(const NumberRule& rule) const {
+  // A quoted scalar is a string in YAML, even when it spells a number.
+  if (kind() != Kind::kScalar || impl_->node.Tag() == "!") fail_expected(rule.expected);
+  const auto value = parse_double(impl_->node.Scalar());
+  if (!value || !rule.accepts(*value)) fail_expected(rule.expected);
+  return *value;
+}
+
+std::int64_t ConfigNode::to_integer(const NumberRule& rule) const {
+  NumberRule integer_rule = rule;
+  integer_rule.integer = true;
+  const double value = to_number(integer_rule);
+  if (std::abs(value) > 9.0e15) fail_expected(rule.expected);
+  return static_cast<std::int64_t>(value);
+}
+
+bool ConfigNode::to_bool() const {
+  if (kind() == Kind::kScalar && impl_->node.Tag() != "!") {
+    const std::string& text = impl_->node.Scalar();
+    if (text == "true") return true;
+    if (text == "false") return false;
+  }
+  fail_expected("true or false");
+}
+
+std::string ConfigNode::to_string() const {
+  if (kind() != Kind::kScalar) fail_expected("a string");
+  return impl_->node.Scalar();
+}
+
+std::string ConfigNode::to_choice(const std::vector<std::string>& options) const {
+  const std::string expected = "one of " + join(options);
+  if (kind() != Kind::kScalar) fail_expected(expected);
+  const std::string& text = impl_->node.Scalar();
+  for (const auto& option : options) {
+    if (option == text) return text;
+  }
+  fail_expected(expected);
+}
+
+std::size_t ConfigNode::size() const {
+  if (kind() != Kind::kSequence) fail_expected("a list");
+  return impl_->node.size();
+}
+
+ConfigNode ConfigNode::operator[](std::size_t index) const {
+  if (index >= size()) fail("has no element " + std::to_string(index));
+  const YAML::Node& node = impl_->node;
+  return ConfigNode(
+      make_impl(node[index], impl_->file, impl_->path + "[" + std::to_string(index) + "]"));
+}
+
+std::vector<ConfigNode> ConfigNode::elements() const {
+  std::vector<ConfigNode> result;
+  const std::size_t n = size();
+  result.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) result.push_back((*this)[i]);
+  return result;
+}
+
+std::vector<double> read_numbers(const ConfigNode& node, const NumberRule& rule,
+                                 std::size_t count) {
+  const std::string expected =
+      count == 0 ? "a list of numbers"
+                 : "a list of " + std::to_string(count) + " numbers";
+  if (node.kind() != ConfigNode::Kind::kSequence) node.fail_expected(expected);
+  const std::size_t n = node.size();
+  if (n == 0 || (count != 0 && n != count)) {
+    node.fail("expected " + expected + ", got " + std::to_string(n));
+  }
+  std::vector<double> values;
+  values.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) values.push_back(node[i].to_number(rule));
+  return values;
+}
+
+// ---------------------------------------------------------------------------------------------
+// MapReader
+
+MapReader::MapReader(const ConfigNode& node) : node_(node) {
+  if (node_.kind() != ConfigNode::Kind::kMap) node_.fail_expected("a map");
+  std::set<std::string> seen;
+  const YAML::Node& map = node_.impl_->node;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const ConfigNode key(make_impl(it->first, node_.impl_->file, node_.key_path()));
+    if (key.kind() != ConfigNode::Kind::kScalar) key.fail_expected("a plain key");
+    const std::string name = it->first.Scalar();
+    if (!seen.insert(name).second) {
+      const std::string path = node_.key_path().empty() ? name : node_.key_path() + "." + name;
+      throw DataError(key.location() + ": duplicate key '" + path + "'");
+    }
+    keys_.push_back(name);
+  }
+}
+
+bool MapReader::has(const std::string& key) const { return find(key).has_value(); }
+
+std::optional<ConfigNode> MapReader::find(const std::string& key) const {
+  queried_.insert(key);
+  const YAML::Node& map = node_.impl_->node;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (it->first.Scalar() != key) continue;
+    const std::string path = node_.key_path().empty() ? key : node_.key_path() + "." + key;
+    auto impl = make_impl(it->second, node_.impl_->file, path);
+    // An empty value ("key:") has no position of its own: point at the key instead.
+    if (impl->line == 0 || it->second.IsNull()) {
+      const YAML::Mark mark = it->first.Mark();
+      auto fixed = std::make_shared<ConfigNode::Impl>(*impl);
+      fixed->line = mark.line + 1;
+      fixed->column = mark.column + 1;
+      impl = fixed;
+    }
+    return ConfigNode(impl);
+  }
+  return std::nullopt;
+}
+
+ConfigNode MapReader::get(const std::string& key, const std::string& expected) const {
+  if (auto child = find(key)) return *child;
+  const std::string path = node_.key_path().empty() ? key : node_.key_path() + "." + key;
+  std::string message = node_.location() + ": missing required key '" + path + "'";
+  if (!expected.empty()) message += " (expected " + expected + ")";
+  throw DataError(message);
+}
+
+double MapReader::number(const std::string& key, const NumberRule& rule) const {
+  return get(key, rule.expected).to_number(rule);
+}
+
+std::int64_t MapReader::integer(const std::string& key, const NumberRule& rule) const {
+  return get(key, rule.expected).to_integer(rule);
+}
+
+bool MapReader::boolean(const std::string& key) const {
+  return get(key, "true or false").to_bool();
+}
+
+std::string MapReader::string(const std::string& key) const {
+  return get(key, "a string").to_string();
+}
+
+std::string MapReader::choice(const std::string& key,
+                              const std::vector<std::string>& options) const {
+  return get(key, "one of " + join(options)).to_choice(options);
+}
+
+Vec3 MapReader::vec3(const std::string& key, const NumberRule& rule) const {
+  const auto v = read_numbers(get(key, "a list of 3 numbers"), rule, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+std::vector<double> MapReader::numbers(const std::string& key, const NumberRule& rule,
+                                       std::size_t count) const {
+  return read_numbers(get(key, "a list of numbers"), rule, count);
+}
+
+double MapReader::number_or(const std::string& key, const NumberRule& rule,
+                            double fallback) const {
+  const auto child = find(key);
+  return child ? child->to_number(rule) : fallback;
+}
+
+std::int64_t MapReader::integer_or(const std::string& key, const NumberRule& rule,
+                                   std::int64_t fallback) const {
+  const auto child = find(key);
+  return child ? child->to_integer(rule) : fallback;
+}
+
+bool MapReader::boolean_or(const std::string& key, bool fallback) const {
+  const auto child = find(key);
+  return child ? child->to_bool() : fallback;
+}
+
+std::string MapReader::string_or(const std::string& key, const std::string& fallback) const {
+  const auto child = find(key);
+  return child ? child->to_string() : fallback;
+}
+
+std::string MapReader::choice_or(const std::string& key, const std::vector<std::string>& options,
+                                 const std::string& fallback) const {
+  const auto child = find(key);
+  return child ? child->to_choice(options) : fallback;
+}
+
+Vec3 MapReader::vec3_or(const std::string& key, const NumberRule& rule,
+                        const Vec3& fallback) const {
+  const auto child = find(key);
+  if (!child) return fallback;
+  const auto v = read_numbers(*child, rule, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+void MapReader::finish() const {
+  const std::vector<std::string> known(queried_.begin(), queried_.end());
+  const YAML::Node& map = node_.impl_->node;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string name = it->first.Scalar();
+    if (queried_.count(name)) continue;
+    const std::string path = node_.key_path().empty() ? name : node_.key_path() + "." + name;
+    const ConfigNode key(make_impl(it->first, node_.impl_->file, ""));
+    std::string message = key.location() + ": unknown key '" + path + "'";
+    if (!known.empty()) message += " (expected one of: " + join(known) + ")";
+    throw DataError(message);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+Vec3 parse_vec3_argument(const std::string& option, const std::string& text) {
+  Vec3 result;
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = text.find(',', start);
+    const bool last = i == 2;
+    if ((comma == std::string::npos) != last) {
+      throw UsageError(option + ": expected X,Y,Z (three numbers in metres), got \"" + text + "\"");
+    }
+    const std::string part =
+        text.substr(start, last ? std::string::npos : comma - start);
+    const auto value = parse_double(part);
+    if (!value) {
+      throw UsageError(option + ": expected X,Y,Z (three numbers in metres), got \"" + text + "\"");
+    }
+    result[i] = *value;
+    start = comma + 1;
+  }
+  return result;
+}
+
+}  // namespace sfnn

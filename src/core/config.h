@@ -1,0 +1,131 @@
+#pragma once
+
+// Strict reading of the project's YAML files. Every config goes through here so that unknown keys,
+// duplicate keys, wrong types, missing keys and out-of-range values all give a message naming the
+// file, line, column, key and what was expected, e.g.
+//   scenes/girder_b.yaml:12:5: key 'scene.tunnel.width': expected a positive number in metres, got "wide"
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace sfnn {
+
+// What a number must be, and how to say so in a message.
+struct NumberRule {
+  std::string expected;  // e.g. "a positive number in metres"
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+  bool integer = false;
+
+  bool accepts(double value) const;
+
+  static NumberRule any(const std::string& unit = "");
+  static NumberRule positive(const std::string& unit = "");
+  static NumberRule non_negative(const std::string& unit = "");
+  // lo <= x <= hi
+  static NumberRule between(double lo, double hi, const std::string& unit = "");
+  static NumberRule positive_integer(const std::string& what = "");
+  static NumberRule non_negative_integer(const std::string& what = "");
+};
+
+// An immutable view of one YAML node that knows its file, position and key path.
+class ConfigNode {
+ public:
+  enum class Kind { kNull, kScalar, kSequence, kMap };
+
+  // Throws MissingInputError if the file cannot be opened, DataError on a YAML syntax error.
+  static ConfigNode parse_file(const std::string& path);
+  static ConfigNode parse_string(const std::string& text, const std::string& source_name);
+
+  Kind kind() const;
+  const std::string& file() const;
+  const std::string& key_path() const;  // "scene.tunnel.width", "scene.walls[2]"; "" at the root
+  int line() const;                     // 1-based; 0 when unknown
+  int column() const;                   // 1-based; 0 when unknown
+  std::string location() const;         // "file:line:column"
+
+  // Throws DataError "<location>: key '<path>': <what>".
+  [[noreturn]] void fail(const std::string& what) const;
+  // Throws DataError "<location>: key '<path>': expected <expected>, got <this value>".
+  [[noreturn]] void fail_expected(const std::string& expected) const;
+  // The value as it appears in a message: -3, "wide", a list, a map, nothing.
+  std::string describe() const;
+
+  double to_number(const NumberRule& rule) const;
+  std::int64_t to_integer(const NumberRule& rule) const;
+  bool to_bool() const;
+  std::string to_string() const;
+  // One of `options`, exactly.
+  std::string to_choice(const std::vector<std::string>& options) const;
+
+  // Sequence access; fails unless this is a sequence.
+  std::size_t size() const;
+  ConfigNode operator[](std::size_t index) const;
+  std::vector<ConfigNode> elements() const;
+
+  struct Impl;
+
+ private:
+  explicit ConfigNode(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  std::shared_ptr<const Impl> impl_;
+  friend class MapReader;
+};
+
+// Reads the keys of one YAML map. Every key asked for is recorded; finish() rejects any other key.
+// Duplicate keys are rejected at construction (yaml-cpp would silently keep one of them).
+class MapReader {
+ public:
+  explicit MapReader(const ConfigNode& node);
+
+  const ConfigNode& node() const { return node_; }
+  bool has(const std::string& key) const;
+
+  // Required keys: missing is an error naming the key and what was expected.
+  ConfigNode get(const std::string& key, const std::string& expected = "") const;
+  double number(const std::string& key, const NumberRule& rule) const;
+  std::int64_t integer(const std::string& key, const NumberRule& rule) const;
+  bool boolean(const std::string& key) const;
+  std::string string(const std::string& key) const;
+  std::string choice(const std::string& key, const std::vector<std::string>& options) const;
+  Vec3 vec3(const std::string& key, const NumberRule& rule = NumberRule::any()) const;
+  // A list of numbers; `count` 0 means any length (but at least one).
+  std::vector<double> numbers(const std::string& key, const NumberRule& rule,
+                              std::size_t count = 0) const;
+
+  // Optional keys.
+  std::optional<ConfigNode> find(const std::string& key) const;
+  double number_or(const std::string& key, const NumberRule& rule, double fallback) const;
+  std::int64_t integer_or(const std::string& key, const NumberRule& rule,
+                          std::int64_t fallback) const;
+  bool boolean_or(const std::string& key, bool fallback) const;
+  std::string string_or(const std::string& key, const std::string& fallback) const;
+  std::string choice_or(const std::string& key, const std::vector<std::string>& options,
+                        const std::string& fallback) const;
+  Vec3 vec3_or(const std::string& key, const NumberRule& rule, const Vec3& fallback) const;
+
+  // Throws DataError for the first key that was never read.
+  void finish() const;
+
+ private:
+  ConfigNode node_;
+  std::vector<std::string> keys_;  // in file order
+  mutable std::set<std::string> queried_;
+};
+
+// Reads a list of numbers of fixed length from a node (used by MapReader::vec3 and friends).
+std::vector<double> read_numbers(const ConfigNode& node, const NumberRule& rule,
+                                 std::size_t count);
+
+// Parses "X,Y,Z" as given on a command line (no YAML); throws UsageError naming `option`.
+Vec3 parse_vec3_argument(const std::string& option, const std::string& text);
+
+}  // namespace sfnn

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sensor/scan.h"
+
+namespace sfnn::render {
+
+// 16-bit PNG in millimetres, 0 = no reading (the ROS 16UC1 convention). Depth beyond 65.535 m
+// is written as 0. Throws IoError.
+void write_depth_png(const sensor::DepthImage& image, const std::string& path);
+// Reads such a PNG back into metres (intrinsics and pose are not stored: the caller sets them).
+std::vector<float> read_depth_png(const std::string& path, int* width, int* height);
+
+// Colour-mapped depth for people: near is warm, far is cool, no reading is black. The colour
+// scale spans [near, far] metres.
+void write_depth_preview_png(const sensor::DepthImage& image, double near, double far,
+                             const std::string& path);
+
+// 16-bit PNG of part ids (0 = nothing hit).
+void write_label_png(const std::vector<std::uint16_t>& labels, int width, int height,
+                     const std::string& path);
+// Each part id in its own stable colour, for people.
+void write_label_preview_png(const std::vector<std::uint16_t>& labels, int width, int height,
+                             const std::string& path);
+
+}  // namespace sfnn::render

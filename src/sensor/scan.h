@@ -1,0 +1,33 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/types.h"
+#include "sensor/camera.h"
+
+namespace sfnn::sensor {
+
+// What the robot's depth camera delivers, and all that perception may see: depth in metres along
+// the optical axis, row-major, 0 where there is no reading.
+struct DepthImage {
+  Intrinsics intrinsics;
+  Pose X_WC = Pose::Identity();  // camera pose when the image was taken
+  std::vector<float> depth;
+
+  int width() const { return intrinsics.width; }
+  int height() const { return intrinsics.height; }
+  float at(int u, int v) const { return depth[static_cast<std::size_t>(v) * width() + u]; }
+  std::size_t valid_count() const;
+};
+
+// One simulated exposure: the depth image plus the simulator's own ground-truth channels (what
+// each pixel hit), which only noise models, rendering and scoring may use.
+struct Scan {
+  DepthImage image;
+  std::vector<std::uint16_t> labels;   // part id hit; 0 where the ray hit nothing
+  std::vector<float> incidence;        // angle between ray and surface normal, rad; NaN: no hit
+  std::vector<std::uint8_t> material;  // world::Material of the surface hit
+};
+
+}  // namespace sfnn::sensor

@@ -1,0 +1,95 @@
+#include "world/scene.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/yaml_writer.h"
+#include "world/box_girder.h"
+#include "world/mesh_io.h"
+
+namespace sfnn::world {
+
+View read_view(const ConfigNode& node) {
+  const MapReader map(node);
+  View view;
+  view.eye = map.vec3("eye", NumberRule::any("metres"));
+  view.target = map.vec3("target", NumberRule::any("metres"));
+  if ((view.target - view.eye).norm() < 1e-6) {
+    map.get("target").fail("expected a target away from 'eye'");
+  }
+  map.finish();
+  return view;
+}
+
+Scene read_scene(const ConfigNode& root) {
+  const MapReader top(root);
+  const ConfigNode scene_node = top.get("scene", "a map");
+  top.finish();
+  const MapReader map(scene_node);
+
+  Scene scene;
+  scene.source = root.file();
+  scene.name = map.string("name");
+  scene.description = map.string_or("description", "");
+  scene.default_view = read_view(map.get("default_view", "a map with eye and target"));
+
+  const auto girder = map.find("box_girder");
+  const auto mesh = map.find("mesh");
+  if (girder.has_value() == mesh.has_value()) {
+    scene_node.fail("expected exactly one of 'box_girder' (a generated scene) or 'mesh' "
+                    "(a mesh file with ground truth)");
+  }
+  if (girder) {
+    GeneratedScene generated = generate_box_girder(read_box_girder_params(*girder));
+    scene.mesh = std::move(generated.mesh);
+    scene.truth = std::move(generated.truth);
+  } else {
+    const MapReader m(*mesh);
+    const ConfigNode file_node = m.get("file", "a mesh file name");
+    const std::string file = resolve_relative_to(root.file(), file_node.to_string());
+    const double scale = m.number_or("scale", NumberRule::positive("metres per mesh unit"), 1.0);
+    const std::string truth_file =
+        resolve_relative_to(root.file(), m.get("ground_truth", "a YAML file name").to_string());
+    const double tolerance =
+        m.number_or("label_tolerance", NumberRule::between(1e-5, 0.1, "metres"), 0.005);
+    m.finish();
+    scene.mesh = read_mesh_file(file, scale);
+    scene.truth = read_ground_truth(ConfigNode::parse_file(truth_file));
+    label_mesh_by_planes(scene.mesh, scene.truth, tolerance);
+  }
+  map.finish();
+  validate_mesh(scene.mesh, scene.source);
+  return scene;
+}
+
+Scene load_scene(const std::string& path) { return read_scene(ConfigNode::parse_file(path)); }
+
+std::string export_scene(const Scene& scene, const std::string& dir,
+                         const std::string& mesh_extension) {
+  ensure_directory(dir);
+  const std::string mesh_name = scene.name + mesh_extension;
+  const std::string truth_name = scene.name + ".gt.yaml";
+  write_mesh_file(scene.mesh, (std::filesystem::path(dir) / mesh_name).string());
+  write_text_file((std::filesystem::path(dir) / truth_name).string(),
+                  ground_truth_to_yaml(scene.truth));
+
+  YamlWriter out;
+  out.comment("Exported by sfnn-bench from " + scene.source);
+  out.begin_map().key("scene").begin_map();
+  out.key("name").value(scene.name);
+  if (!scene.description.empty()) out.key("description").value(scene.description);
+  out.key("default_view").begin_map();
+  const Vec3& e = scene.default_view.eye;
+  const Vec3& t = scene.default_view.target;
+  out.key("eye").numbers({e.x(), e.y(), e.z()}).key("target").numbers({t.x(), t.y(), t.z()});
+  out.end_map();
+  out.key("mesh").begin_map().key("file").value(mesh_name).key("ground_truth").value(truth_name);
+  out.end_map();
+  out.end_map().end_map();
+  const std::string scene_path = (std::filesystem::path(dir) / (scene.name + ".yaml")).string();
+  write_text_file(scene_path, out.str());
+  return scene_path;
+}
+
+}  // namespace sfnn::world

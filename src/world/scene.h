@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+
+#include "core/config.h"
+#include "core/types.h"
+#include "world/ground_truth.h"
+#include "world/mesh.h"
+
+namespace sfnn::world {
+
+// A camera placement by eye point and look-at target, in world coordinates.
+struct View {
+  Vec3 eye = Vec3::Zero();
+  Vec3 target = Vec3::UnitX();
+};
+
+// Everything the simulator knows about one environment. Only the simulator (rendering, collision
+// audit) and scoring may look at `truth`.
+struct Scene {
+  std::string name;
+  std::string source;  // the scene file it was read from
+  std::string description;
+  TriangleMesh mesh;
+  GroundTruth truth;
+  View default_view;
+};
+
+// Reads a scene file: either a procedural `box_girder` or a user `mesh` (PLY, OBJ or STL) with
+// a ground-truth sidecar. Throws MissingInputError or DataError naming file, line and key.
+Scene load_scene(const std::string& path);
+Scene read_scene(const ConfigNode& root);
+
+// Reads a `{eye: [x, y, z], target: [x, y, z]}` map.
+View read_view(const ConfigNode& node);
+
+// The scene as a mesh-type scene file, its mesh and its ground-truth sidecar in `dir`, so that the
+// export can be loaded back; returns the scene file's path.
+std::string export_scene(const Scene& scene, const std::string& dir,
+                         const std::string& mesh_extension = ".ply");
+
+}  // namespace sfnn::world

@@ -1,0 +1,15 @@
+include(GoogleTest)
+
+# Helpers shared by the suites: paths of the source tree and the built CLI, analytic scenes.
+add_library(sfnn_test_support STATIC support/test_support.cc)
+target_include_directories(sfnn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sfnn_test_support PUBLIC sfnn::core sfnn::world GTest::gtest)
+target_compile_definitions(sfnn_test_support PUBLIC
+  SFNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SFNN_CLI_PATH="$<TARGET_FILE:sfnn-bench>")
+
+foreach(module core world sensor robot perception detection mapping exploration experiment render app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,141 @@
+#include "core/config.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "support/test_support.h"
+
+namespace sfnn {
+namespace {
+
+// The message an expression throws, or "" if it throws nothing.
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+ConfigNode parse(const std::string& text) { return ConfigNode::parse_string(text, "test.yaml"); }
+
+TEST(Config, ReadsTypedValues) {
+  const ConfigNode root = parse("a: 1.5\nb: 3\nc: true\nd: hello\ne: [1, 2, 3]\n");
+  const MapReader map(root);
+  EXPECT_DOUBLE_EQ(map.number("a", NumberRule::positive("metres")), 1.5);
+  EXPECT_EQ(map.integer("b", NumberRule::positive_integer()), 3);
+  EXPECT_TRUE(map.boolean("c"));
+  EXPECT_EQ(map.string("d"), "hello");
+  EXPECT_EQ(map.vec3("e"), Vec3(1, 2, 3));
+  EXPECT_NO_THROW(map.finish());
+}
+
+TEST(Config, NonNumericValueNamesFileLineKeyAndExpectation) {
+  const ConfigNode root = parse("scene:\n  tunnel:\n    width: wide\n");
+  const MapReader scene(MapReader(root).get("scene"));
+  const MapReader tunnel(scene.get("tunnel"));
+  EXPECT_EQ(error_of([&] { tunnel.number("width", NumberRule::positive("metres")); }),
+            "test.yaml:3:12: key 'scene.tunnel.width': expected a positive number in metres, "
+            "got \"wide\"");
+}
+
+TEST(Config, OutOfRangeValueShowsTheNumber) {
+  const MapReader map(parse("width: -3\n"));
+  EXPECT_EQ(error_of([&] { map.number("width", NumberRule::positive("metres")); }),
+            "test.yaml:1:8: key 'width': expected a positive number in metres, got -3");
+  const MapReader angle(parse("tilt: 12\n"));
+  EXPECT_EQ(error_of([&] { angle.number("tilt", NumberRule::between(0, 5, "degrees")); }),
+            "test.yaml:1:7: key 'tilt': expected a number from 0 to 5 in degrees, got 12");
+}
+
+TEST(Config, QuotedNumberIsAString) {
+  const MapReader map(parse("width: \"1.5\"\n"));
+  EXPECT_EQ(error_of([&] { map.number("width", NumberRule::any()); }),
+            "test.yaml:1:8: key 'width': expected a number, got \"1.5\"");
+}
+
+TEST(Config, WrongTypes) {
+  const MapReader map(parse("a: [1, 2]\nb: {x: 1}\nc: yes\nd:\n"));
+  EXPECT_EQ(error_of([&] { map.number("a", NumberRule::any()); }),
+            "test.yaml:1:4: key 'a': expected a number, got a list");
+  EXPECT_EQ(error_of([&] { map.string("b"); }),
+            "test.yaml:2:4: key 'b': expected a string, got a map");
+  EXPECT_EQ(error_of([&] { map.boolean("c"); }),
+            "test.yaml:3:4: key 'c': expected true or false, got \"yes\"");
+  EXPECT_EQ(error_of([&] { map.number("d", NumberRule::any()); }),
+            "test.yaml:4:1: key 'd': expected a number, got nothing");
+  EXPECT_EQ(error_of([&] { map.vec3("a"); }),
+            "test.yaml:1:4: key 'a': expected a list of 3 numbers, got 2");
+}
+
+TEST(Config, IntegerRejectsFraction) {
+  const MapReader map(parse("n: 2.5\n"));
+  EXPECT_EQ(error_of([&] { map.integer("n", NumberRule::positive_integer("plates")); }),
+            "test.yaml:1:4: key 'n': expected a positive integer (plates), got 2.5");
+}
+
+TEST(Config, MissingRequiredKey) {
+  const ConfigNode root = parse("tunnel:\n  height: 1.5\n");
+  const MapReader tunnel(MapReader(root).get("tunnel"));
+  EXPECT_EQ(error_of([&] { tunnel.number("width", NumberRule::positive("metres")); }),
+            "test.yaml:2:3: missing required key 'tunnel.width' (expected a positive number in "
+            "metres)");
+}
+
+TEST(Config, UnknownKeyListsTheKnownOnes) {
+  const ConfigNode root = parse("width: 1\nwidht: 2\n");
+  const MapReader map(root);
+  map.number("width", NumberRule::any());
+  map.number_or("height", NumberRule::any(), 1.0);
+  EXPECT_EQ(error_of([&] { map.finish(); }),
+            "test.yaml:2:1: unknown key 'widht' (expected one of: height, width)");
+}
+
+TEST(Config, DuplicateKeyIsAnError) {
+  EXPECT_EQ(error_of([&] { MapReader map(parse("a: 1\nb: 2\na: 3\n")); }),
+            "test.yaml:3:1: duplicate key 'a'");
+}
+
+TEST(Config, ChoiceListsOptions) {
+  const MapReader map(parse("model: fancy\n"));
+  EXPECT_EQ(error_of([&] { map.choice("model", {"none", "structured_light"}); }),
+            "test.yaml:1:8: key 'model': expected one of none, structured_light, got \"fancy\"");
+}
+
+TEST(Config, SequencePathsInMessages) {
+  const ConfigNode root = parse("plates:\n  - {x: 1}\n  - {x: oops}\n");
+  const auto plates = MapReader(root).get("plates").elements();
+  ASSERT_EQ(plates.size(), 2u);
+  EXPECT_EQ(error_of([&] { MapReader(plates[1]).number("x", NumberRule::any("metres")); }),
+            "test.yaml:3:9: key 'plates[1].x': expected a number in metres, got \"oops\"");
+}
+
+TEST(Config, SyntaxErrorHasPosition) {
+  const std::string message = error_of([] { parse("a: [1, 2\nb: 3\n"); });
+  EXPECT_EQ(message.rfind("test.yaml:", 0), 0u) << message;
+  EXPECT_NE(message.find("YAML syntax error"), std::string::npos) << message;
+}
+
+TEST(Config, MissingFileIsMissingInput) {
+  try {
+    ConfigNode::parse_file("/nonexistent/scene.yaml");
+    FAIL() << "expected an error";
+  } catch (const MissingInputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/nonexistent/scene.yaml: cannot open config file: No such file or directory");
+    EXPECT_EQ(e.code(), ExitCode::kNoInput);
+  }
+}
+
+TEST(Config, Vec3Argument) {
+  EXPECT_EQ(parse_vec3_argument("--eye", "1,-2.5,3e-1"), Vec3(1, -2.5, 0.3));
+  EXPECT_EQ(error_of([] { parse_vec3_argument("--eye", "1,2"); }),
+            "--eye: expected X,Y,Z (three numbers in metres), got \"1,2\"");
+  EXPECT_EQ(error_of([] { parse_vec3_argument("--eye", "1,a,2"); }),
+            "--eye: expected X,Y,Z (three numbers in metres), got \"1,a,2\"");
+}
+
+}  // namespace
+}  // namespace sfnn

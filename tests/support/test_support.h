@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+
+#include "world/scene.h"
+
+namespace sfnn::test {
+
+// Absolute path of a file in the source tree, e.g. source_path("scenes/girder_b.yaml").
+std::string source_path(const std::string& relative);
+// A fresh, empty folder under the build's temporary folder, unique to the calling test.
+std::string fresh_temp_dir();
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+// Runs the built sfnn-bench with `arguments` (a shell-quoted string).
+CommandResult run_cli(const std::string& arguments);
+
+std::string read_file(const std::string& path);
+void write_file(const std::string& path, const std::string& content);
+
+}  // namespace sfnn::test
