@@ -12,6 +12,11 @@ scene:
   default_view:
     eye: [1.8, 0.0, 0.75]   # on the centre line, 2.7 m before the manhole plate
     target: [4.5, 0.0, 0.75]
+  bases:   # where the robot's base footpad can attach; the first is the default
+    - name: floor_centre
+      point: [1.0, 0.0, 0.0]   # on the floor, on the centre line
+      normal: [0.0, 0.0, 1.0]
+      heading_deg: 0     # robot forward = down the tunnel (+x)
   box_girder:
     tunnel:
       width: 1.8

@@ -7,6 +7,11 @@ scene:
   default_view:
     eye: [0.5, 0.0, 0.5]
     target: [4.0, 0.0, 0.5]
+  bases:   # where the robot's base footpad can attach; the first is the default
+    - name: floor_centre
+      point: [0.6, 0.0, 0.0]   # on the floor, on the centre line
+      normal: [0.0, 0.0, 1.0]
+      heading_deg: 0     # robot forward = down the tunnel (+x)
   box_girder:
     tunnel:
       width: 1.2

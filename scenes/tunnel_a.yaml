@@ -11,6 +11,11 @@ scene:
   default_view:
     eye: [0.6, 0.0, 0.75]   # near the open start, on the centre line
     target: [6.0, 0.0, 0.75]
+  bases:   # where the robot's base footpad can attach; the first is the default
+    - name: floor_centre
+      point: [1.0, 0.0, 0.0]   # on the floor, on the centre line
+      normal: [0.0, 0.0, 1.0]
+      heading_deg: 0     # robot forward = down the tunnel (+x)
   box_girder:
     tunnel:
       width: 1.8    # m, wall to wall (y)

@@ -1,5 +1,6 @@
 #include "world/scene.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
@@ -22,6 +23,42 @@ View read_view(const ConfigNode& node) {
   return view;
 }
 
+Vec3 BaseSite::forward() const {
+  const Vec3 n = normal.normalized();
+  Vec3 reference = Vec3::UnitX() - n * n.x();
+  if (reference.norm() < 1e-6) reference = Vec3::UnitZ() - n * n.z();
+  reference.normalize();
+  return Eigen::AngleAxisd(heading, n) * reference;
+}
+
+const BaseSite& Scene::base(const std::string& base_name) const {
+  std::string known;
+  for (const BaseSite& site : bases) {
+    if (site.name == base_name) return site;
+    known += (known.empty() ? "" : ", ") + site.name;
+  }
+  throw UsageError("scene '" + name + "' has no base '" + base_name + "' (known: " +
+                   (known.empty() ? "none" : known) + ")");
+}
+
+BaseSite read_base_site(const ConfigNode& node) {
+  const MapReader map(node);
+  BaseSite site;
+  site.name = map.string("name");
+  site.point = map.vec3("point", NumberRule::any("metres"));
+  const ConfigNode normal_node = map.get("normal", "a unit vector");
+  const auto n = read_numbers(normal_node, NumberRule::any(), 3);
+  site.normal = Vec3(n[0], n[1], n[2]);
+  if (std::abs(site.normal.norm() - 1.0) > 1e-3) {
+    normal_node.fail("expected a unit vector, got one of length " +
+                     format_double(site.normal.norm()));
+  }
+  site.normal.normalize();
+  site.heading = deg_to_rad(map.number_or("heading_deg", NumberRule::between(-360, 360, "degrees"), 0.0));
+  map.finish();
+  return site;
+}
+
 Scene read_scene(const ConfigNode& root) {
   const MapReader top(root);
   const ConfigNode scene_node = top.get("scene", "a map");
@@ -33,6 +70,16 @@ Scene read_scene(const ConfigNode& root) {
   scene.name = map.string("name");
   scene.description = map.string_or("description", "");
   scene.default_view = read_view(map.get("default_view", "a map with eye and target"));
+  if (const auto bases = map.find("bases")) {
+    for (const ConfigNode& node : bases->elements()) {
+      scene.bases.push_back(read_base_site(node));
+      for (std::size_t i = 0; i + 1 < scene.bases.size(); ++i) {
+        if (scene.bases[i].name == scene.bases.back().name) {
+          node.fail("expected a base name not used before, got \"" + scene.bases.back().name + "\"");
+        }
+      }
+    }
+  }
 
   const auto girder = map.find("box_girder");
   const auto mesh = map.find("mesh");
@@ -84,6 +131,17 @@ std::string export_scene(const Scene& scene, const std::string& dir,
   const Vec3& t = scene.default_view.target;
   out.key("eye").numbers({e.x(), e.y(), e.z()}).key("target").numbers({t.x(), t.y(), t.z()});
   out.end_map();
+  if (!scene.bases.empty()) {
+    out.key("bases").begin_list();
+    for (const BaseSite& site : scene.bases) {
+      out.begin_map().key("name").value(site.name);
+      out.key("point").numbers({site.point.x(), site.point.y(), site.point.z()});
+      out.key("normal").numbers({site.normal.x(), site.normal.y(), site.normal.z()});
+      out.key("heading_deg").value(rad_to_deg(site.heading));
+      out.end_map();
+    }
+    out.end_list();
+  }
   out.key("mesh").begin_map().key("file").value(mesh_name).key("ground_truth").value(truth_name);
   out.end_map();
   out.end_map().end_map();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/config.h"
 #include "core/types.h"
@@ -15,6 +16,20 @@ struct View {
   Vec3 target = Vec3::UnitX();
 };
 
+// Where a robot's base footpad can be attached: a point on a surface, the surface's unit normal
+// (pointing away from the steel, into the free space), and a heading: the angle, about the
+// normal, from the reference direction to the robot's forward axis. The reference direction is
+// world +x projected into the surface plane (world +z when the normal is along x).
+struct BaseSite {
+  std::string name;
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  double heading = 0.0;  // rad
+
+  // Unit forward axis of the base in the surface plane.
+  Vec3 forward() const;
+};
+
 // Everything the simulator knows about one environment. Only the simulator (rendering, collision
 // audit) and scoring may look at `truth`.
 struct Scene {
@@ -24,6 +39,10 @@ struct Scene {
   TriangleMesh mesh;
   GroundTruth truth;
   View default_view;
+  std::vector<BaseSite> bases;  // the first one is the default
+
+  // The base named `name`; throws UsageError listing the known names.
+  const BaseSite& base(const std::string& name) const;
 };
 
 // Reads a scene file: either a procedural `box_girder` or a user `mesh` (PLY, OBJ or STL) with
@@ -33,6 +52,8 @@ Scene read_scene(const ConfigNode& root);
 
 // Reads a `{eye: [x, y, z], target: [x, y, z]}` map.
 View read_view(const ConfigNode& node);
+// Reads a `{name: ..., point: [x, y, z], normal: [x, y, z], heading_deg: h}` map.
+BaseSite read_base_site(const ConfigNode& node);
 
 // The scene as a mesh-type scene file, its mesh and its ground-truth sidecar in `dir`, so that the
 // export can be loaded back; returns the scene file's path.
