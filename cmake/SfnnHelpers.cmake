@@ -21,7 +21,8 @@ function(sfnn_test name)
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# sfnn_benchmark(NAME SOURCES ... DEPS ...): one Google Benchmark program in build/bin/.
+# sfnn_benchmark(NAME SOURCES ... DEPS ...): one Google Benchmark program in build/bin/bench/,
+# smoke-run by ctest (one short pass of every benchmark) so that CI keeps it working.
 function(sfnn_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(bench_${name} ${ARG_SOURCES})
@@ -29,4 +30,9 @@ function(sfnn_benchmark name)
   target_link_libraries(bench_${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
   set_target_properties(bench_${name} PROPERTIES OUTPUT_NAME ${name})
   set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
+  if(BUILD_TESTING)
+    add_test(NAME benchmark_smoke.${name} COMMAND bench_${name} --benchmark_min_time=0.001
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(benchmark_smoke.${name} PROPERTIES TIMEOUT 600 LABELS benchmark)
+  endif()
 endfunction()

@@ -129,6 +129,13 @@ double StructuredLightNoise::dropout_probability(double incidence, bool rust) co
   return 1.0 - keep;
 }
 
+double StructuredLightNoise::dropout_probability_cos(double incidence_cos, bool rust) const {
+  // Only the grazing ramp needs the angle; skip the acos for the many pixels below it.
+  const double start_cos = std::cos(deg_to_rad(params_.grazing_start_deg));
+  if (incidence_cos >= start_cos) return dropout_probability(0.0, rust);
+  return dropout_probability(std::acos(std::clamp(incidence_cos, -1.0, 1.0)), rust);
+}
+
 double StructuredLightNoise::quantise(double depth) const {
   const auto& p = params_;
   if (p.subpixel <= 0.0 || depth <= 0.0) return depth;
@@ -147,11 +154,12 @@ void StructuredLightNoise::apply(Scan& scan, std::uint64_t seed) const {
     const double z = depth[i];
     if (z <= 0.0) continue;
     Rng rng(derive_seed(seed, static_cast<std::uint64_t>(i)));
-    const double theta = scan.incidence[i];
-    if (rng.uniform() < dropout_probability(theta, scan.material[i] == rust)) {
+    const double cos_theta = scan.incidence_cos[i];
+    if (rng.uniform() < dropout_probability_cos(cos_theta, scan.material[i] == rust)) {
       depth[i] = 0.0f;
       continue;
     }
+    const double theta = std::acos(std::min(1.0, cos_theta));
     const double noisy = quantise(z + axial_sigma(z, theta) * rng.normal());
     depth[i] = (noisy >= k.min_range && noisy <= k.max_range) ? static_cast<float>(noisy) : 0.0f;
   }

@@ -84,6 +84,8 @@ class StructuredLightNoise final : public NoiseModel {
   const Params& params() const { return params_; }
   double axial_sigma(double depth, double incidence) const;
   double dropout_probability(double incidence, bool rust) const;
+  // The same from the cosine of the incidence angle (what a Scan holds), without an acos.
+  double dropout_probability_cos(double incidence_cos, bool rust) const;
   double quantise(double depth) const;
 
  private:

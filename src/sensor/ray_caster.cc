@@ -86,13 +86,19 @@ std::size_t RayCaster::triangle_count() const { return impl_->triangle_part.size
 
 Scan RayCaster::render(const Intrinsics& k, const Pose& X_WC, int threads) const {
   Scan scan;
+  render(k, X_WC, scan, threads);
+  return scan;
+}
+
+void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int threads) const {
   scan.image.intrinsics = k;
   scan.image.X_WC = X_WC;
+  // Every pixel is written below, so the buffers are only resized, never cleared.
   const std::size_t n = k.pixel_count();
-  scan.image.depth.assign(n, 0.0f);
-  scan.labels.assign(n, world::kNoPart);
-  scan.incidence.assign(n, std::numeric_limits<float>::quiet_NaN());
-  scan.material.assign(n, 0);
+  scan.image.depth.resize(n);
+  scan.labels.resize(n);
+  scan.incidence_cos.resize(n);
+  scan.material.resize(n);
 
   const int tiles_x = (k.width + kTile - 1) / kTile;
   const int tiles_y = (k.height + kTile - 1) / kTile;
@@ -101,7 +107,18 @@ Scan RayCaster::render(const Intrinsics& k, const Pose& X_WC, int threads) const
   const Eigen::Vector3f origin = X_WC.translation().cast<float>();
   const float min_range = static_cast<float>(k.min_range);
   const float max_range = static_cast<float>(k.max_range);
+  const float no_hit = std::numeric_limits<float>::quiet_NaN();
   const int thread_count = threads > 0 ? threads : omp_get_max_threads();
+  // Camera-frame ray (x[u], y[v], 1) of every pixel, from per-column and per-row tables.
+  std::vector<float> ray_x(static_cast<std::size_t>(tiles_x) * kTile), ray_y(static_cast<std::size_t>(tiles_y) * kTile);
+  for (std::size_t u = 0; u < ray_x.size(); ++u) ray_x[u] = static_cast<float>((u - k.cx) / k.fx);
+  for (std::size_t v = 0; v < ray_y.size(); ++v) ray_y[v] = static_cast<float>((v - k.cy) / k.fy);
+  float* const depth_out = scan.image.depth.data();
+  std::uint16_t* const label_out = scan.labels.data();
+  float* const cos_out = scan.incidence_cos.data();
+  std::uint8_t* const material_out = scan.material.data();
+  const std::uint16_t* const triangle_part = impl_->triangle_part.data();
+  const std::uint8_t* const triangle_material = impl_->triangle_material.data();
 
 #pragma omp parallel for schedule(dynamic, 16) num_threads(thread_count)
   for (int tile = 0; tile < tiles; ++tile) {
@@ -113,7 +130,7 @@ Scan RayCaster::render(const Intrinsics& k, const Pose& X_WC, int threads) const
       const int u = u0 + i % kTile, v = v0 + i / kTile;
       valid[i] = (u < k.width && v < k.height) ? -1 : 0;
       // Unnormalised direction with camera-frame z = 1, so Embree's t is the depth itself.
-      const Eigen::Vector3f d = R * k.ray(u, v).cast<float>();
+      const Eigen::Vector3f d = R * Eigen::Vector3f(ray_x[u], ray_y[v], 1.0f);
       packet.ray.org_x[i] = origin.x();
       packet.ray.org_y[i] = origin.y();
       packet.ray.org_z[i] = origin.z();
@@ -133,21 +150,27 @@ Scan RayCaster::render(const Intrinsics& k, const Pose& X_WC, int threads) const
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect16(valid, impl_->scene, &context, &packet);
     for (int i = 0; i < 16; ++i) {
-      if (!valid[i] || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+      if (!valid[i]) continue;
       const std::size_t pixel =
           static_cast<std::size_t>(v0 + i / kTile) * k.width + (u0 + i % kTile);
+      if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+        depth_out[pixel] = 0.0f;
+        label_out[pixel] = world::kNoPart;
+        cos_out[pixel] = no_hit;
+        material_out[pixel] = 0;
+        continue;
+      }
       const float depth = packet.ray.tfar[i];
       const unsigned prim = packet.hit.primID[i];
-      scan.labels[pixel] = impl_->triangle_part[prim];
-      scan.material[pixel] = impl_->triangle_material[prim];
+      depth_out[pixel] = (depth >= min_range && depth <= max_range) ? depth : 0.0f;
+      label_out[pixel] = triangle_part[prim];
+      material_out[pixel] = triangle_material[prim];
       const Eigen::Vector3f ng(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
       const Eigen::Vector3f dir(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
-      const float cosine = std::abs(ng.dot(dir)) / (ng.norm() * dir.norm());
-      scan.incidence[pixel] = std::acos(std::min(1.0f, cosine));
-      if (depth >= min_range && depth <= max_range) scan.image.depth[pixel] = depth;
+      cos_out[pixel] =
+          std::min(1.0f, std::abs(ng.dot(dir)) / std::sqrt(ng.squaredNorm() * dir.squaredNorm()));
     }
   }
-  return scan;
 }
 
 std::optional<RayHit> RayCaster::cast(const Vec3& origin, const Vec3& direction,

@@ -31,6 +31,8 @@ class RayCaster {
   // [min_range, max_range] is 0 (no reading); labels and incidence still say what was hit.
   // threads <= 0 uses OpenMP's default (every core, or OMP_NUM_THREADS).
   Scan render(const Intrinsics& intrinsics, const Pose& X_WC, int threads = 0) const;
+  // The same into `scan`, reusing its buffers: a camera loop allocates (and page-faults) once.
+  void render(const Intrinsics& intrinsics, const Pose& X_WC, Scan& scan, int threads = 0) const;
 
   // First hit along `direction` (need not be unit) from `origin`, closer than `max_distance`.
   std::optional<RayHit> cast(const Vec3& origin, const Vec3& direction,

@@ -26,8 +26,13 @@ struct DepthImage {
 struct Scan {
   DepthImage image;
   std::vector<std::uint16_t> labels;   // part id hit; 0 where the ray hit nothing
-  std::vector<float> incidence;        // angle between ray and surface normal, rad; NaN: no hit
+  // Cosine of the angle of incidence (between the ray and the surface normal), NaN where nothing
+  // was hit. Kept as a cosine because an acos per pixel costs an eighth of a frame; use
+  // incidence_angle() where the angle itself is wanted.
+  std::vector<float> incidence_cos;
   std::vector<std::uint8_t> material;  // world::Material of the surface hit
+
+  double incidence_angle(std::size_t pixel) const;  // rad; NaN where nothing was hit
 };
 
 }  // namespace sfnn::sensor

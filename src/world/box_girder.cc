@@ -119,6 +119,10 @@ void add_rivet(MeshBuilder& builder, const Vec3& base, const Vec3& normal, const
   }
 }
 
+// The plates of each wall, lap-jointed along the tunnel. Each plate is rolled (tilted about the
+// tunnel axis) by up to max_tilt and runs between heights, measured along the wall's normal on its
+// centre line, within +-max_offset of the nominal wall; the next plate starts on top of it (inward,
+// as a lap joint does) by up to max_offset / 2, so neighbours meet within a few millimetres.
 std::vector<Plate> make_wall_plates(const BoxGirderParams& p) {
   const auto& w = p.walls;
   Rng rng(w.seed);
@@ -126,25 +130,48 @@ std::vector<Plate> make_wall_plates(const BoxGirderParams& p) {
   std::vector<Plate> plates;
   for (const Wall& wall : walls_of(p)) {
     const Vec3 u0 = Vec3::UnitX();
-    const Vec3 v0 = wall.normal.cross(u0);
+    double start_height = rng.uniform(-w.max_offset, w.max_offset);
     for (int k = 0; k < w.plates_per_wall; ++k) {
       const double x0 = std::max(0.0, p.length * k / w.plates_per_wall - w.lap / 2);
       const double x1 =
           std::min(p.length, p.length * (k + 1) / w.plates_per_wall + w.lap / 2);
-      const double tilt_u = rng.uniform(-max_tilt, max_tilt);
-      const double tilt_v = rng.uniform(-max_tilt, max_tilt);
-      const double offset = rng.uniform(-w.max_offset, w.max_offset);
-      const Mat3 rotation = (Eigen::AngleAxisd(tilt_u, u0) * Eigen::AngleAxisd(tilt_v, v0)).matrix();
+      const double end_height = rng.uniform(-w.max_offset, w.max_offset);
+      const double roll = rng.uniform(-max_tilt, max_tilt);
+      const Vec3 start = wall.point + x0 * u0 + start_height * wall.normal;
+      const Vec3 end = wall.point + x1 * u0 + end_height * wall.normal;
+      const Vec3 u = (end - start).normalized();
+      const Vec3 normal =
+          Eigen::AngleAxisd(roll, u) * (wall.normal - wall.normal.dot(u) * u).normalized();
       Plate plate;
       plate.name = wall.name + ".plate" + std::to_string(k + 1);
-      const Vec3 centre = wall.point + 0.5 * (x0 + x1) * u0 + offset * wall.normal;
-      plate.rect = make_rect(centre, rotation * u0, rotation * wall.normal, 0.5 * (x1 - x0),
+      plate.rect = make_rect(0.5 * (start + end), u, normal, 0.5 * (end - start).norm(),
                              wall.across / 2 + kCornerOverlap);
       plate.visible_area = (x1 - x0) * wall.across;
       plates.push_back(plate);
+      // The next plate starts where this one is at the next plate's start, raised by the lap step.
+      const double next_x0 = p.length * (k + 1) / w.plates_per_wall - w.lap / 2;
+      const double along = (next_x0 - x0) / (x1 - x0);
+      start_height = std::min(w.max_offset, start_height + along * (end_height - start_height) +
+                                                rng.uniform(0.0, w.max_offset / 2));
     }
   }
   return plates;
+}
+
+// Imperfect walls leave cracks at lap joints that rays slip through; a backing plate behind each
+// wall (the girder's outer skin, or a splice plate) gives such rays a surface, as in a real girder.
+void add_backing(const BoxGirderParams& p, MeshBuilder& builder, GroundTruth& truth) {
+  const auto& w = p.walls;
+  if (w.plates_per_wall == 1 && w.max_tilt_deg == 0.0 && w.max_offset == 0.0) return;
+  for (const Wall& wall : walls_of(p)) {
+    const double half_across = wall.across / 2 + kCornerOverlap;
+    const double gap = w.max_offset + half_across * std::sin(deg_to_rad(w.max_tilt_deg)) + 0.01;
+    const Rect backing = make_rect(wall.point + 0.5 * p.length * Vec3::UnitX() - gap * wall.normal,
+                                   Vec3::UnitX(), wall.normal, 0.5 * p.length, half_across);
+    const int id = truth.add_part(wall.name + ".backing", PartKind::kOther,
+                                  plane_of(backing, p.length * wall.across));
+    add_rect(builder, backing, static_cast<std::uint16_t>(id), 0.0, {});
+  }
 }
 
 void add_rust(const BoxGirderParams::Rust& rust, std::vector<Plate>& plates) {
@@ -325,6 +352,7 @@ GeneratedScene generate_box_girder(const BoxGirderParams& p) {
                                   plane_of(plate.rect, plate.visible_area));
     add_rect(builder, plate.rect, static_cast<std::uint16_t>(id), cell, plate.rust);
   }
+  add_backing(p, builder, truth);
   if (p.l_beams) add_l_beams(p, builder, truth);
   if (p.rivets) add_joint_rivets(p, plates, builder, truth);
   for (std::size_t i = 0; i < p.manhole_plates.size(); ++i) {

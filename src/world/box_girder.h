@@ -22,9 +22,9 @@ struct BoxGirderParams {
   double length = 10.0;
 
   struct Walls {
-    int plates_per_wall = 1;  // plates along the tunnel on each wall
-    double max_tilt_deg = 0.0;  // each plate tilted by up to this much about each in-plane axis
-    double max_offset = 0.0;    // and moved along its normal by up to this much, m
+    int plates_per_wall = 1;    // plates along the tunnel on each wall
+    double max_tilt_deg = 0.0;  // each plate rolled about the tunnel axis by up to this much
+    double max_offset = 0.0;    // plate ends lie within this distance of the nominal wall, m
     double lap = 0.03;          // overlap of neighbouring plates, m
     std::uint64_t seed = 1;     // draws the tilts and offsets
   } walls;

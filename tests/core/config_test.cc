@@ -3,21 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "support/test_support.h"
+#include "support/error_matchers.h"
 
 namespace sfnn {
 namespace {
 
-// The message an expression throws, or "" if it throws nothing.
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 ConfigNode parse(const std::string& text) { return ConfigNode::parse_string(text, "test.yaml"); }
 

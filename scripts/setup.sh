@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs the Debian packages sfnn-bench needs (only those missing: no apt work when all are
+# present), then configures and builds into build/ (Release, -O2, no -march=native).
+#
+#   scripts/setup.sh            # install what is missing, configure, build
+#   SFNN_JOBS=1 scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libyaml-cpp-dev libcli11-dev
+  libembree-dev libbullet-dev libpcl-dev liburdfdom-dev libassimp-dev
+  libopencv-dev libosmesa6-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} Debian packages present"
+fi
+
+jobs=${SFNN_JOBS:-$(nproc)}
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=ON > build.log 2>&1 \
+  || { cat build.log; exit 1; }
+cmake --build build -j"$jobs" >> build.log 2>&1 || { tail -n 60 build.log; exit 1; }
+echo "setup: built build/bin/sfnn-bench (log in build.log)"

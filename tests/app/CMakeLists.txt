@@ -1,0 +1,2 @@
+sfnn_test(cli_test SOURCES scan_cli_test.cc validate_cli_test.cc DEPS sfnn::sensor sfnn::render)
+add_dependencies(cli_test sfnn-bench)

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+
+#include "support/test_support.h"
+
+namespace sfnn {
+namespace {
+
+using test::run_cli;
+using test::source_path;
+
+TEST(ValidateCli, ShippedConfigsAreValid) {
+  const auto r = run_cli("validate " + source_path("scenes/tunnel_a.yaml") + " " +
+                         source_path("scenes/girder_b.yaml") + " " + source_path("scenes/lab_c.yaml") +
+                         " " + source_path("scenes/replica_d.yaml") + " " +
+                         source_path("scenes/lab_c_mesh.yaml") + " " +
+                         source_path("configs/cameras/structure_sensor.yaml") + " " +
+                         source_path("configs/noise/structured_light.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("girder_b.yaml: ok, scene 'girder_b'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("structured_light.yaml: ok, noise model structured_light"),
+            std::string::npos) << r.output;
+}
+
+TEST(ValidateCli, UnknownKeyIsExit65) {
+  const std::string path = test::fresh_temp_dir() + "/camera.yaml";
+  test::write_file(path, "camera:\n  width: 640\n  height: 480\n  horizontal_fov_deg: 58\n"
+                         "  min_range: 0.4\n  max_range: 3.5\n  focal: 3\n");
+  const auto r = run_cli("validate " + path);
+  EXPECT_EQ(r.exit_code, 65);
+  EXPECT_NE(r.output.find(path + ":7:3: unknown key 'camera.focal' (expected one of: K, "
+                                 "height, horizontal_fov_deg, max_range, min_range, width)"),
+            std::string::npos) << r.output;
+}
+
+TEST(ValidateCli, UnknownKindOfFile) {
+  const std::string path = test::fresh_temp_dir() + "/what.yaml";
+  test::write_file(path, "planner: {}\n");
+  const auto r = run_cli("validate " + path);
+  EXPECT_EQ(r.exit_code, 65);
+  EXPECT_NE(r.output.find(path + ":1:1: expected a config file with one of the top-level keys"),
+            std::string::npos) << r.output;
+}
+
+TEST(ValidateCli, MissingFileIsExit66) {
+  const auto r = run_cli("validate /nonexistent/config.yaml");
+  EXPECT_EQ(r.exit_code, 66);
+}
+
+}  // namespace
+}  // namespace sfnn

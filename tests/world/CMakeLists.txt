@@ -1,0 +1,1 @@
+sfnn_test(world_test SOURCES box_girder_test.cc mesh_io_test.cc scene_test.cc DEPS sfnn::world)
