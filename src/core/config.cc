@@ -346,6 +346,16 @@ Vec3 MapReader::vec3(const std::string& key, const NumberRule& rule) const {
   return Vec3(v[0], v[1], v[2]);
 }
 
+Vec3 MapReader::unit_vec3(const std::string& key) const {
+  const ConfigNode node = get(key, "a unit vector");
+  const auto v = read_numbers(node, NumberRule::any(), 3);
+  const Vec3 result(v[0], v[1], v[2]);
+  if (std::abs(result.norm() - 1.0) > 1e-3) {
+    node.fail("expected a unit vector, got one of length " + format_number(result.norm()));
+  }
+  return result.normalized();
+}
+
 std::vector<double> MapReader::numbers(const std::string& key, const NumberRule& rule,
                                        std::size_t count) const {
   return read_numbers(get(key, "a list of numbers"), rule, count);
@@ -399,6 +409,15 @@ void MapReader::finish() const {
     if (!known.empty()) message += " (expected one of: " + join(known) + ")";
     throw DataError(message);
   }
+}
+
+ConfigNode read_section(const ConfigNode& root, const std::string& key,
+                        const std::vector<std::string>& also_allowed) {
+  const MapReader top(root);
+  ConfigNode section = top.get(key, "a map");
+  for (const auto& other : also_allowed) top.find(other);
+  top.finish();
+  return section;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -97,6 +97,8 @@ class MapReader {
   std::string string(const std::string& key) const;
   std::string choice(const std::string& key, const std::vector<std::string>& options) const;
   Vec3 vec3(const std::string& key, const NumberRule& rule = NumberRule::any()) const;
+  // A direction: three numbers of length 1 (within 1e-3), returned normalised.
+  Vec3 unit_vec3(const std::string& key) const;
   // A list of numbers; `count` 0 means any length (but at least one).
   std::vector<double> numbers(const std::string& key, const NumberRule& rule,
                               std::size_t count = 0) const;
@@ -120,6 +122,11 @@ class MapReader {
   std::vector<std::string> keys_;  // in file order
   mutable std::set<std::string> queried_;
 };
+
+// The one top-level section of a config file, e.g. the `scene:` map of a scene file. Any other
+// top-level key is an error unless listed in `also_allowed` (those are left for the caller).
+ConfigNode read_section(const ConfigNode& root, const std::string& key,
+                        const std::vector<std::string>& also_allowed = {});
 
 // Reads a list of numbers of fixed length from a node (used by MapReader::vec3 and friends).
 std::vector<double> read_numbers(const ConfigNode& node, const NumberRule& rule,

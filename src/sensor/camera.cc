@@ -63,12 +63,8 @@ Intrinsics read_intrinsics(const ConfigNode& camera_node) {
 }
 
 Intrinsics load_intrinsics(const std::string& path) {
-  const ConfigNode root = ConfigNode::parse_file(path);
-  const MapReader top(root);
-  const Intrinsics k = read_intrinsics(top.get("camera", "a map"));
-  top.find("X_WC");  // camera.yaml files written by `scan` carry the pose too
-  top.finish();
-  return k;
+  // camera.yaml files written by `scan` carry the pose too.
+  return read_intrinsics(read_section(ConfigNode::parse_file(path), "camera", {"X_WC"}));
 }
 
 std::string camera_yaml(const Intrinsics& k, const Pose& X_WC) {

@@ -66,11 +66,7 @@ std::unique_ptr<NoiseModel> read_noise_model(const ConfigNode& noise_node) {
 }
 
 std::unique_ptr<NoiseModel> load_noise_model(const std::string& path) {
-  const ConfigNode root = ConfigNode::parse_file(path);
-  const MapReader top(root);
-  auto model = read_noise_model(top.get("noise", "a map with 'model'"));
-  top.finish();
-  return model;
+  return read_noise_model(read_section(ConfigNode::parse_file(path), "noise"));
 }
 
 StructuredLightNoise::Params StructuredLightNoise::read_params(const MapReader& map) {

@@ -22,16 +22,6 @@ constexpr KindName kKindNames[] = {
 
 std::vector<double> to_list(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-Vec3 unit_vec3(const MapReader& map, const std::string& key) {
-  const ConfigNode node = map.get(key, "a unit vector");
-  const auto v = read_numbers(node, NumberRule::any(), 3);
-  const Vec3 result(v[0], v[1], v[2]);
-  if (std::abs(result.norm() - 1.0) > 1e-3) {
-    node.fail("expected a unit vector, got one of length " + std::to_string(result.norm()));
-  }
-  return result.normalized();
-}
-
 }  // namespace
 
 const char* to_string(PartKind kind) {
@@ -136,9 +126,7 @@ std::string ground_truth_to_yaml(const GroundTruth& truth) {
 }
 
 GroundTruth read_ground_truth(const ConfigNode& root) {
-  const MapReader top(root);
-  const MapReader map(top.get("ground_truth", "a map"));
-  top.finish();
+  const MapReader map(read_section(root, "ground_truth"));
 
   GroundTruth truth;
   for (const ConfigNode& node : map.get("parts", "a list of parts").elements()) {
@@ -153,10 +141,10 @@ GroundTruth read_ground_truth(const ConfigNode& root) {
     if (const auto plane_node = part.find("plane")) {
       const MapReader p(*plane_node);
       GtPlane gt;
-      gt.normal = unit_vec3(p, "normal");
+      gt.normal = p.unit_vec3("normal");
       gt.offset = p.number("offset", NumberRule::any("metres"));
       gt.centre = p.vec3("centre", NumberRule::any("metres"));
-      gt.u_axis = unit_vec3(p, "u_axis");
+      gt.u_axis = p.unit_vec3("u_axis");
       if (std::abs(gt.u_axis.dot(gt.normal)) > 1e-3) {
         p.get("u_axis").fail("expected a unit vector in the plane (perpendicular to 'normal')");
       }
@@ -177,9 +165,9 @@ GroundTruth read_ground_truth(const ConfigNode& root) {
   if (const auto tunnel_node = map.find("tunnel")) {
     const MapReader t(*tunnel_node);
     GtTunnel tunnel;
-    tunnel.axis = unit_vec3(t, "axis");
+    tunnel.axis = t.unit_vec3("axis");
     tunnel.centre = t.vec3("centre", NumberRule::any("metres"));
-    tunnel.width_axis = unit_vec3(t, "width_axis");
+    tunnel.width_axis = t.unit_vec3("width_axis");
     tunnel.width = t.number("width", NumberRule::positive("metres"));
     tunnel.height = t.number("height", NumberRule::positive("metres"));
     tunnel.length = t.number("length", NumberRule::positive("metres"));
@@ -196,8 +184,8 @@ GroundTruth read_ground_truth(const ConfigNode& root) {
         m.get("plate").fail("expected the id of a part with a plane");
       }
       manhole.centre = m.vec3("centre", NumberRule::any("metres"));
-      manhole.normal = unit_vec3(m, "normal");
-      manhole.major_axis = unit_vec3(m, "major_axis");
+      manhole.normal = m.unit_vec3("normal");
+      manhole.major_axis = m.unit_vec3("major_axis");
       const auto axes = m.numbers("semi_axes", NumberRule::positive("metres"), 2);
       manhole.semi_major = axes[0];
       manhole.semi_minor = axes[1];

@@ -46,23 +46,14 @@ BaseSite read_base_site(const ConfigNode& node) {
   BaseSite site;
   site.name = map.string("name");
   site.point = map.vec3("point", NumberRule::any("metres"));
-  const ConfigNode normal_node = map.get("normal", "a unit vector");
-  const auto n = read_numbers(normal_node, NumberRule::any(), 3);
-  site.normal = Vec3(n[0], n[1], n[2]);
-  if (std::abs(site.normal.norm() - 1.0) > 1e-3) {
-    normal_node.fail("expected a unit vector, got one of length " +
-                     format_double(site.normal.norm()));
-  }
-  site.normal.normalize();
+  site.normal = map.unit_vec3("normal");
   site.heading = deg_to_rad(map.number_or("heading_deg", NumberRule::between(-360, 360, "degrees"), 0.0));
   map.finish();
   return site;
 }
 
 Scene read_scene(const ConfigNode& root) {
-  const MapReader top(root);
-  const ConfigNode scene_node = top.get("scene", "a map");
-  top.finish();
+  const ConfigNode scene_node = read_section(root, "scene");
   const MapReader map(scene_node);
 
   Scene scene;

@@ -120,6 +120,22 @@ TEST(Config, MissingFileIsMissingInput) {
   }
 }
 
+TEST(Config, UnitVector) {
+  const MapReader map(parse("n: [0, 0.6, 0.8]\nm: [0, 0, 2]\n"));
+  EXPECT_TRUE(map.unit_vec3("n").isApprox(Vec3(0, 0.6, 0.8)));
+  EXPECT_EQ(error_of([&] { map.unit_vec3("m"); }),
+            "test.yaml:2:4: key 'm': expected a unit vector, got one of length 2");
+}
+
+TEST(Config, SectionIsTheOnlyTopLevelKey) {
+  EXPECT_EQ(MapReader(read_section(parse("scene: {name: a}\n"), "scene")).string("name"), "a");
+  EXPECT_EQ(error_of([] { read_section(parse("scene: {name: a}\nextra: 1\n"), "scene"); }),
+            "test.yaml:2:1: unknown key 'extra' (expected one of: scene)");
+  EXPECT_EQ(error_of([] { read_section(parse("camera: {}\n"), "scene"); }),
+            "test.yaml:1:1: missing required key 'scene' (expected a map)");
+  EXPECT_NO_THROW(read_section(parse("camera: {}\nX_WC: {}\n"), "camera", {"X_WC"}));
+}
+
 TEST(Config, Vec3Argument) {
   EXPECT_EQ(parse_vec3_argument("--eye", "1,-2.5,3e-1"), Vec3(1, -2.5, 0.3));
   EXPECT_EQ(error_of([] { parse_vec3_argument("--eye", "1,2"); }),
