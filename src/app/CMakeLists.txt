@@ -4,6 +4,8 @@ find_package(CLI11 CONFIG REQUIRED)
 set(SFNN_APP_SOURCES
   main.cc
   options.cc
+  robot_command.cc
+  robot_options.cc
   scan_command.cc
   scan_output.cc
   scene_command.cc
@@ -12,4 +14,5 @@ set(SFNN_APP_SOURCES
 add_executable(sfnn-bench ${SFNN_APP_SOURCES})
 target_compile_options(sfnn-bench PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sfnn-bench PRIVATE CLI11::CLI11 sfnn::core sfnn::world sfnn::sensor
-                      sfnn::perception sfnn::render)
+                      sfnn::perception
+                      sfnn::render sfnn::robot sfnn::robot_collision)

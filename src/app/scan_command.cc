@@ -3,10 +3,13 @@
 
 #include "app/commands.h"
 #include "app/options.h"
+#include "app/robot_options.h"
 #include "app/scan_output.h"
+#include "core/error.h"
 #include "core/log.h"
 #include "core/random.h"
 #include "core/timer.h"
+#include "robot/kinematics.h"
 #include "sensor/ray_caster.h"
 #include "world/scene.h"
 
@@ -17,19 +20,34 @@ struct ScanArgs {
   std::string scene_file;
   std::string out_dir;
   ViewOptions view;
+  RobotOptions robot;  // the robot's depth camera instead of --eye/--target
   SensorOptions sensor;
 };
 
 void run_scan(const ScanArgs& args) {
   const world::Scene scene = world::load_scene(args.scene_file);
-  const world::View view = args.view.resolve(scene);
+  Pose X_WC;
+  std::string from;
+  if (args.robot.given()) {
+    if (!args.view.eye.empty() || !args.view.target.empty()) {
+      throw UsageError("--robot and --eye/--target exclude each other: the robot's camera gives "
+                       "the view");
+    }
+    const robot::RobotModel model = args.robot.load_model();
+    X_WC = robot::camera_pose(model, args.robot.base_pose(&scene), args.robot.q(model));
+    from = ", camera of robot '" + model.name() + "'";
+  } else {
+    args.robot.require_urdf_for_others("--robot");
+    const world::View view = args.view.resolve(scene);
+    X_WC = look_at(view.eye, view.target);
+  }
   const sensor::Intrinsics intrinsics = args.sensor.intrinsics();
   const auto noise = args.sensor.noise_model();
 
   const Stopwatch clock;
   const sensor::RayCaster caster(scene.mesh);
   const double build_s = clock.seconds();
-  sensor::Scan scan = caster.render(intrinsics, look_at(view.eye, view.target), args.sensor.threads);
+  sensor::Scan scan = caster.render(intrinsics, X_WC, args.sensor.threads);
   noise->apply(scan, derive_seed(args.sensor.seed, {"scan", scene.name}));
   const double render_s = clock.seconds() - build_s;
 
@@ -37,9 +55,10 @@ void run_scan(const ScanArgs& args) {
                      args.out_dir);
   std::ostringstream line;
   line.precision(3);
-  line << scene.name << ": " << scan.image.valid_count() << " of " << scan.image.depth.size()
-       << " pixels with depth (" << scene.mesh.triangle_count() << " triangles, BVH "
-       << build_s * 1e3 << " ms, render " << render_s * 1e3 << " ms) -> " << args.out_dir;
+  line << scene.name << from << ": " << scan.image.valid_count() << " of "
+       << scan.image.depth.size() << " pixels with depth (" << scene.mesh.triangle_count()
+       << " triangles, BVH " << build_s * 1e3 << " ms, render " << render_s * 1e3 << " ms) -> "
+       << args.out_dir;
   log_info(line.str());
 }
 
@@ -52,6 +71,7 @@ void add_scan_command(CLI::App& app) {
   command->add_option("--scene", args->scene_file, "Scene YAML (scenes/*.yaml)")->required();
   command->add_option("--out", args->out_dir, "Output folder")->required();
   args->view.add_to(*command);
+  args->robot.add_to(*command, "--robot,--urdf");
   args->sensor.add_to(*command);
   command->callback([args] { run_scan(*args); });
 }

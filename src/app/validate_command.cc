@@ -7,6 +7,8 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/yaml_writer.h"
+#include "robot/robot_model.h"
 #include "sensor/camera.h"
 #include "sensor/noise.h"
 #include "world/ground_truth.h"
@@ -37,6 +39,14 @@ const std::vector<ConfigKind>& config_kinds() {
        }},
       {"noise",
        [](const std::string& path) { return "noise model " + sensor::load_noise_model(path)->name(); }},
+      {"robot",
+       [](const std::string& path) {
+         const auto config = robot::load_robot_config(path);
+         const auto model = robot::RobotModel::load(config.urdf, config);
+         return "robot '" + model.name() + "' (" + config.urdf + "): " +
+                std::to_string(model.dof()) + " joints, " +
+                std::to_string(model.ellipsoids().size()) + " link ellipsoids";
+       }},
       {"ground_truth",
        [](const std::string& path) {
          const auto truth = world::read_ground_truth(ConfigNode::parse_file(path));
@@ -64,7 +74,7 @@ std::string validate_file(const std::string& path) {
 void add_validate_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* command = app.add_subcommand(
-      "validate", "Check config files (scene, camera, noise, ground truth) strictly");
+      "validate", "Check config files (scene, camera, noise, robot, ground truth) strictly");
   command->add_option("files", *files, "YAML files")->required();
   command->callback([files] {
     for (const auto& file : *files) log_info(file + ": ok, " + validate_file(file));

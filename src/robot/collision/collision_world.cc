@@ -1,0 +1,287 @@
+#include "robot/collision/collision_world.h"
+
+#include <btBulletCollisionCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "robot/collision/internal_ellipsoid_shape.h"
+#include "robot/kinematics.h"
+
+namespace sfnn::robot {
+namespace {
+
+btVector3 to_bt(const Vec3& v) {
+  return btVector3(static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
+                   static_cast<btScalar>(v.z()));
+}
+
+Vec3 from_bt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+btTransform to_bt(const Pose& X) {
+  const Mat3& R = X.linear();
+  const btMatrix3x3 basis(static_cast<btScalar>(R(0, 0)), static_cast<btScalar>(R(0, 1)),
+                          static_cast<btScalar>(R(0, 2)), static_cast<btScalar>(R(1, 0)),
+                          static_cast<btScalar>(R(1, 1)), static_cast<btScalar>(R(1, 2)),
+                          static_cast<btScalar>(R(2, 0)), static_cast<btScalar>(R(2, 1)),
+                          static_cast<btScalar>(R(2, 2)));
+  return btTransform(basis, to_bt(Vec3(X.translation())));
+}
+
+// Bullet's margin for an ellipsoid: inside the surface, below its smallest curvature radius.
+constexpr btScalar kMaxMargin = 0.01f;
+
+// Keeps the nearest (deepest) point Bullet reports for one pair of bodies.
+struct NearestPointCallback : btCollisionWorld::ContactResultCallback {
+  const btCollisionObject* body_a = nullptr;
+  const btCollisionObject* scene = nullptr;
+  bool found = false;
+  double distance = 0.0;
+  btVector3 point_a;
+  btVector3 point_b;
+  int triangle = -1;
+
+  btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper* wrap0, int,
+                           int index0, const btCollisionObjectWrapper* wrap1, int,
+                           int index1) override {
+    const double d = point.getDistance();
+    if (found && d >= distance) return 0;
+    found = true;
+    distance = d;
+    // positionWorldOnA lies on wrap0's body.
+    const bool a_first = wrap0->getCollisionObject() == body_a;
+    point_a = a_first ? point.m_positionWorldOnA : point.m_positionWorldOnB;
+    point_b = a_first ? point.m_positionWorldOnB : point.m_positionWorldOnA;
+    if (scene != nullptr) {
+      triangle = wrap1->getCollisionObject() == scene   ? index1
+                 : wrap0->getCollisionObject() == scene ? index0
+                                                        : -1;
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+std::string CollisionOptions::check() const {
+  if (!(distance_range > 0.0) || !std::isfinite(distance_range)) {
+    return "distance_range must be a positive number of metres";
+  }
+  if (!(contact_distance >= 0.0) || contact_distance >= distance_range) {
+    return "contact_distance must be >= 0 and below distance_range";
+  }
+  if (!(sweep_step > 0.0) || !std::isfinite(sweep_step)) {
+    return "sweep_step must be a positive number of metres";
+  }
+  return "";
+}
+
+struct CollisionWorld::Impl {
+  RobotModel model;
+  CollisionOptions options;
+
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &configuration};
+
+  // The scene: Bullet reads the triangles in place, so they live here.
+  std::vector<btScalar> vertices;
+  std::vector<int> indices;
+  std::vector<std::uint16_t> triangle_part;
+  std::unique_ptr<btTriangleIndexVertexArray> mesh_arrays;
+  std::unique_ptr<btBvhTriangleMeshShape> mesh_shape;
+  std::unique_ptr<btCollisionObject> scene;
+
+  std::vector<std::unique_ptr<internal::EllipsoidShape>> shapes;  // one per link
+  std::vector<std::unique_ptr<btCollisionObject>> bodies;         // one per link
+  std::vector<Pose> X_LE;  // ellipsoid centre frame in its link frame
+  std::vector<std::pair<int, int>> pairs;
+  Eigen::VectorXd reach;
+  std::vector<Pose> X_WL;  // scratch
+
+  Impl(const RobotModel& robot, const CollisionOptions& opts) : model(robot), options(opts) {
+    const std::string problem = options.check();
+    if (!problem.empty()) throw std::invalid_argument("CollisionOptions: " + problem);
+    for (const Ellipsoid& ellipsoid : model.ellipsoids()) {
+      const btVector3 semi_axes = to_bt(ellipsoid.semi_axes);
+      const btScalar margin =
+          std::min(kMaxMargin, internal::EllipsoidShape::safe_margin(semi_axes));
+      shapes.push_back(std::make_unique<internal::EllipsoidShape>(semi_axes, margin));
+      auto body = std::make_unique<btCollisionObject>();
+      body->setCollisionShape(shapes.back().get());
+      bodies.push_back(std::move(body));
+      Pose X = Pose::Identity();
+      X.translation() = ellipsoid.centre;
+      X_LE.push_back(X);
+    }
+    compute_reach();
+  }
+
+  void add_scene(const world::TriangleMesh& mesh) {
+    vertices.reserve(mesh.vertices.size() * 3);
+    for (const Vec3f& v : mesh.vertices) {
+      for (int k = 0; k < 3; ++k) vertices.push_back(static_cast<btScalar>(v[k]));
+    }
+    indices.reserve(mesh.triangles.size() * 3);
+    for (const auto& t : mesh.triangles) {
+      for (std::uint32_t i : t) indices.push_back(static_cast<int>(i));
+    }
+    triangle_part = mesh.triangle_part;
+    mesh_arrays = std::make_unique<btTriangleIndexVertexArray>(
+        static_cast<int>(mesh.triangles.size()), indices.data(), 3 * static_cast<int>(sizeof(int)),
+        static_cast<int>(mesh.vertices.size()), vertices.data(),
+        3 * static_cast<int>(sizeof(btScalar)));
+    mesh_shape = std::make_unique<btBvhTriangleMeshShape>(mesh_arrays.get(), true);
+    scene = std::make_unique<btCollisionObject>();
+    scene->setCollisionShape(mesh_shape.get());
+  }
+
+  void make_pairs() {
+    const int links = static_cast<int>(model.links().size());
+    if (scene) {
+      for (int link = 1; link < links; ++link) pairs.emplace_back(link, Proximity::kScene);
+    }
+    for (int a = 0; a < links; ++a) {
+      for (int b = a + 2; b < links; ++b) pairs.emplace_back(a, b);
+    }
+  }
+
+  // reach[i]: how far from joint i's axis any point moved by it can be. A point of link l > i is
+  // at most the joint offsets from link i + 1 to link l plus its ellipsoid's extent away.
+  void compute_reach() {
+    const auto& joints = model.joints();
+    const auto& ellipsoids = model.ellipsoids();
+    reach = Eigen::VectorXd::Zero(model.dof());
+    for (int i = 0; i < model.dof(); ++i) {
+      double offsets = 0.0;
+      for (int l = i + 1; l < static_cast<int>(ellipsoids.size()); ++l) {
+        const Ellipsoid& e = ellipsoids[static_cast<std::size_t>(l)];
+        reach[i] = std::max(reach[i], offsets + e.centre.norm() + e.semi_axes.maxCoeff());
+        if (l < model.dof())
+          offsets += joints[static_cast<std::size_t>(l)].X_PJ.translation().norm();
+      }
+    }
+  }
+
+  CollisionReport check(const Pose& X_WB, const JointVector& q) {
+    link_poses(model, X_WB, q, X_WL);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      bodies[i]->setWorldTransform(to_bt(X_WL[i] * X_LE[i]));
+    }
+    CollisionReport report;
+    for (const auto& [a, b] : pairs) {
+      NearestPointCallback callback;
+      callback.m_closestDistanceThreshold = static_cast<btScalar>(options.distance_range);
+      callback.body_a = bodies[static_cast<std::size_t>(a)].get();
+      btCollisionObject* other =
+          b == Proximity::kScene ? scene.get() : bodies[static_cast<std::size_t>(b)].get();
+      if (b == Proximity::kScene) callback.scene = scene.get();
+      world.contactPairTest(bodies[static_cast<std::size_t>(a)].get(), other, callback);
+      if (!callback.found || callback.distance > options.distance_range) continue;
+      Proximity p;
+      p.link_a = a;
+      p.link_b = b;
+      p.distance = callback.distance;
+      p.point_a = from_bt(callback.point_a);
+      p.point_b = from_bt(callback.point_b);
+      if (b == Proximity::kScene && callback.triangle >= 0 &&
+          callback.triangle < static_cast<int>(triangle_part.size())) {
+        p.triangle = callback.triangle;
+        p.part = triangle_part[static_cast<std::size_t>(callback.triangle)];
+      }
+      report.near.push_back(p);
+    }
+    std::stable_sort(
+        report.near.begin(), report.near.end(),
+        [](const Proximity& x, const Proximity& y) { return x.distance < y.distance; });
+    for (const Proximity& p : report.near) {
+      if (p.distance <= options.contact_distance) report.contacts.push_back(p);
+    }
+    if (!report.near.empty()) report.min_distance = report.near.front().distance;
+    return report;
+  }
+
+  SweepReport check_motion(const Pose& X_WB, const JointVector& q, const JointVector& dq) {
+    if (dq.size() != q.size()) {
+      throw std::invalid_argument("check_motion: dq has " + std::to_string(dq.size()) +
+                                  " values, q has " + std::to_string(q.size()));
+    }
+    // No robot point moves farther than `travel` over the whole motion.
+    const double travel = reach.dot(dq.cwiseAbs());
+    SweepReport sweep;
+    double v = 0.0;
+    for (;;) {
+      CollisionReport report = check(X_WB, q + v * dq);
+      ++sweep.samples;
+      if (report.closest() && report.min_distance < sweep.min_distance) {
+        sweep.min_distance = report.min_distance;
+        sweep.closest = *report.closest();
+        sweep.closest_v = v;
+      }
+      if (report.in_contact()) {
+        sweep.first_contact_v = v;
+        sweep.at_first_contact = std::move(report);
+        break;
+      }
+      if (v >= 1.0 || travel <= 0.0) break;
+      // Conservative advancement: nothing can close a gap larger than the step.
+      const double clearance = std::min(report.min_distance, options.distance_range);
+      const double step = std::max(clearance - options.contact_distance, options.sweep_step);
+      v = std::min(1.0, v + step / travel);
+    }
+    return sweep;
+  }
+};
+
+CollisionWorld::CollisionWorld(const RobotModel& model, const CollisionOptions& options)
+    : impl_(std::make_unique<Impl>(model, options)) {
+  impl_->make_pairs();
+}
+
+CollisionWorld::CollisionWorld(const RobotModel& model, const world::TriangleMesh& scene,
+                               const CollisionOptions& options)
+    : impl_(std::make_unique<Impl>(model, options)) {
+  if (scene.triangles.empty())
+    throw std::invalid_argument("CollisionWorld: the scene has no triangles");
+  impl_->add_scene(scene);
+  impl_->make_pairs();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+const RobotModel& CollisionWorld::model() const { return impl_->model; }
+const CollisionOptions& CollisionWorld::options() const { return impl_->options; }
+const std::vector<std::pair<int, int>>& CollisionWorld::pairs() const { return impl_->pairs; }
+const Eigen::VectorXd& CollisionWorld::reach_per_joint() const { return impl_->reach; }
+
+CollisionReport CollisionWorld::check(const Pose& X_WB, const JointVector& q) {
+  return impl_->check(X_WB, q);
+}
+
+SweepReport CollisionWorld::check_motion(const Pose& X_WB, const JointVector& q,
+                                         const JointVector& dq) {
+  return impl_->check_motion(X_WB, q, dq);
+}
+
+std::string describe(const Proximity& proximity, const RobotModel& model,
+                     const std::string& part_name) {
+  const auto& links = model.links();
+  std::string text = links[static_cast<std::size_t>(proximity.link_a)].name + " - ";
+  if (proximity.link_b == Proximity::kScene) {
+    text += "scene";
+    if (!part_name.empty()) text += " part '" + part_name + "'";
+    if (proximity.triangle >= 0) text += " (triangle " + std::to_string(proximity.triangle) + ")";
+  } else {
+    text += links[static_cast<std::size_t>(proximity.link_b)].name;
+  }
+  char distance[32];
+  std::snprintf(distance, sizeof distance, ": %.4f m", proximity.distance);
+  return text + distance;
+}
+
+}  // namespace sfnn::robot

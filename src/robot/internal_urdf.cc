@@ -1,0 +1,316 @@
+#include "robot/internal_urdf.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <mutex>
+#include <set>
+
+#include "core/error.h"
+
+namespace sfnn::robot::internal {
+namespace {
+
+const std::vector<std::pair<std::string, UrdfJoint::Type>>& joint_types() {
+  static const std::vector<std::pair<std::string, UrdfJoint::Type>> kTypes = {
+      {"revolute", UrdfJoint::Type::kRevolute},   {"continuous", UrdfJoint::Type::kContinuous},
+      {"prismatic", UrdfJoint::Type::kPrismatic}, {"fixed", UrdfJoint::Type::kFixed},
+      {"floating", UrdfJoint::Type::kFloating},   {"planar", UrdfJoint::Type::kPlanar}};
+  return kTypes;
+}
+
+std::string at_line(const std::string& source, int line) {
+  return line > 0 ? source + ":" + std::to_string(line) + ": " : source + ": ";
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) text += i + 1 == names.size() ? " and " : ", ";
+    text += "'" + names[i] + "'";
+  }
+  return text;
+}
+
+// What the XML says about one joint, before urdfdom reads it.
+struct XmlJoint {
+  std::string name;
+  std::string type;
+  std::string parent;
+  std::string child;
+  int line = 0;
+};
+
+// Structural checks on the XML: the things urdfdom refuses only on stderr, or accepts wrongly.
+void check_xml(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
+  if (doc.Error()) {
+    throw DataError(source + ":" + std::to_string(doc.ErrorRow()) + ":" +
+                    std::to_string(doc.ErrorCol()) + ": malformed XML: " + doc.ErrorDesc());
+  }
+  const TiXmlElement* robot = doc.RootElement();
+  if (robot == nullptr || std::string(robot->Value()) != "robot") {
+    throw DataError(source + ": expected a <robot> element at the top" +
+                    (robot ? ", got <" + std::string(robot->Value()) + ">" : std::string()));
+  }
+  if (robot->Attribute("name") == nullptr) {
+    throw DataError(at_line(source, robot->Row()) + "<robot> has no 'name'");
+  }
+
+  std::map<std::string, int> link_lines;
+  for (const TiXmlElement* e = robot->FirstChildElement("link"); e;
+       e = e->NextSiblingElement("link")) {
+    const char* name = e->Attribute("name");
+    if (name == nullptr) throw DataError(at_line(source, e->Row()) + "a <link> has no 'name'");
+    const auto [it, inserted] = link_lines.emplace(name, e->Row());
+    if (!inserted) {
+      throw DataError(at_line(source, e->Row()) + "link '" + name +
+                      "' is defined twice (first on line " + std::to_string(it->second) + ")");
+    }
+  }
+
+  std::vector<XmlJoint> joints;
+  std::map<std::string, int> joint_lines;
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+       e = e->NextSiblingElement("joint")) {
+    XmlJoint joint;
+    joint.line = e->Row();
+    const std::string where = at_line(source, joint.line);
+    const char* name = e->Attribute("name");
+    if (name == nullptr) throw DataError(where + "a <joint> has no 'name'");
+    joint.name = name;
+    const auto [it, inserted] = joint_lines.emplace(joint.name, joint.line);
+    if (!inserted) {
+      throw DataError(where + "joint '" + joint.name + "' is defined twice (first on line " +
+                      std::to_string(it->second) + ")");
+    }
+    const char* type = e->Attribute("type");
+    if (type == nullptr) throw DataError(where + "joint '" + joint.name + "' has no 'type'");
+    joint.type = type;
+    bool known = false;
+    std::string names;
+    for (const auto& [type_name, value] : joint_types()) {
+      known = known || type_name == joint.type;
+      names += (names.empty() ? "" : ", ") + type_name;
+    }
+    if (!known) {
+      throw DataError(where + "joint '" + joint.name + "' has an unknown type '" + joint.type +
+                      "' (expected one of " + names + ")");
+    }
+    for (const char* role : {"parent", "child"}) {
+      const TiXmlElement* link = e->FirstChildElement(role);
+      const char* link_name = link ? link->Attribute("link") : nullptr;
+      if (link_name == nullptr) {
+        throw DataError(where + "joint '" + joint.name + "' has no <" + role + " link=\"...\"/>");
+      }
+      if (link_lines.count(link_name) == 0) {
+        throw DataError(where + "joint '" + joint.name + "': " + role + " link '" + link_name +
+                        "' is not defined");
+      }
+      (std::string(role) == "parent" ? joint.parent : joint.child) = link_name;
+    }
+    if (joint.type == "revolute") {
+      const TiXmlElement* limit = e->FirstChildElement("limit");
+      if (limit == nullptr) {
+        throw DataError(where + "joint '" + joint.name +
+                        "' is revolute but has no <limit>; give lower and upper in radians");
+      }
+      for (const char* attribute : {"lower", "upper", "effort", "velocity"}) {
+        if (limit->Attribute(attribute) != nullptr) continue;
+        const bool defaults =
+            std::string(attribute) == "lower" || std::string(attribute) == "upper";
+        throw DataError(where + "joint '" + joint.name + "': <limit> has no '" + attribute + "'" +
+                        (defaults ? " (urdfdom would read it as 0)" : " (urdfdom requires it)"));
+      }
+    }
+    joints.push_back(joint);
+  }
+
+  // One tree: every link has at most one parent, exactly one has none, all hang off that one.
+  std::map<std::string, const XmlJoint*> parent_of;
+  for (const XmlJoint& joint : joints) {
+    const auto [it, inserted] = parent_of.emplace(joint.child, &joint);
+    if (!inserted) {
+      throw DataError(at_line(source, joint.line) + "link '" + joint.child +
+                      "' is the child of two joints, '" + it->second->name + "' (line " +
+                      std::to_string(it->second->line) + ") and '" + joint.name + "'");
+    }
+  }
+  std::vector<std::string> roots;
+  for (const auto& [name, line] : link_lines) {
+    if (parent_of.count(name) == 0) roots.push_back(name);
+  }
+  if (roots.empty()) {
+    throw DataError(source +
+                    ": not a tree: every link has a parent joint (the joints form a loop)");
+  }
+  if (roots.size() > 1) {
+    throw DataError(source + ": not a tree: links " + quoted_list(roots) +
+                    " have no parent joint (one root link expected)");
+  }
+  for (const auto& [name, line] : link_lines) {
+    std::set<std::string> seen;
+    std::string link = name;
+    while (parent_of.count(link)) {
+      if (!seen.insert(link).second) {
+        throw DataError(at_line(source, line) + "link '" + name +
+                        "' is not connected to the root link '" + roots.front() +
+                        "' (its joints form a loop)");
+      }
+      link = parent_of.at(link)->parent;
+    }
+  }
+}
+
+// Collects what urdfdom reports through console_bridge instead of letting it reach stderr.
+class CapturingOutput : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      messages_ += (messages_.empty() ? "" : "; ") + text;
+    }
+  }
+  const std::string& messages() const { return messages_; }
+
+ private:
+  std::string messages_;
+};
+
+Pose to_pose(const urdf::Pose& p) {
+  Pose X = Pose::Identity();
+  X.translation() = Vec3(p.position.x, p.position.y, p.position.z);
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
+UrdfJoint::Type to_type(int urdf_type) {
+  switch (urdf_type) {
+    case urdf::Joint::REVOLUTE: return UrdfJoint::Type::kRevolute;
+    case urdf::Joint::CONTINUOUS: return UrdfJoint::Type::kContinuous;
+    case urdf::Joint::PRISMATIC: return UrdfJoint::Type::kPrismatic;
+    case urdf::Joint::FIXED: return UrdfJoint::Type::kFixed;
+    case urdf::Joint::FLOATING: return UrdfJoint::Type::kFloating;
+    case urdf::Joint::PLANAR: return UrdfJoint::Type::kPlanar;
+    default: return UrdfJoint::Type::kUnknown;
+  }
+}
+
+// Element lines by name, for messages about what urdfdom parsed.
+std::map<std::string, int> element_lines(const std::string& xml, const char* element) {
+  std::map<std::string, int> lines;
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
+  const TiXmlElement* robot = doc.RootElement();
+  for (const TiXmlElement* e = robot ? robot->FirstChildElement(element) : nullptr; e;
+       e = e->NextSiblingElement(element)) {
+    if (const char* name = e->Attribute("name")) lines.emplace(name, e->Row());
+  }
+  return lines;
+}
+
+}  // namespace
+
+const char* to_string(UrdfJoint::Type type) {
+  for (const auto& [name, value] : joint_types()) {
+    if (value == type) return name.c_str();
+  }
+  return "unknown";
+}
+
+std::string UrdfRobot::where_joint(const std::string& joint_name) const {
+  const auto it = joints.find(joint_name);
+  return at_line(source, it == joints.end() ? 0 : it->second.line);
+}
+
+std::string UrdfRobot::where_link(const std::string& link_name) const {
+  const auto it = links.find(link_name);
+  return at_line(source, it == links.end() ? 0 : it->second.line);
+}
+
+UrdfRobot parse_urdf(const std::string& xml, const std::string& source) {
+  check_xml(xml, source);
+
+  urdf::ModelInterfaceSharedPtr model;
+  CapturingOutput output;
+  {
+    // console_bridge's handler is process-wide.
+    static std::mutex mutex;
+    const std::lock_guard<std::mutex> lock(mutex);
+    console_bridge::useOutputHandler(&output);
+    model = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+  }
+  if (!model) {
+    throw DataError(
+        source + ": urdfdom refused the file: " +
+        (output.messages().empty() ? std::string("no reason given") : output.messages()));
+  }
+
+  UrdfRobot robot;
+  robot.source = source;
+  robot.name = model->getName();
+  robot.root = model->getRoot() ? model->getRoot()->name : "";
+  const auto link_lines = element_lines(xml, "link");
+  const auto joint_lines = element_lines(xml, "joint");
+
+  for (const auto& [name, link] : model->links_) {
+    UrdfLink out;
+    out.name = name;
+    out.line = link_lines.count(name) ? link_lines.at(name) : 0;
+    std::vector<urdf::CollisionSharedPtr> collisions = link->collision_array;
+    if (collisions.empty() && link->collision) collisions.push_back(link->collision);
+    for (const auto& collision : collisions) {
+      if (!collision || !collision->geometry) continue;
+      CollisionSolid solid;
+      solid.X_LS = to_pose(collision->origin);
+      const urdf::Geometry& geometry = *collision->geometry;
+      switch (geometry.type) {
+        case urdf::Geometry::BOX: {
+          const auto& box = static_cast<const urdf::Box&>(geometry);
+          solid.kind = CollisionSolid::Kind::kBox;
+          solid.size = Vec3(box.dim.x, box.dim.y, box.dim.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+          solid.kind = CollisionSolid::Kind::kCylinder;
+          solid.size = Vec3(cylinder.radius, cylinder.radius, cylinder.length);
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
+          solid.kind = CollisionSolid::Kind::kSphere;
+          solid.size = Vec3::Constant(sphere.radius);
+          break;
+        }
+        default: out.has_mesh_collision = true; continue;
+      }
+      out.collision.push_back(solid);
+    }
+    robot.links.emplace(name, std::move(out));
+  }
+
+  for (const auto& [name, joint] : model->joints_) {
+    UrdfJoint out;
+    out.name = name;
+    out.type = to_type(joint->type);
+    out.parent = joint->parent_link_name;
+    out.child = joint->child_link_name;
+    out.origin = to_pose(joint->parent_to_joint_origin_transform);
+    out.axis = Vec3(joint->axis.x, joint->axis.y, joint->axis.z);
+    if (joint->limits) {
+      out.lower = joint->limits->lower;
+      out.upper = joint->limits->upper;
+    }
+    out.line = joint_lines.count(name) ? joint_lines.at(name) : 0;
+    robot.parent_joint[out.child] = name;
+    robot.joints.emplace(name, std::move(out));
+  }
+  return robot;
+}
+
+}  // namespace sfnn::robot::internal

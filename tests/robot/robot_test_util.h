@@ -1,0 +1,53 @@
+#pragma once
+
+// Shared by the robot suites: the climber's files and small helpers.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "robot/robot_model.h"
+#include "support/test_support.h"
+
+namespace sfnn::robot::test {
+
+// Tests run from the source tree, so these relative paths are also what messages show.
+inline const char* kClimberUrdf = "robots/climber.urdf";
+inline const char* kClimberYaml = "robots/climber.yaml";
+
+inline std::string climber_xml() { return sfnn::test::read_file(kClimberUrdf); }
+inline RobotConfig climber_config() { return load_robot_config(kClimberYaml); }
+inline RobotModel climber() { return RobotModel::load(kClimberUrdf, climber_config()); }
+
+// The message an expression throws as sfnn::Error, or "" if it throws nothing.
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// `text` with the one occurrence of `from` replaced; fails the test if `from` is not there once.
+inline std::string replace_once(const std::string& text, const std::string& from,
+                                const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' not found";
+  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "'" << from << "' found twice";
+  if (at == std::string::npos) return text;
+  return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
+// 1-based line of the first occurrence of `needle` in `text`.
+inline int line_of(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << "'" << needle << "' not found";
+  int line = 1;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) line += text[i] == '\n';
+  return line;
+}
+
+}  // namespace sfnn::robot::test
