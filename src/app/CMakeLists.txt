@@ -2,6 +2,9 @@ find_package(CLI11 CONFIG REQUIRED)
 
 # One file per subcommand; each adds itself in main.cc through commands.h.
 set(SFNN_APP_SOURCES
+  detect_command.cc
+  detect_output.cc
+  detect_sweep_command.cc
   main.cc
   options.cc
   robot_command.cc
@@ -14,5 +17,5 @@ set(SFNN_APP_SOURCES
 add_executable(sfnn-bench ${SFNN_APP_SOURCES})
 target_compile_options(sfnn-bench PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sfnn-bench PRIVATE CLI11::CLI11 sfnn::core sfnn::world sfnn::sensor
-                      sfnn::perception
+                      sfnn::perception sfnn::detection sfnn::detection_scoring
                       sfnn::render sfnn::robot sfnn::robot_collision)

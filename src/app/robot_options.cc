@@ -84,4 +84,23 @@ robot::JointVector parse_q_degrees(const std::string& option, const std::string&
   return q;
 }
 
+CameraPlacement place_camera(const ViewOptions& view, const RobotOptions& robot,
+                             const world::Scene& scene) {
+  CameraPlacement placement;
+  if (robot.given()) {
+    if (!view.eye.empty() || !view.target.empty()) {
+      throw UsageError("--robot and --eye/--target exclude each other: the robot's camera gives "
+                       "the view");
+    }
+    const robot::RobotModel model = robot.load_model();
+    placement.X_WC = robot::camera_pose(model, robot.base_pose(&scene), robot.q(model));
+    placement.robot_name = model.name();
+  } else {
+    robot.require_urdf_for_others("--robot");
+    const world::View resolved = view.resolve(scene);
+    placement.X_WC = look_at(resolved.eye, resolved.target);
+  }
+  return placement;
+}
+
 }  // namespace sfnn::app

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "app/options.h"
 #include "core/types.h"
 #include "robot/robot_model.h"
 #include "world/scene.h"
@@ -35,6 +36,16 @@ struct RobotOptions {
   // --q in radians, checked against the model (count and limits); the default pose without --q.
   robot::JointVector q(const robot::RobotModel& model) const;
 };
+
+// Where a camera command's depth camera is: the robot's camera with --robot, else --eye/--target
+// or the scene's default view.
+struct CameraPlacement {
+  Pose X_WC = Pose::Identity();
+  std::string robot_name;  // "" when the view is not the robot's
+};
+// Throws UsageError when --robot comes with --eye/--target, or robot options without --robot.
+CameraPlacement place_camera(const ViewOptions& view, const RobotOptions& robot,
+                             const world::Scene& scene);
 
 // Parses "DEG,DEG,..." for `model`; throws UsageError naming `option` and, for a limit, the joint.
 robot::JointVector parse_q_degrees(const std::string& option, const std::string& text,

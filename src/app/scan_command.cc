@@ -5,11 +5,9 @@
 #include "app/options.h"
 #include "app/robot_options.h"
 #include "app/scan_output.h"
-#include "core/error.h"
 #include "core/log.h"
 #include "core/random.h"
 #include "core/timer.h"
-#include "robot/kinematics.h"
 #include "sensor/ray_caster.h"
 #include "world/scene.h"
 
@@ -26,28 +24,14 @@ struct ScanArgs {
 
 void run_scan(const ScanArgs& args) {
   const world::Scene scene = world::load_scene(args.scene_file);
-  Pose X_WC;
-  std::string from;
-  if (args.robot.given()) {
-    if (!args.view.eye.empty() || !args.view.target.empty()) {
-      throw UsageError("--robot and --eye/--target exclude each other: the robot's camera gives "
-                       "the view");
-    }
-    const robot::RobotModel model = args.robot.load_model();
-    X_WC = robot::camera_pose(model, args.robot.base_pose(&scene), args.robot.q(model));
-    from = ", camera of robot '" + model.name() + "'";
-  } else {
-    args.robot.require_urdf_for_others("--robot");
-    const world::View view = args.view.resolve(scene);
-    X_WC = look_at(view.eye, view.target);
-  }
+  const CameraPlacement camera = place_camera(args.view, args.robot, scene);
   const sensor::Intrinsics intrinsics = args.sensor.intrinsics();
   const auto noise = args.sensor.noise_model();
 
   const Stopwatch clock;
   const sensor::RayCaster caster(scene.mesh);
   const double build_s = clock.seconds();
-  sensor::Scan scan = caster.render(intrinsics, X_WC, args.sensor.threads);
+  sensor::Scan scan = caster.render(intrinsics, camera.X_WC, args.sensor.threads);
   noise->apply(scan, derive_seed(args.sensor.seed, {"scan", scene.name}));
   const double render_s = clock.seconds() - build_s;
 
@@ -55,6 +39,8 @@ void run_scan(const ScanArgs& args) {
                      args.out_dir);
   std::ostringstream line;
   line.precision(3);
+  const std::string from =
+      camera.robot_name.empty() ? "" : ", camera of robot '" + camera.robot_name + "'";
   line << scene.name << from << ": " << scan.image.valid_count() << " of "
        << scan.image.depth.size() << " pixels with depth (" << scene.mesh.triangle_count()
        << " triangles, BVH " << build_s * 1e3 << " ms, render " << render_s * 1e3 << " ms) -> "

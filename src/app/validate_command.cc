@@ -8,6 +8,8 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/yaml_writer.h"
+#include "detection/detection_params.h"
+#include "perception/perception_params.h"
 #include "robot/robot_model.h"
 #include "sensor/camera.h"
 #include "sensor/noise.h"
@@ -47,6 +49,20 @@ const std::vector<ConfigKind>& config_kinds() {
                 std::to_string(model.dof()) + " joints, " +
                 std::to_string(model.ellipsoids().size()) + " link ellipsoids";
        }},
+      {"perception",
+       [](const std::string& path) {
+         const auto p = perception::load_perception_params(path);
+         return std::string("perception: area by ") + perception::to_string(p.area.method) +
+                ", planes of at least " + std::to_string(p.planes.min_inliers) + " pixels";
+       }},
+      {"detection",
+       [](const std::string& path) {
+         const auto p = detection::load_detection_params(path);
+         return "detection: tunnel width " + format_double(p.tunnel.width.min) + "-" +
+                format_double(p.tunnel.width.max) + " m, height " +
+                format_double(p.tunnel.height.min) + "-" + format_double(p.tunnel.height.max) +
+                " m";
+       }},
       {"ground_truth",
        [](const std::string& path) {
          const auto truth = world::read_ground_truth(ConfigNode::parse_file(path));
@@ -74,7 +90,7 @@ std::string validate_file(const std::string& path) {
 void add_validate_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* command = app.add_subcommand(
-      "validate", "Check config files (scene, camera, noise, robot, ground truth) strictly");
+      "validate", "Check config files (scene, camera, noise, robot, perception, detection, ground truth) strictly");
   command->add_option("files", *files, "YAML files")->required();
   command->callback([files] {
     for (const auto& file : *files) log_info(file + ": ok, " + validate_file(file));

@@ -97,4 +97,62 @@ void write_label_preview_png(const std::vector<std::uint16_t>& labels, int width
   write_png(out, path);
 }
 
+void write_planes_png(const sensor::DepthImage& image, double near, double far,
+                      const std::vector<std::int32_t>& labels,
+                      const std::vector<Vec2>& plane_centres,
+                      const std::vector<std::vector<Vec2>>& polylines,
+                      const std::vector<std::string>& caption, const std::string& path) {
+  const int w = image.width(), h = image.height();
+  const double span = std::max(far - near, 1e-6);
+  cv::Mat out(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
+  const auto colour_of = [](std::int32_t id) {
+    const std::uint64_t c = mix64(static_cast<std::uint64_t>(id) + 1);
+    return cv::Vec3d(static_cast<double>(64 + (c & 0xBF)), static_cast<double>(64 + ((c >> 8) & 0xBF)),
+                     static_cast<double>(64 + ((c >> 16) & 0xBF)));
+  };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      const double d = image.depth[i];
+      // Near is light: 230 at `near`, 60 at `far`.
+      const double grey = d > 0 ? 230.0 - 170.0 * std::clamp((d - near) / span, 0.0, 1.0) : 0.0;
+      cv::Vec3d pixel(grey, grey, grey);
+      const std::int32_t id = labels[i];
+      if (id >= 0) {
+        const bool edge = u == 0 || v == 0 || u + 1 == w || v + 1 == h || labels[i - 1] != id ||
+                          labels[i + 1] != id || labels[i - w] != id || labels[i + w] != id;
+        pixel = edge ? 0.5 * colour_of(id) : 0.35 * pixel + 0.65 * colour_of(id);
+      }
+      out.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<std::uint8_t>(pixel[0]),
+                                          cv::saturate_cast<std::uint8_t>(pixel[1]),
+                                          cv::saturate_cast<std::uint8_t>(pixel[2]));
+    }
+  }
+  for (const auto& line : polylines) {
+    std::vector<cv::Point> points;
+    for (const Vec2& p : line) {
+      if (std::isfinite(p.x()) && std::isfinite(p.y())) {
+        points.emplace_back(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+      }
+    }
+    if (points.size() >= 2) cv::polylines(out, points, true, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+  }
+  for (std::size_t id = 0; id < plane_centres.size(); ++id) {
+    const Vec2& c = plane_centres[id];
+    if (!std::isfinite(c.x()) || !std::isfinite(c.y())) continue;
+    const cv::Point at(static_cast<int>(std::lround(c.x())) - 6, static_cast<int>(std::lround(c.y())) + 5);
+    cv::putText(out, std::to_string(id), at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3,
+                cv::LINE_AA);
+    cv::putText(out, std::to_string(id), at, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
+  for (std::size_t k = 0; k < caption.size(); ++k) {
+    const cv::Point at(8, 20 + 20 * static_cast<int>(k));
+    cv::putText(out, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+    cv::putText(out, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1,
+                cv::LINE_AA);
+  }
+  write_png(out, path);
+}
+
 }  // namespace sfnn::render

@@ -26,4 +26,15 @@ void write_label_png(const std::vector<std::uint16_t>& labels, int width, int he
 void write_label_preview_png(const std::vector<std::uint16_t>& labels, int width, int height,
                              const std::string& path);
 
+// Planes over the depth preview, for people: the depth in grey, each plane's pixels
+// (labels[i] = plane index >= 0, or -1) tinted in its own stable colour with its boundary
+// darker and its index written at `plane_centres[index]` (pixel coordinates, NaN: none),
+// `polylines` (closed, pixel coordinates; e.g. a fitted ellipse) drawn in white on top and
+// `caption` lines at the top left.
+void write_planes_png(const sensor::DepthImage& image, double near, double far,
+                      const std::vector<std::int32_t>& labels,
+                      const std::vector<Vec2>& plane_centres,
+                      const std::vector<std::vector<Vec2>>& polylines,
+                      const std::vector<std::string>& caption, const std::string& path);
+
 }  // namespace sfnn::render

@@ -1,0 +1,57 @@
+#pragma once
+
+// Parameters of the key-feature detectors, read strictly from the `detection:` map of
+// configs/detection.yaml. The defaults here are that file's values (a test checks they agree).
+// The detectors know nothing of a scene but these plausible bounds: the tunnel's dimensions are
+// unknown to them a priori (the paper, Section III).
+
+#include <string>
+
+#include "core/config.h"
+
+namespace sfnn::detection {
+
+// A closed interval [min, max].
+struct Range {
+  double min = 0.0;
+  double max = 0.0;
+  bool contains(double x) const { return x >= min && x <= max; }
+};
+
+struct TunnelParams {
+  double min_wall_area = 0.15;               // m^2; smaller planes are ignored
+  double wall_merge_angle_deg = 3.0;         // planes this parallel and this close are one wall
+  double wall_merge_offset = 0.03;           // m
+  double opposite_tolerance_deg = 5.0;       // opposite walls: normals anti-parallel within this
+  double perpendicular_tolerance_deg = 5.0;  // the two pairs: perpendicular within this
+  Range width{0.8, 3.0};                     // expected wall-to-wall width (the horizontal pair), m
+  Range height{0.8, 3.0};                    // expected floor-to-roof height, m
+};
+
+struct ManholeParams {
+  double min_plate_area = 0.1;  // m^2
+  // The plate must lie across the tunnel: its normal within this of the tunnel axis (or of the
+  // viewing direction while no tunnel is known).
+  double across_tolerance_deg = 45.0;
+  int min_hole_pixels = 200;           // holes in the plate's mask smaller than this are noise
+  int min_edge_points = 40;            // hole-edge points needed to fit an ellipse (>= 5)
+  double max_ams_disagreement = 0.15;  // fitEllipse vs fitEllipseAMS: centre and axes, relative
+  // Confidence test.
+  Range semi_major{0.2, 0.6};    // expected, m
+  Range semi_minor{0.15, 0.45};  // expected, m
+  double max_residual = 0.012;   // rms distance of the edge points from the ellipse, m
+};
+
+struct DetectionParams {
+  TunnelParams tunnel;
+  ManholeParams manhole;
+};
+
+// Reads a `detection:` map; unknown keys and bad values are errors naming file, line and key.
+DetectionParams read_detection_params(const ConfigNode& node);
+// Reads configs/detection.yaml-style files ({detection: ...}).
+DetectionParams load_detection_params(const std::string& path);
+// The parameters as a `detection:` YAML document that read_detection_params reads back.
+std::string detection_params_yaml(const DetectionParams& params);
+
+}  // namespace sfnn::detection

@@ -1,0 +1,281 @@
+#include "detection/manhole_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <tuple>
+
+namespace sfnn::detection {
+
+const char* to_string(ManholeStatus status) {
+  switch (status) {
+    case ManholeStatus::kNone:
+      return "none";
+    case ManholeStatus::kCandidate:
+      return "candidate";
+    case ManholeStatus::kFound:
+      return "found";
+  }
+  return "?";
+}
+
+namespace {
+
+// Orthonormal coordinates in a plate's plane, metres; `v` as close to world up as possible.
+struct PlateFrame {
+  Vec3 origin;
+  Vec3 u;
+  Vec3 v;
+
+  PlateFrame(const perception::Plane& plane, const Vec3& fallback_up) : origin(plane.point) {
+    Vec3 up = Vec3::UnitZ() - plane.normal.dot(Vec3::UnitZ()) * plane.normal;
+    if (up.norm() < 0.3) up = fallback_up - plane.normal.dot(fallback_up) * plane.normal;
+    v = up.normalized();
+    u = v.cross(plane.normal).normalized();
+  }
+  Vec2 to_2d(const Vec3& p) const { return Vec2(u.dot(p - origin), v.dot(p - origin)); }
+  Vec3 to_3d(const Vec2& q) const { return origin + q.x() * u + q.y() * v; }
+};
+
+struct Ellipse {
+  Vec2 centre = Vec2::Zero();
+  double a = 0.0;              // semi-major
+  double b = 0.0;              // semi-minor
+  Vec2 major = Vec2::UnitX();  // unit
+  Vec2 minor() const { return Vec2(-major.y(), major.x()); }
+  // Distance of q from the ellipse along the ray from the centre (close to the normal distance
+  // for the near-circular holes of interest).
+  double distance(const Vec2& q) const {
+    const Vec2 d = q - centre;
+    const double x = d.dot(major) / a, y = d.dot(minor()) / b;
+    const double k = std::sqrt(x * x + y * y);
+    return k > 0 ? d.norm() * std::abs(1.0 - 1.0 / k) : a;
+  }
+  double rms(const std::vector<Vec2>& points) const {
+    double sum = 0.0;
+    for (const Vec2& q : points) sum += distance(q) * distance(q);
+    return std::sqrt(sum / static_cast<double>(std::max<std::size_t>(points.size(), 1)));
+  }
+};
+
+constexpr double kMillimetres = 1000.0;  // OpenCV fits in mm, to keep its numbers well scaled
+
+// An OpenCV box as an ellipse with a >= b, its major axis whichever of the box's two axes fits
+// the points better (fitEllipse may report width and height swapped).
+bool normalise(const cv::RotatedRect& box, const std::vector<Vec2>& points, Ellipse* out) {
+  const double w = box.size.width / kMillimetres, h = box.size.height / kMillimetres;
+  if (!std::isfinite(w) || !std::isfinite(h) || !std::isfinite(box.angle) || w <= 0 || h <= 0 ||
+      !std::isfinite(box.center.x) || !std::isfinite(box.center.y)) {
+    return false;
+  }
+  Ellipse e;
+  e.centre = Vec2(box.center.x, box.center.y) / kMillimetres;
+  e.a = 0.5 * std::max(w, h);
+  e.b = 0.5 * std::min(w, h);
+  const double theta = deg_to_rad(box.angle);
+  Ellipse other = e;
+  e.major = Vec2(std::cos(theta), std::sin(theta));
+  other.major = Vec2(-std::sin(theta), std::cos(theta));
+  *out = e.rms(points) <= other.rms(points) ? e : other;
+  return true;
+}
+
+std::vector<std::int32_t> merged_plate_ids(const perception::PlaneFrame& frame,
+                                           const perception::Plane& plate) {
+  // Coplanar pieces of the same plate (the region growing may split it under noise).
+  std::vector<std::int32_t> ids;
+  for (const auto& p : frame.planes) {
+    if (p.normal.dot(plate.normal) >= std::cos(deg_to_rad(3.0)) &&
+        std::abs(plate.signed_distance(p.point)) <= 0.03) {
+      ids.push_back(p.id);
+    }
+  }
+  return ids;
+}
+
+// What the search of one plate found.
+struct Fit {
+  ManholeDetection detection;
+  bool valid = false;
+};
+
+Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plate,
+              const ManholeParams& params) {
+  Fit best;
+  best.detection.reason = "no hole in the plate";
+  const int w = frame.width(), h = frame.height();
+  const std::vector<std::int32_t> ids = merged_plate_ids(frame, plate);
+  // Work inside the plate's pixel box grown by one pixel: the hull, and so every hole, is inside.
+  std::vector<std::uint8_t> is_plate(frame.planes.size(), 0);
+  perception::PixelBox box{w, h, -1, -1};
+  for (const std::int32_t id : ids) {
+    is_plate[id] = 1;
+    const auto& b = frame.planes[id].box;
+    box = {std::min(box.u_min, b.u_min), std::min(box.v_min, b.v_min), std::max(box.u_max, b.u_max),
+           std::max(box.v_max, b.v_max)};
+  }
+  if (box.u_max < box.u_min) return best;
+  const int ox = std::max(0, box.u_min - 1), oy = std::max(0, box.v_min - 1);
+  const int rw = std::min(w - 1, box.u_max + 1) - ox + 1,
+            rh = std::min(h - 1, box.v_max + 1) - oy + 1;
+  cv::Mat1b mask(rh, rw, static_cast<std::uint8_t>(0));
+  for (int y = 0; y < rh; ++y) {
+    auto* row = mask.ptr<std::uint8_t>(y);
+    const std::int32_t* labels = &frame.labels[static_cast<std::size_t>(y + oy) * w + ox];
+    for (int x = 0; x < rw; ++x) {
+      if (labels[x] != perception::kNoPlane && is_plate[labels[x]]) row[x] = 255;
+    }
+  }
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  std::vector<cv::Point> outline;
+  for (const auto& c : contours) outline.insert(outline.end(), c.begin(), c.end());
+  if (outline.size() < 3) return best;
+  std::vector<cv::Point> hull;
+  cv::convexHull(outline, hull);
+  cv::Mat1b holes(rh, rw, static_cast<std::uint8_t>(0));
+  cv::fillConvexPoly(holes, hull, cv::Scalar(255));
+  holes.setTo(0, mask);
+  cv::Mat1i components;
+  cv::Mat stats, centroids;
+  const int count =
+      cv::connectedComponentsWithStats(holes, components, stats, centroids, 4, CV_32S);
+
+  const PlateFrame plane2d(plate, -(frame.X_WC.linear().col(1)));
+  for (int c = 1; c < count; ++c) {
+    if (stats.at<int>(c, cv::CC_STAT_AREA) < params.min_hole_pixels) continue;
+    const int x0 = stats.at<int>(c, cv::CC_STAT_LEFT), y0 = stats.at<int>(c, cv::CC_STAT_TOP);
+    const int x1 = x0 + stats.at<int>(c, cv::CC_STAT_WIDTH),
+              y1 = y0 + stats.at<int>(c, cv::CC_STAT_HEIGHT);
+    const bool touches_border = x0 + ox == 0 || y0 + oy == 0 || x1 + ox == w || y1 + oy == h;
+    // The hole's edge, and whether anything but plate surrounds it.
+    bool open = false;
+    std::vector<Vec2> edge;
+    for (int y = y0; y < y1 && !open; ++y) {
+      for (int x = x0; x < x1 && !open; ++x) {
+        if (components(y, x) != c) continue;
+        const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
+        for (int k = 0; k < 4; ++k) {
+          const int xx = x + dx[k], yy = y + dy[k];
+          if (xx < 0 || yy < 0 || xx >= rw || yy >= rh || components(yy, xx) == c) continue;
+          if (!mask(yy, xx)) {
+            open = true;  // a bay of the plate's outline, not a hole
+            break;
+          }
+          Vec3 p;
+          if (frame.ray_on_plane(0.5 * (x + xx) + ox, 0.5 * (y + yy) + oy, plate, &p)) {
+            edge.push_back(plane2d.to_2d(p));
+          }
+        }
+      }
+    }
+    if (open) continue;
+    Fit fit;
+    ManholeDetection& d = fit.detection;
+    d.plate = plate.id;
+    d.normal = plate.normal;
+    d.edge_points = static_cast<int>(edge.size());
+    if (d.edge_points < params.min_edge_points) {
+      d.reason = "hole edge of " + std::to_string(d.edge_points) + " points, fewer than " +
+                 std::to_string(params.min_edge_points);
+      if (!best.valid) best.detection.reason = d.reason;
+      continue;
+    }
+    std::vector<cv::Point2f> points;
+    points.reserve(edge.size());
+    for (const Vec2& q : edge) {
+      points.emplace_back(static_cast<float>(q.x() * kMillimetres),
+                          static_cast<float>(q.y() * kMillimetres));
+    }
+    Ellipse e, ams;
+    if (!normalise(cv::fitEllipse(points), edge, &e) ||
+        !normalise(cv::fitEllipseAMS(points), edge, &ams)) {
+      if (!best.valid) best.detection.reason = "ellipse fit failed";
+      continue;
+    }
+    const double tol = params.max_ams_disagreement;
+    if ((e.centre - ams.centre).norm() > tol * e.a || std::abs(e.a - ams.a) > tol * e.a ||
+        std::abs(e.b - ams.b) > tol * e.b) {
+      if (!best.valid) best.detection.reason = "fitEllipse and fitEllipseAMS disagree";
+      continue;
+    }
+    d.centre = plane2d.to_3d(e.centre);
+    Vec2 centre_px;
+    if (!frame.project(d.centre, &centre_px)) continue;
+    const int cx = static_cast<int>(std::lround(centre_px.x())) - ox;
+    const int cy = static_cast<int>(std::lround(centre_px.y())) - oy;
+    if (cx < 0 || cy < 0 || cx >= rw || cy >= rh || components(cy, cx) != c) {
+      if (!best.valid) best.detection.reason = "ellipse centre outside the hole";
+      continue;
+    }
+    // Far outside the expected sizes it is no manhole at all, not even a candidate.
+    if (e.b < 0.5 * params.semi_minor.min || e.a > 2.0 * params.semi_major.max) {
+      if (!best.valid) best.detection.reason = "hole too small or too large for a manhole";
+      continue;
+    }
+    d.semi_major = e.a;
+    d.semi_minor = e.b;
+    d.major_axis = (e.major.x() * plane2d.u + e.major.y() * plane2d.v).normalized();
+    d.residual = e.rms(edge);
+    constexpr int kBins = 36;
+    bool bins[kBins] = {};
+    for (const Vec2& q : edge) {
+      const Vec2 r = q - e.centre;
+      const double t = std::atan2(r.dot(e.minor()) / e.b, r.dot(e.major) / e.a);
+      bins[std::clamp(static_cast<int>((t + kPi) / (2 * kPi) * kBins), 0, kBins - 1)] = true;
+    }
+    d.coverage = static_cast<double>(std::count(bins, bins + kBins, true)) / kBins;
+    d.size_ok =
+        params.semi_major.contains(d.semi_major) && params.semi_minor.contains(d.semi_minor);
+    d.inside_image = !touches_border;
+    d.residual_ok = d.residual <= params.max_residual;
+    d.confidence = std::clamp(d.coverage * (1.0 - d.residual / params.max_residual), 0.0, 1.0);
+    d.status = d.size_ok && d.inside_image && d.residual_ok ? ManholeStatus::kFound
+                                                            : ManholeStatus::kCandidate;
+    d.reason.clear();
+    if (!d.size_ok) d.reason += "size outside the expected range; ";
+    if (!d.inside_image) d.reason += "hole cut by the image border; ";
+    if (!d.residual_ok) d.reason += "residual above the limit; ";
+    if (!d.reason.empty()) d.reason.resize(d.reason.size() - 2);
+    for (int k = 0; k < 64; ++k) {
+      const double t = 2 * kPi * k / 64;
+      d.outline.push_back(
+          plane2d.to_3d(e.centre + e.a * std::cos(t) * e.major + e.b * std::sin(t) * e.minor()));
+    }
+    fit.valid = true;
+    const auto rank = [](const ManholeDetection& m) {
+      return std::make_tuple(m.found(), m.coverage, m.edge_points);
+    };
+    if (!best.valid || rank(d) > rank(best.detection)) best = std::move(fit);
+  }
+  return best;
+}
+
+}  // namespace
+
+ManholeDetection detect_manhole(const perception::PlaneFrame& frame,
+                                const std::optional<Vec3>& tunnel_axis,
+                                const ManholeParams& params) {
+  const Vec3 across = tunnel_axis ? tunnel_axis->normalized() : Vec3(frame.X_WC.linear().col(2));
+  const double cos_tol = std::cos(deg_to_rad(params.across_tolerance_deg));
+  ManholeDetection best;
+  best.reason = "no plate across the " + std::string(tunnel_axis ? "tunnel" : "view");
+  bool any = false;
+  for (const auto& plane : frame.planes) {
+    if (plane.area < params.min_plate_area || std::abs(plane.normal.dot(across)) < cos_tol)
+      continue;
+    Fit fit = fit_plate(frame, plane, params);
+    if (!fit.valid) {
+      if (!any) best.reason = fit.detection.reason;
+      continue;
+    }
+    const auto rank = [](const ManholeDetection& m) {
+      return std::make_pair(m.found(), m.coverage);
+    };
+    if (!any || rank(fit.detection) > rank(best)) best = std::move(fit.detection);
+    any = true;
+  }
+  return best;
+}
+
+}  // namespace sfnn::detection

@@ -1,0 +1,181 @@
+#include "perception/perception.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <string>
+
+#include "core/error.h"
+#include "core/timer.h"
+#include "perception/dropouts.h"
+#include "perception/normals.h"
+#include "perception/organized_cloud.h"
+#include "perception/plane_area.h"
+#include "perception/region_growing.h"
+
+namespace sfnn::perception {
+namespace {
+
+// depth_to_cloud, rows on `threads` threads, into a reused cloud.
+void back_project(const sensor::DepthImage& image, int threads, OrganizedCloud* cloud) {
+  const auto& k = image.intrinsics;
+  cloud->width = k.width;
+  cloud->height = k.height;
+  cloud->points.resize(image.depth.size());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for num_threads(team) schedule(static)
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * k.width + u;
+      const float d = image.depth[i];
+      cloud->points[i] = d > 0.0f ? (d * k.ray(u, v)).cast<float>() : Vec3f(nan, nan, nan);
+    }
+  }
+}
+
+}  // namespace
+
+struct Perception::Impl {
+  PerceptionParams params;
+  int threads = 0;
+  NormalEstimator normals_estimator;
+  MeshAreaEstimator mesher;
+  std::vector<Vec3f> normals;
+  OrganizedCloud cloud;
+  std::vector<std::int32_t> labels;  // of grow_planes, before sorting
+  sensor::DepthImage filled_image;
+  std::vector<std::uint8_t> filled;
+
+  Impl(const PerceptionParams& p, int t) : params(p), threads(t), normals_estimator(p.normals) {}
+};
+
+Perception::Perception(const PerceptionParams& params, int threads)
+    : impl_(std::make_unique<Impl>(params, threads)) {}
+Perception::~Perception() = default;
+
+const PerceptionParams& Perception::params() const { return impl_->params; }
+
+PlaneFrame Perception::process(const sensor::DepthImage& image) {
+  const auto& k = image.intrinsics;
+  if (k.width <= 0 || k.height <= 0 || image.depth.size() != k.pixel_count()) {
+    throw DataError("depth image has " + std::to_string(image.depth.size()) + " values for a " +
+                    std::to_string(k.width) + "x" + std::to_string(k.height) + " camera");
+  }
+  PlaneFrame frame;
+  frame.intrinsics = k;
+  frame.X_WC = image.X_WC;
+  const Stopwatch total;
+  Stopwatch stage;
+
+  const bool fill = impl_->params.dropouts.fill;
+  if (fill) {
+    impl_->filled_image.intrinsics = k;
+    impl_->filled_image.X_WC = image.X_WC;
+    fill_dropouts(image, impl_->params.dropouts.radius, &impl_->filled_image.depth, &impl_->filled,
+                  impl_->threads);
+  }
+  OrganizedCloud& cloud = impl_->cloud;
+  back_project(fill ? impl_->filled_image : image, impl_->threads, &cloud);
+  frame.times.cloud = stage.seconds() * 1e3;
+  stage.restart();
+
+  impl_->normals_estimator.compute(cloud, impl_->threads, &impl_->normals);
+  frame.times.normals = stage.seconds() * 1e3;
+  stage.restart();
+
+  std::vector<std::int32_t>& labels = impl_->labels;
+  std::vector<RegionFit> found = grow_planes(cloud, impl_->normals, fill ? &impl_->filled : nullptr,
+                                             impl_->params.planes, &labels, impl_->threads);
+  // Largest first.
+  std::vector<std::int32_t> order(found.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&found](std::int32_t a, std::int32_t b) {
+    return found[a].pixels > found[b].pixels;
+  });
+  std::vector<std::int32_t> new_id(found.size());
+  std::vector<RegionFit> regions(found.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    new_id[order[i]] = static_cast<std::int32_t>(i);
+    regions[i] = found[order[i]];
+  }
+  // One pass in a fixed number of row blocks: the new labels, each plane's pixel box and its
+  // boundary (an inlier with a 4-neighbour outside; the old labels tell, as equal stays equal).
+  const int w = k.width, h = k.height;
+  const std::size_t count = regions.size();
+  constexpr int kBlocks = 8;
+  std::vector<PixelBox> boxes(kBlocks * count, PixelBox{w, h, -1, -1});
+  std::vector<std::vector<std::uint32_t>> edges(kBlocks * count);
+  frame.labels.resize(labels.size());
+  const int team = impl_->threads > 0 ? impl_->threads : omp_get_max_threads();
+#pragma omp parallel for num_threads(team) schedule(static, 1)
+  for (int block = 0; block < kBlocks; ++block) {
+    // Block-local, so that threads do not share cache lines.
+    std::vector<PixelBox> box(count, PixelBox{w, h, -1, -1});
+    std::vector<std::vector<std::uint32_t>> edge(count);
+    for (int v = h * block / kBlocks; v < h * (block + 1) / kBlocks; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * w + u;
+        const std::int32_t old = labels[i];
+        if (old == kNoPlane) {
+          frame.labels[i] = kNoPlane;
+          continue;
+        }
+        const std::int32_t id = new_id[old];
+        frame.labels[i] = id;
+        PixelBox& b = box[id];
+        b.u_min = std::min(b.u_min, u);
+        b.v_min = std::min(b.v_min, v);
+        b.u_max = std::max(b.u_max, u);
+        b.v_max = std::max(b.v_max, v);
+        if (u == 0 || v == 0 || u + 1 == w || v + 1 == h || labels[i - 1] != old ||
+            labels[i + 1] != old || labels[i - w] != old || labels[i + w] != old) {
+          edge[id].push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+    }
+    for (std::size_t id = 0; id < count; ++id) {
+      boxes[block * count + id] = box[id];
+      edges[block * count + id] = std::move(edge[id]);
+    }
+  }
+  frame.times.planes = stage.seconds() * 1e3;
+  stage.restart();
+
+  const AreaMethod method = impl_->params.area.method;
+  std::vector<double> footprint, mesh;
+  if (method != AreaMethod::kMesh)
+    footprint = footprint_areas(frame.labels, k, regions, impl_->threads);
+  if (method != AreaMethod::kFootprint) mesh = impl_->mesher.areas(frame.labels, k, regions);
+  frame.times.area = stage.seconds() * 1e3;
+
+  const Mat3 R_WC = image.X_WC.linear();
+  frame.planes.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    Plane& plane = frame.planes[i];
+    const RegionFit& r = regions[i];
+    plane.id = static_cast<int>(i);
+    plane.normal = (R_WC * r.normal).normalized();
+    plane.point = image.X_WC * r.centroid;
+    plane.offset = plane.normal.dot(plane.point);
+    plane.inliers = r.count;
+    plane.rms = r.rms;
+    if (!footprint.empty()) plane.area_footprint = footprint[i];
+    if (!mesh.empty()) plane.area_mesh = mesh[i];
+    plane.area = method == AreaMethod::kMesh ? plane.area_mesh : plane.area_footprint;
+    plane.box = PixelBox{w, h, -1, -1};
+    for (int block = 0; block < kBlocks; ++block) {
+      const PixelBox& b = boxes[block * count + i];
+      plane.box = {std::min(plane.box.u_min, b.u_min), std::min(plane.box.v_min, b.v_min),
+                   std::max(plane.box.u_max, b.u_max), std::max(plane.box.v_max, b.v_max)};
+      const auto& e = edges[block * count + i];
+      plane.boundary.insert(plane.boundary.end(), e.begin(), e.end());
+    }
+  }
+  frame.times.total = total.seconds() * 1e3;
+  return frame;
+}
+
+}  // namespace sfnn::perception

@@ -1,0 +1,73 @@
+#pragma once
+
+// Parameters of the perception pipeline (depth image -> normals -> planes -> areas -> PlaneSet),
+// read strictly from the `perception:` map of configs/perception.yaml. The defaults here are the
+// values in that file (a test checks they agree).
+
+#include <string>
+
+#include "core/config.h"
+
+namespace sfnn::perception {
+
+enum class AreaMethod {
+  kFootprint,  // sum of each inlier pixel's footprint on the fitted plane (fast, the default)
+  kMesh,       // sum of OrganizedFastMesh triangles whose three vertices are inliers (the paper's)
+  kBoth,       // both computed; `area` is the footprint one
+};
+const char* to_string(AreaMethod method);
+
+struct PerceptionParams {
+  // PCL IntegralImageNormalEstimation, AVERAGE_3D_GRADIENT, in the camera frame.
+  struct Normals {
+    double smoothing_size = 20.0;           // window side, pixels
+    double max_depth_change_factor = 0.02;  // PCL's depth-discontinuity factor
+    // The image is cut into this many horizontal bands, each with its own estimator kept alive
+    // across frames, run in parallel; results depend on `bands`, never on the thread count.
+    int bands = 2;
+  } normals;
+
+  // Speckle (dropouts on rust and at grazing incidence) filled before normals and planes, so that
+  // regions grow across it; filled pixels count for a plane's mask and area, not for its fit.
+  struct Dropouts {
+    bool fill = true;
+    int radius = 3;  // pixels
+  } dropouts;
+
+  // Region growing on the organised cloud (the paper's [6], after its refs [13], [14]).
+  struct Planes {
+    int min_inliers = 1500;             // pixels; smaller regions are dropped
+    double angle_threshold_deg = 10.0;  // pixel normal vs the region's plane
+    // Point-to-plane tolerance at depth z: distance_threshold + distance_threshold_quadratic z^2,
+    // so it follows a structured-light sensor's noise, which grows with z^2.
+    double distance_threshold = 0.008;            // m
+    double distance_threshold_quadratic = 0.004;  // m per m^2
+    double seed_angle_deg = 5.0;  // a seed's normal agrees this well with its neighbours' at 4 px
+    // After growing, each region claims unassigned neighbours within the distance tolerance of
+    // its plane for up to this many pixel steps (recovers the bands along depth edges and creases
+    // where normals are undefined or blurred). 0 turns refinement off.
+    int refine_steps = 16;
+  } planes;
+
+  struct Area {
+    AreaMethod method = AreaMethod::kFootprint;
+  } area;
+
+  // How a PlaneSet combines scans: by default only the latest scan's planes (the paper's choice);
+  // with `merge`, a plane matching an earlier one (normals within merge_angle_deg, offsets within
+  // merge_offset) updates it instead of being added.
+  struct PlaneSetParams {
+    bool merge = false;
+    double merge_angle_deg = 3.0;
+    double merge_offset = 0.03;  // m
+  } plane_set;
+};
+
+// Reads a `perception:` map; unknown keys and bad values are errors naming file, line and key.
+PerceptionParams read_perception_params(const ConfigNode& node);
+// Reads configs/perception.yaml-style files ({perception: ...}).
+PerceptionParams load_perception_params(const std::string& path);
+// The parameters as a `perception:` YAML document that read_perception_params reads back.
+std::string perception_params_yaml(const PerceptionParams& params);
+
+}  // namespace sfnn::perception

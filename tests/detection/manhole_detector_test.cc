@@ -1,0 +1,96 @@
+#include "detection/manhole_detector.h"
+
+#include <gtest/gtest.h>
+
+#include "detection/scoring.h"
+#include "scene_views.h"
+
+namespace sfnn::detection {
+namespace {
+
+double angle_deg(const Vec3& a, const Vec3& b) {
+  return rad_to_deg(std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))));
+}
+
+void expect_matches_truth(const ManholeDetection& d, const world::GtManhole& m, double tolerance) {
+  EXPECT_NEAR(d.semi_major / m.semi_major, 1.0, tolerance);
+  EXPECT_NEAR(d.semi_minor / m.semi_minor, 1.0, tolerance);
+  // The fit lies on the plate's face, half the plate's thickness (6 mm) from the true centre.
+  EXPECT_LT((d.centre - m.centre).norm(), 0.02);
+  EXPECT_LT(angle_deg(d.major_axis, m.major_axis), 2.0);
+  EXPECT_LT(angle_deg(d.normal, m.normal), 1.0);
+}
+
+TEST(ManholeDetector, FoundInFrontOfEachManholePlate) {
+  for (const std::string noise : {"none", "structured_light"}) {
+    for (const char* name : {"girder_b", "replica_d"}) {
+      const auto v = test::detect_default_view(name, noise);
+      const ManholeDetection& d = v.found.manhole;
+      ASSERT_EQ(d.status, ManholeStatus::kFound) << name << " " << noise << ": " << d.reason;
+      expect_matches_truth(d, v.scene.truth.manholes[0], 0.03);
+      EXPECT_TRUE(d.size_ok && d.inside_image && d.residual_ok);
+      EXPECT_GT(d.coverage, 0.95);
+      EXPECT_LT(d.residual, 0.005);
+      EXPECT_GT(d.edge_points, 200);
+      EXPECT_TRUE(score_manhole(d, v.scene.truth.manholes).correct);
+    }
+  }
+}
+
+TEST(ManholeDetector, FoundAcrossTheViewBeforeAnyTunnelIsKnown) {
+  const auto v = test::detect_default_view("girder_b");
+  const ManholeDetection d = detect_manhole(v.frame, std::nullopt, ManholeParams{});
+  ASSERT_TRUE(d.found()) << d.reason;
+  expect_matches_truth(d, v.scene.truth.manholes[0], 0.03);
+}
+
+TEST(ManholeDetector, NoneWithoutAPlate) {
+  const auto tunnel = test::detect_default_view("tunnel_a");
+  EXPECT_EQ(tunnel.found.manhole.status, ManholeStatus::kNone);
+  EXPECT_EQ(tunnel.found.manhole.reason, "no plate across the tunnel");
+  const auto wall = test::detect_view("girder_b", Vec3(2, 0, 0.75), Vec3(2, 1, 0.75));
+  EXPECT_EQ(wall.found.manhole.status, ManholeStatus::kNone);
+  // Across the view there is a plate (the wall itself), but it has no hole.
+  EXPECT_EQ(wall.found.manhole.reason, "no hole in the plate");
+}
+
+TEST(ManholeDetector, HoleCutByTheImageBorderIsACandidateWithItsCentre) {
+  // 1.3 m in front of girder_b's plate, turned so that the hole's edge leaves the image.
+  const auto v = test::detect_view("girder_b", Vec3(3.2, 0, 0.75), Vec3(4.5, 0.6, 0.75));
+  const ManholeDetection& d = v.found.manhole;
+  ASSERT_EQ(d.status, ManholeStatus::kCandidate) << d.reason;
+  EXPECT_FALSE(d.inside_image);
+  EXPECT_EQ(d.reason, "hole cut by the image border");
+  // p_mc for the manhole objective (eq. 10).
+  EXPECT_LT((d.centre - v.scene.truth.manholes[0].centre).norm(), 0.05);
+  EXPECT_LT(d.coverage, 0.95);
+  EXPECT_FALSE(score_manhole(d, v.scene.truth.manholes).correct);  // not found, so not a detection
+}
+
+TEST(ManholeDetector, SizeOutsideTheExpectedRangeFailsTheConfidenceTestOnly) {
+  const auto v = test::detect_default_view("girder_b");
+  ManholeParams params;
+  params.semi_major = Range{0.4, 0.6};  // the hole's is 0.35 m
+  const ManholeDetection d = detect_manhole(v.frame, Vec3::UnitX(), params);
+  ASSERT_EQ(d.status, ManholeStatus::kCandidate);
+  EXPECT_FALSE(d.size_ok);
+  EXPECT_TRUE(d.inside_image && d.residual_ok);
+  EXPECT_EQ(d.reason, "size outside the expected range");
+  expect_matches_truth(d, v.scene.truth.manholes[0], 0.03);
+}
+
+TEST(ManholeDetector, GuardsRejectTooFewEdgePointsAndAPlateAlongTheTunnel) {
+  const auto v = test::detect_default_view("girder_b");
+  ManholeParams params;
+  params.min_edge_points = 100000;
+  const ManholeDetection few = detect_manhole(v.frame, Vec3::UnitX(), params);
+  EXPECT_EQ(few.status, ManholeStatus::kNone);
+  EXPECT_EQ(few.reason.find("hole edge of "), 0u) << few.reason;
+  EXPECT_NE(few.reason.find(" points, fewer than 100000"), std::string::npos) << few.reason;
+  // With the tunnel running along y the plate (normal x) is not across it.
+  const ManholeDetection along = detect_manhole(v.frame, Vec3::UnitY(), ManholeParams{});
+  EXPECT_EQ(along.status, ManholeStatus::kNone);
+}
+
+}  // namespace
+}  // namespace sfnn::detection

@@ -1,0 +1,102 @@
+#include "detection/scoring.h"
+
+#include <gtest/gtest.h>
+
+#include "scene_views.h"
+
+namespace sfnn::detection {
+namespace {
+
+world::GtTunnel truth_tunnel() {
+  world::GtTunnel t;
+  t.axis = Vec3::UnitX();
+  t.centre = Vec3(5, 0, 0.75);
+  t.width_axis = Vec3::UnitY();
+  t.width = 1.8;
+  t.height = 1.5;
+  t.length = 10;
+  return t;
+}
+
+TunnelDetection detection(double width, double height, const Vec3& centre) {
+  TunnelDetection d;
+  d.found = true;
+  d.axis = -Vec3::UnitX();
+  d.width_axis = Vec3::UnitY();
+  d.width = width;
+  d.height = height;
+  d.centre = centre;
+  return d;
+}
+
+TEST(Scoring, TunnelSizeAndCentreDecideCorrectness) {
+  const auto t = truth_tunnel();
+  // Along the axis the centre may be anywhere: only the distance to the centre line counts.
+  const TunnelScore exact = score_tunnel(detection(1.8, 1.5, Vec3(2, 0, 0.75)), t);
+  EXPECT_EQ(exact.size_error, 0.0);
+  EXPECT_EQ(exact.centre_error, 0.0);
+  EXPECT_EQ(exact.axis_angle_error, 0.0);  // either sense
+  EXPECT_TRUE(exact.correct);
+  const TunnelScore wide = score_tunnel(detection(1.8 * 1.11, 1.5, Vec3(2, 0, 0.75)), t);
+  EXPECT_NEAR(wide.width_error, 0.11, 1e-12);
+  EXPECT_FALSE(wide.correct);
+  EXPECT_TRUE(score_tunnel(detection(1.8 * 1.09, 1.5 * 0.91, Vec3(2, 0, 0.75)), t).correct);
+  const TunnelScore off = score_tunnel(detection(1.8, 1.5, Vec3(2, 0.06, 0.75 + 0.09)), t);
+  EXPECT_NEAR(off.centre_error, std::hypot(0.06, 0.09), 1e-12);
+  EXPECT_FALSE(off.correct);
+  // Width and height matched by direction: a detection that calls the vertical pair its width.
+  TunnelDetection swapped = detection(1.5, 1.8, Vec3(2, 0, 0.75));
+  swapped.width_axis = Vec3::UnitZ();
+  EXPECT_EQ(score_tunnel(swapped, t).size_error, 0.0);
+  TunnelDetection not_found = detection(1.8, 1.5, Vec3(2, 0, 0.75));
+  not_found.found = false;
+  EXPECT_FALSE(score_tunnel(not_found, t).correct);
+}
+
+TEST(Scoring, ManholeAgainstTheNearestTrueManhole) {
+  std::vector<world::GtManhole> truth(2);
+  truth[0].centre = Vec3(2, 0, 0.75);
+  truth[1].centre = Vec3(6, 0, 0.75);
+  for (auto& m : truth) {
+    m.semi_major = 0.35;
+    m.semi_minor = 0.25;
+  }
+  ManholeDetection d;
+  d.status = ManholeStatus::kFound;
+  d.centre = Vec3(6.05, 0, 0.75);
+  d.semi_major = 0.35 * 1.05;
+  d.semi_minor = 0.25;
+  d.major_axis = Vec3::UnitZ();
+  d.normal = -Vec3::UnitX();
+  ManholeScore s = score_manhole(d, truth);
+  EXPECT_EQ(s.manhole, 1);
+  EXPECT_NEAR(s.centre_error, 0.05, 1e-12);
+  EXPECT_NEAR(s.size_error, 0.05, 1e-12);
+  EXPECT_TRUE(s.correct);
+  d.semi_minor = 0.25 * 0.89;
+  EXPECT_FALSE(score_manhole(d, truth).correct);
+  d.semi_minor = 0.25;
+  d.centre = Vec3(6, 0.11, 0.75);
+  EXPECT_FALSE(score_manhole(d, truth).correct);
+  d.centre = Vec3(6, 0, 0.75);
+  d.status = ManholeStatus::kCandidate;  // failed its confidence test: no detection
+  EXPECT_FALSE(score_manhole(d, truth).correct);
+  EXPECT_EQ(score_manhole(d, {}).manhole, -1);
+}
+
+TEST(Scoring, VisibilityFromTheScansLabels) {
+  const auto down = test::detect_default_view("girder_b");
+  const Visibility a = visible_features(down.scan, down.scene.truth);
+  EXPECT_TRUE(a.tunnel);
+  EXPECT_EQ(a.manhole, 0);
+  const auto wall = test::detect_view("girder_b", Vec3(2, 0, 0.75), Vec3(2, 1, 0.75));
+  const Visibility b = visible_features(wall.scan, wall.scene.truth);
+  EXPECT_FALSE(b.tunnel);
+  EXPECT_EQ(b.manhole, -1);
+  EXPECT_GT(b.wall_pixels[1], wall.scan.labels.size() / 2);  // the wall facing -y, at +y
+  const auto partial = test::detect_view("girder_b", Vec3(3.2, 0, 0.75), Vec3(4.5, 0.6, 0.75));
+  EXPECT_EQ(visible_features(partial.scan, partial.scene.truth).manhole, -1);
+}
+
+}  // namespace
+}  // namespace sfnn::detection

@@ -1,0 +1,83 @@
+#include "perception/perception_params.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "support/error_matchers.h"
+#include "support/test_support.h"
+
+namespace sfnn::perception {
+namespace {
+
+using test::error_of;
+
+PerceptionParams parse(const std::string& text) {
+  const ConfigNode root = ConfigNode::parse_string(text, "perception.yaml");
+  return read_perception_params(MapReader(root).get("perception"));
+}
+
+void expect_equal(const PerceptionParams& a, const PerceptionParams& b) {
+  EXPECT_EQ(a.dropouts.fill, b.dropouts.fill);
+  EXPECT_EQ(a.dropouts.radius, b.dropouts.radius);
+  EXPECT_EQ(a.normals.smoothing_size, b.normals.smoothing_size);
+  EXPECT_EQ(a.normals.max_depth_change_factor, b.normals.max_depth_change_factor);
+  EXPECT_EQ(a.normals.bands, b.normals.bands);
+  EXPECT_EQ(a.planes.min_inliers, b.planes.min_inliers);
+  EXPECT_EQ(a.planes.angle_threshold_deg, b.planes.angle_threshold_deg);
+  EXPECT_EQ(a.planes.distance_threshold, b.planes.distance_threshold);
+  EXPECT_EQ(a.planes.distance_threshold_quadratic, b.planes.distance_threshold_quadratic);
+  EXPECT_EQ(a.planes.seed_angle_deg, b.planes.seed_angle_deg);
+  EXPECT_EQ(a.planes.refine_steps, b.planes.refine_steps);
+  EXPECT_EQ(a.area.method, b.area.method);
+  EXPECT_EQ(a.plane_set.merge, b.plane_set.merge);
+  EXPECT_EQ(a.plane_set.merge_angle_deg, b.plane_set.merge_angle_deg);
+  EXPECT_EQ(a.plane_set.merge_offset, b.plane_set.merge_offset);
+}
+
+TEST(PerceptionParams, ShippedConfigIsTheBuiltInDefault) {
+  expect_equal(load_perception_params(test::source_path("configs/perception.yaml")),
+               PerceptionParams{});
+}
+
+TEST(PerceptionParams, WrittenYamlReadsBackTheSame) {
+  PerceptionParams p;
+  p.normals.smoothing_size = 12.5;
+  p.planes.min_inliers = 99;
+  p.area.method = AreaMethod::kBoth;
+  p.plane_set.merge = true;
+  p.dropouts.fill = false;
+  const std::string yaml = perception_params_yaml(p);
+  expect_equal(parse(yaml), p);
+  EXPECT_EQ(perception_params_yaml(parse(yaml)), yaml);
+}
+
+TEST(PerceptionParams, ErrorsNameFileLineKeyAndExpectation) {
+  EXPECT_EQ(error_of([] { parse("perception:\n  planes:\n    min_inliers: many\n"); }),
+            "perception.yaml:3:18: key 'perception.planes.min_inliers': expected a positive "
+            "integer (pixels), got \"many\"");
+  EXPECT_EQ(error_of([] { parse("perception:\n  area:\n    method: triangles\n"); }),
+            "perception.yaml:3:13: key 'perception.area.method': expected one of footprint, mesh, "
+            "both, got \"triangles\"");
+  EXPECT_EQ(
+      error_of([] { parse("perception:\n  normals:\n    bands: 40\n"); }),
+      "perception.yaml:3:12: key 'perception.normals.bands': expected at most 16 bands, got 40");
+  EXPECT_EQ(error_of([] { parse("perception:\n  planes:\n    angle_threshold_deg: 90\n"); }),
+            "perception.yaml:3:26: key 'perception.planes.angle_threshold_deg': expected a number "
+            "from 0.1 to 45 in degrees, got 90");
+  EXPECT_NE(error_of([] {
+              parse("perception:\n  planes:\n    min_inlier: 5\n");
+            }).find("perception.yaml:3:5: unknown key 'perception.planes.min_inlier'"),
+            std::string::npos);
+}
+
+TEST(PerceptionParams, MissingFileAndWrongTopLevelKey) {
+  const std::string dir = test::fresh_temp_dir();
+  EXPECT_EQ(test::exit_code_of([&] { load_perception_params(dir + "/none.yaml"); }),
+            static_cast<int>(ExitCode::kNoInput));
+  test::write_file(dir + "/p.yaml", "detection:\n  tunnel: {}\n");
+  EXPECT_EQ(error_of([&] { load_perception_params(dir + "/p.yaml"); }).find(dir + "/p.yaml:1:1: "),
+            0u);
+}
+
+}  // namespace
+}  // namespace sfnn::perception
