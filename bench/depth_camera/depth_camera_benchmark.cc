@@ -97,20 +97,22 @@ void BM_RawEmbreeIntersect16(benchmark::State& state) {
   for (int u = 0; u < k.width; ++u) ray_x[u] = static_cast<float>((u - k.cx) / k.fx);
   for (int v = 0; v < k.height; ++v) ray_y[v] = static_cast<float>((v - k.cy) / k.fy);
   for (auto _ : state) {
-#pragma omp parallel for schedule(dynamic, 16) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, tiles_x) num_threads(threads)
     for (int tile = 0; tile < tiles; ++tile) {
       const int u0 = (tile % tiles_x) * 4, v0 = (tile / tiles_x) * 4;
       RTCRayHit16 packet;
       alignas(64) int valid[16];
+      // The same vectorised ray generation as the project's camera.
+#pragma omp simd
       for (int i = 0; i < 16; ++i) {
         valid[i] = -1;
-        const Eigen::Vector3f d = R * Eigen::Vector3f(ray_x[u0 + i % 4], ray_y[v0 + i / 4], 1.0f);
+        const float x = ray_x[u0 + i % 4], y = ray_y[v0 + i / 4];
         packet.ray.org_x[i] = o.x();
         packet.ray.org_y[i] = o.y();
         packet.ray.org_z[i] = o.z();
-        packet.ray.dir_x[i] = d.x();
-        packet.ray.dir_y[i] = d.y();
-        packet.ray.dir_z[i] = d.z();
+        packet.ray.dir_x[i] = R(0, 0) * x + R(0, 1) * y + R(0, 2);
+        packet.ray.dir_y[i] = R(1, 0) * x + R(1, 1) * y + R(1, 2);
+        packet.ray.dir_z[i] = R(2, 0) * x + R(2, 1) * y + R(2, 2);
         packet.ray.tnear[i] = 0.0f;
         packet.ray.tfar[i] = std::numeric_limits<float>::infinity();
         packet.ray.time[i] = 0.0f;

@@ -3,7 +3,9 @@
 #include <embree3/rtcore.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -72,17 +74,20 @@ RayCaster::RayCaster(const world::TriangleMesh& mesh) : impl_(std::make_unique<I
   }
 
   impl_->triangle_part = mesh.triangle_part;
-  impl_->triangle_material.reserve(mesh.triangle_material.size());
+  impl_->triangle_material.reserve(mesh.triangle_material.size() + 1);
   for (const auto m : mesh.triangle_material) {
     impl_->triangle_material.push_back(static_cast<std::uint8_t>(m));
   }
+  // One entry past the last triangle for rays that hit nothing.
+  impl_->triangle_part.push_back(world::kNoPart);
+  impl_->triangle_material.push_back(0);
 }
 
 RayCaster::~RayCaster() = default;
 RayCaster::RayCaster(RayCaster&&) noexcept = default;
 RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
-std::size_t RayCaster::triangle_count() const { return impl_->triangle_part.size(); }
+std::size_t RayCaster::triangle_count() const { return impl_->triangle_part.size() - 1; }
 
 Scan RayCaster::render(const Intrinsics& k, const Pose& X_WC, int threads) const {
   Scan scan;
@@ -105,9 +110,9 @@ void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int th
   const int tiles = tiles_x * tiles_y;
   const Eigen::Matrix3f R = X_WC.rotation().cast<float>();
   const Eigen::Vector3f origin = X_WC.translation().cast<float>();
+  const float ox = origin.x(), oy = origin.y(), oz = origin.z();
   const float min_range = static_cast<float>(k.min_range);
   const float max_range = static_cast<float>(k.max_range);
-  const float no_hit = std::numeric_limits<float>::quiet_NaN();
   const int thread_count = threads > 0 ? threads : omp_get_max_threads();
   // Camera-frame ray (x[u], y[v], 1) of every pixel, from per-column and per-row tables.
   std::vector<float> ray_x(static_cast<std::size_t>(tiles_x) * kTile), ray_y(static_cast<std::size_t>(tiles_y) * kTile);
@@ -119,24 +124,27 @@ void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int th
   std::uint8_t* const material_out = scan.material.data();
   const std::uint16_t* const triangle_part = impl_->triangle_part.data();
   const std::uint8_t* const triangle_material = impl_->triangle_material.data();
+  const auto miss_entry = static_cast<unsigned>(impl_->triangle_part.size() - 1);
 
-#pragma omp parallel for schedule(dynamic, 16) num_threads(thread_count)
+// Chunks of whole tile rows, so threads never write to the same cache line.
+#pragma omp parallel for schedule(dynamic, tiles_x) num_threads(thread_count)
   for (int tile = 0; tile < tiles; ++tile) {
     const int u0 = (tile % tiles_x) * kTile;
     const int v0 = (tile / tiles_x) * kTile;
     RTCRayHit16 packet;
     alignas(64) int valid[16];
+#pragma omp simd
     for (int i = 0; i < 16; ++i) {
       const int u = u0 + i % kTile, v = v0 + i / kTile;
-      valid[i] = (u < k.width && v < k.height) ? -1 : 0;
+      valid[i] = -static_cast<int>((u < k.width) & (v < k.height));
       // Unnormalised direction with camera-frame z = 1, so Embree's t is the depth itself.
-      const Eigen::Vector3f d = R * Eigen::Vector3f(ray_x[u], ray_y[v], 1.0f);
-      packet.ray.org_x[i] = origin.x();
-      packet.ray.org_y[i] = origin.y();
-      packet.ray.org_z[i] = origin.z();
-      packet.ray.dir_x[i] = d.x();
-      packet.ray.dir_y[i] = d.y();
-      packet.ray.dir_z[i] = d.z();
+      const float x = ray_x[u], y = ray_y[v];
+      packet.ray.org_x[i] = ox;
+      packet.ray.org_y[i] = oy;
+      packet.ray.org_z[i] = oz;
+      packet.ray.dir_x[i] = R(0, 0) * x + R(0, 1) * y + R(0, 2);
+      packet.ray.dir_y[i] = R(1, 0) * x + R(1, 1) * y + R(1, 2);
+      packet.ray.dir_z[i] = R(2, 0) * x + R(2, 1) * y + R(2, 2);
       packet.ray.tnear[i] = 0.0f;
       packet.ray.tfar[i] = std::numeric_limits<float>::infinity();
       packet.ray.time[i] = 0.0f;
@@ -144,31 +152,60 @@ void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int th
       packet.ray.id[i] = static_cast<unsigned>(i);
       packet.ray.flags[i] = 0;
       packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.Ng_x[i] = packet.hit.Ng_y[i] = packet.hit.Ng_z[i] = 0.0f;
     }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect16(valid, impl_->scene, &context, &packet);
+    // Lane results first, in branch-free loops over the packet's SoA arrays (so they vectorise),
+    // then four rows of four pixels each into the images.
+    alignas(64) float depth16[16];
+    alignas(64) float cos16[16];
+    std::uint16_t label16[16];
+    std::uint8_t material16[16];
+#pragma omp simd
     for (int i = 0; i < 16; ++i) {
-      if (!valid[i]) continue;
-      const std::size_t pixel =
-          static_cast<std::size_t>(v0 + i / kTile) * k.width + (u0 + i % kTile);
-      if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
-        depth_out[pixel] = 0.0f;
-        label_out[pixel] = world::kNoPart;
-        cos_out[pixel] = no_hit;
-        material_out[pixel] = 0;
+      // Selects by arithmetic, not branches, so the loop vectorises. A missed ray keeps
+      // tfar = inf, so its depth is 0.
+      const float in_range = static_cast<float>(packet.ray.tfar[i] >= min_range) *
+                             static_cast<float>(packet.ray.tfar[i] <= max_range);
+      depth16[i] = std::min(packet.ray.tfar[i], max_range) * in_range;
+      const float nx = packet.hit.Ng_x[i], ny = packet.hit.Ng_y[i], nz = packet.hit.Ng_z[i];
+      const float dx = packet.ray.dir_x[i], dy = packet.ray.dir_y[i], dz = packet.ray.dir_z[i];
+      const float dot = std::abs(nx * dx + ny * dy + nz * dz);
+      // x / 0 = NaN for a miss survives min(x, 1), which returns its first argument on NaN.
+      cos16[i] = std::min(dot / std::sqrt((nx * nx + ny * ny + nz * nz) *
+                                          (dx * dx + dy * dy + dz * dz)),
+                          1.0f);
+    }
+    // A missed lane reads the entry past the last triangle: no part, no material. (Its depth is
+    // already 0, and its cosine 0 / 0 = NaN, from the zeroed normal.)
+    for (int i = 0; i < 16; ++i) {
+      const unsigned triangle =
+          packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID ? miss_entry : packet.hit.primID[i];
+      label16[i] = triangle_part[triangle];
+      material16[i] = triangle_material[triangle];
+    }
+    const int columns = std::min(kTile, k.width - u0);
+    const int rows = std::min(kTile, k.height - v0);
+    for (int r = 0; r < rows; ++r) {
+      const std::size_t pixel = static_cast<std::size_t>(v0 + r) * k.width + u0;
+      const int lane = r * kTile;
+      if (columns == kTile) {
+        // Fixed-size copies become single moves; a loop here would become memmove calls.
+        std::memcpy(depth_out + pixel, depth16 + lane, kTile * sizeof(float));
+        std::memcpy(cos_out + pixel, cos16 + lane, kTile * sizeof(float));
+        std::memcpy(label_out + pixel, label16 + lane, kTile * sizeof(std::uint16_t));
+        std::memcpy(material_out + pixel, material16 + lane, kTile * sizeof(std::uint8_t));
         continue;
       }
-      const float depth = packet.ray.tfar[i];
-      const unsigned prim = packet.hit.primID[i];
-      depth_out[pixel] = (depth >= min_range && depth <= max_range) ? depth : 0.0f;
-      label_out[pixel] = triangle_part[prim];
-      material_out[pixel] = triangle_material[prim];
-      const Eigen::Vector3f ng(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
-      const Eigen::Vector3f dir(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
-      cos_out[pixel] =
-          std::min(1.0f, std::abs(ng.dot(dir)) / std::sqrt(ng.squaredNorm() * dir.squaredNorm()));
+      for (int c = 0; c < columns; ++c) {
+        depth_out[pixel + c] = depth16[lane + c];
+        cos_out[pixel + c] = cos16[lane + c];
+        label_out[pixel + c] = label16[lane + c];
+        material_out[pixel + c] = material16[lane + c];
+      }
     }
   }
 }

@@ -172,6 +172,17 @@ TEST(RayCaster, RenderingIntoAReusedScanOverwritesEveryPixel) {
   EXPECT_EQ(std::memcmp(reused.incidence_cos.data(), fresh.incidence_cos.data(),
                         fresh.incidence_cos.size() * sizeof(float)), 0);
   EXPECT_GT(std::count(fresh.labels.begin(), fresh.labels.end(), world::kNoPart), 1000);
+  // A ray that hits nothing has no depth, no part, no material and no incidence.
+  for (std::size_t i = 0; i < fresh.labels.size(); ++i) {
+    if (fresh.labels[i] != world::kNoPart) {
+      EXPECT_GE(fresh.incidence_cos[i], 0.0f);
+      EXPECT_LE(fresh.incidence_cos[i], 1.0f);
+      continue;
+    }
+    EXPECT_EQ(fresh.image.depth[i], 0.0f);
+    EXPECT_EQ(fresh.material[i], 0);
+    EXPECT_TRUE(std::isnan(fresh.incidence_cos[i])) << i;
+  }
 }
 
 TEST(RayCaster, OddImageSizesAreFullyRendered) {
