@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Sets up (scripts/setup.sh), then runs the main job into results/latest/.
 #
-# For now the main job is the sensor stage of the pipeline: a depth scan of every scene from its
-# default view, ideal (Experiment 1) and, for the laboratory maps of Experiment 2, also with the
-# structured-light noise model. Each scan folder holds depth.png, depth_preview.png, labels.png,
-# labels_preview.png, cloud.pcd, camera.yaml and scan.yaml.
+# Until the exploration strategies and the Table II trial runner exist, the main job is the
+# pipeline they will drive, stage by stage, on every scene:
+#   <scene>/scan/           depth scan from the scene's default view (ideal, Experiment 1)
+#   <scene>/detect/         planes and tunnel/manhole detections from the same view
+#   <scene>/robot_detect/   the same from the climber's depth camera at its default pose
+#   <scene>/noisy_detect/   structured-light noise (Experiment 2's sensor), lab maps c and d
+#   girder_b/sweep/         detection precision and recall over 200 random views
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -14,10 +17,14 @@ rm -rf "$out"
 mkdir -p "$out"
 cli=build/bin/sfnn-bench
 for scene in tunnel_a girder_b lab_c replica_d; do
-  "$cli" scan --scene "scenes/$scene.yaml" --noise none --out "$out/$scene"
+  "$cli" scan --scene "scenes/$scene.yaml" --out "$out/$scene/scan"
+  "$cli" detect --scene "scenes/$scene.yaml" --out "$out/$scene/detect"
+  "$cli" detect --scene "scenes/$scene.yaml" --robot robots/climber.urdf \
+    --out "$out/$scene/robot_detect"
 done
 for scene in lab_c replica_d; do
-  "$cli" scan --scene "scenes/$scene.yaml" --noise structured_light --seed 1 \
-    --out "$out/${scene}_structured_light"
+  "$cli" detect --scene "scenes/$scene.yaml" --noise structured_light --seed 1 \
+    --out "$out/$scene/noisy_detect"
 done
+"$cli" detect-sweep --scene scenes/girder_b.yaml --views 200 --seed 1 --out "$out/girder_b/sweep"
 echo "run: results in $out/"
