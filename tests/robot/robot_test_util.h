@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "core/error.h"
 #include "robot/robot_model.h"
+#include "support/error_matchers.h"
 #include "support/test_support.h"
 
 namespace sfnn::robot::test {
@@ -20,16 +20,7 @@ inline std::string climber_xml() { return sfnn::test::read_file(kClimberUrdf); }
 inline RobotConfig climber_config() { return load_robot_config(kClimberYaml); }
 inline RobotModel climber() { return RobotModel::load(kClimberUrdf, climber_config()); }
 
-// The message an expression throws as sfnn::Error, or "" if it throws nothing.
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using sfnn::test::error_of;
 
 // `text` with the one occurrence of `from` replaced; fails the test if `from` is not there once.
 inline std::string replace_once(const std::string& text, const std::string& from,
