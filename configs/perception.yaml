@@ -11,6 +11,9 @@ perception:
     max_depth_change_factor: 0.02 # PCL's depth-edge factor: no window crosses a jump larger
                                   # than 2 * factor * (z + 1) between neighbouring pixels
     bands: 2                      # horizontal bands, one estimator each, run in parallel
+    decimation: 2                 # normals on every 2nd pixel of every 2nd row (window scaled
+                                  # to the same surface), each pixel taking its sample's: a
+                                  # quarter of PCL's work, the frame within 20 ms on 2 cores
   planes:                         # region growing on the organised cloud
     min_inliers: 1500             # pixels
     angle_threshold_deg: 10       # pixel normal vs the region's plane

@@ -85,7 +85,7 @@ void BM_DepthToCloud(benchmark::State& state) {
     benchmark::DoNotOptimize(perception::depth_to_cloud(f.filled_image).points.data());
 }
 
-// range(1): threads; the image is always cut into the default 2 bands.
+// range(1): threads; the default parameters: 2 bands, normals on every 2nd pixel (decimation 2).
 void BM_Normals(benchmark::State& state) {
   const Fixture& f = fixture(noisy(state));
   perception::NormalEstimator estimator(perception::PerceptionParams{}.normals);

@@ -46,6 +46,9 @@ struct NormalEstimator::Impl {
     pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> estimator;
   };
   PerceptionParams::Normals params;
+  float smoothing = 0.0f;  // window side in (decimated) pixels
+  OrganizedCloud sampled;  // every decimation-th pixel, when decimating
+  std::vector<Vec3f> sampled_normals;
   int width = 0;
   int height = 0;
   std::vector<std::unique_ptr<Band>> bands;
@@ -62,7 +65,7 @@ struct NormalEstimator::Impl {
     width = w;
     height = h;
     bands.clear();
-    pad = static_cast<int>(std::ceil(params.smoothing_size)) + 2;
+    pad = static_cast<int>(std::ceil(smoothing)) + 2;
     // Rows either side of a cut, more than the window reaches (half the window, the gradient's
     // one pixel, the distance map's reach of the window size).
     const int overlap = pad + 2;
@@ -80,13 +83,15 @@ struct NormalEstimator::Impl {
       auto& e = band->estimator;
       e.setNormalEstimationMethod(e.AVERAGE_3D_GRADIENT);
       e.setMaxDepthChangeFactor(static_cast<float>(params.max_depth_change_factor));
-      e.setNormalSmoothingSize(static_cast<float>(params.smoothing_size));
+      e.setNormalSmoothingSize(smoothing);
       e.setDepthDependentSmoothing(false);
       e.setBorderPolicy(e.BORDER_POLICY_IGNORE);
       e.setSearchMethod(pcl::search::Search<pcl::PointXYZ>::Ptr(new NoSearch));
       bands.push_back(std::move(band));
     }
   }
+
+  void estimate(const OrganizedCloud& cloud, int threads, std::vector<Vec3f>* normals);
 
   void run(const OrganizedCloud& cloud, Band& band, std::vector<Vec3f>& out) const {
     const std::size_t w = static_cast<std::size_t>(width);
@@ -113,21 +118,64 @@ struct NormalEstimator::Impl {
   }
 };
 
+void NormalEstimator::Impl::estimate(const OrganizedCloud& cloud, int threads,
+                                     std::vector<Vec3f>* normals) {
+  layout(cloud.width, cloud.height);
+  normals->resize(cloud.points.size());  // every row is written by one band
+  const int count = static_cast<int>(bands.size());
+  const int team = std::max(1, std::min(count, threads > 0 ? threads : omp_get_max_threads()));
+#pragma omp parallel for num_threads(team) schedule(static, 1)
+  for (int b = 0; b < count; ++b) run(cloud, *bands[b], *normals);
+}
+
 NormalEstimator::NormalEstimator(const PerceptionParams::Normals& params)
     : impl_(std::make_unique<Impl>()) {
   impl_->params = params;
+  impl_->smoothing = static_cast<float>(params.smoothing_size / params.decimation);
 }
 
 NormalEstimator::~NormalEstimator() = default;
 
 void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
                               std::vector<Vec3f>* normals) {
-  impl_->layout(cloud.width, cloud.height);
-  normals->resize(cloud.points.size());  // every row is written by one band
-  const int count = static_cast<int>(impl_->bands.size());
-  const int team = std::max(1, std::min(count, threads > 0 ? threads : omp_get_max_threads()));
-#pragma omp parallel for num_threads(team) schedule(static, 1)
-  for (int b = 0; b < count; ++b) impl_->run(cloud, *impl_->bands[b], *normals);
+  const int step = impl_->params.decimation;
+  if (step == 1) {
+    impl_->estimate(cloud, threads, normals);
+    return;
+  }
+  OrganizedCloud& sampled = impl_->sampled;
+  sampled.width = (cloud.width + step - 1) / step;
+  sampled.height = (cloud.height + step - 1) / step;
+  sampled.points.resize(static_cast<std::size_t>(sampled.width) * sampled.height);
+  for (int v = 0; v < sampled.height; ++v) {
+    for (int u = 0; u < sampled.width; ++u) {
+      sampled.points[static_cast<std::size_t>(v) * sampled.width + u] = cloud.at(u * step, v * step);
+    }
+  }
+  impl_->estimate(sampled, threads, &impl_->sampled_normals);
+  // Each pixel takes its own sample's normal or, where that has none (next to a depth edge or
+  // the end of the data), the first of the next samples right, below and diagonally that has.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const auto& sampled_normals = impl_->sampled_normals;
+  normals->resize(cloud.points.size());
+  for (int v = 0; v < cloud.height; ++v) {
+    const int sv = v / step, sv1 = std::min(sv + 1, sampled.height - 1);
+    for (int u = 0; u < cloud.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * cloud.width + u;
+      Vec3f& out = (*normals)[i];
+      out = Vec3f(nan, nan, nan);
+      if (!OrganizedCloud::is_valid(cloud.points[i])) continue;
+      const int su = u / step, su1 = std::min(su + 1, sampled.width - 1);
+      for (const auto& [a, b] : {std::pair{su, sv}, std::pair{su1, sv}, std::pair{su, sv1},
+                                 std::pair{su1, sv1}}) {
+        const Vec3f& n = sampled_normals[static_cast<std::size_t>(b) * sampled.width + a];
+        if (std::isfinite(n.x())) {
+          out = n;
+          break;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace sfnn::perception

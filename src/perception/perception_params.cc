@@ -30,6 +30,11 @@ PerceptionParams read_perception_params(const ConfigNode& node) {
     q.bands =
         static_cast<int>(m.integer_or("bands", NumberRule::positive_integer("bands"), q.bands));
     if (q.bands > 16) m.get("bands").fail_expected("at most 16 bands");
+    q.decimation = static_cast<int>(
+        m.integer_or("decimation", NumberRule::between(1, 4, "pixels"), q.decimation));
+    if (q.smoothing_size / q.decimation < 3) {
+      m.get("decimation").fail_expected("a decimation that leaves a window of 3 samples or more");
+    }
     m.finish();
   }
   if (const auto n = map.find("dropouts")) {
@@ -96,6 +101,7 @@ std::string perception_params_yaml(const PerceptionParams& p) {
   out.key("smoothing_size").value(p.normals.smoothing_size);
   out.key("max_depth_change_factor").value(p.normals.max_depth_change_factor);
   out.key("bands").value(p.normals.bands);
+  out.key("decimation").value(p.normals.decimation);
   out.end_map();
   out.key("dropouts").begin_map();
   out.key("fill").value(p.dropouts.fill);

@@ -25,6 +25,10 @@ struct PerceptionParams {
     // The image is cut into this many horizontal bands, each with its own estimator kept alive
     // across frames, run in parallel; results depend on `bands`, never on the thread count.
     int bands = 2;
+    // Normals are estimated on every `decimation`-th pixel of every `decimation`-th row (the
+    // window scaled to cover the same surface) and each pixel takes its sample's normal:
+    // a quarter of the work at 2.
+    int decimation = 2;
   } normals;
 
   // Speckle (dropouts on rust and at grazing incidence) filled before normals and planes, so that
