@@ -19,9 +19,11 @@ struct NormalStats {
 };
 
 // Normals of every pixel with depth compared with the true normal in the camera frame.
-NormalStats check(const sensor::DepthImage& image, const Vec3& normal_W, int bands, int threads) {
+NormalStats check(const sensor::DepthImage& image, const Vec3& normal_W, int bands, int threads,
+                  int decimation = PerceptionParams::Normals{}.decimation) {
   PerceptionParams::Normals params;
   params.bands = bands;
+  params.decimation = decimation;
   NormalEstimator estimator(params);
   const OrganizedCloud cloud = depth_to_cloud(image);
   std::vector<Vec3f> normals;
@@ -59,6 +61,46 @@ TEST(Normals, TiltedPlaneWithinOneDegree) {
   EXPECT_GT(s.points, image.depth.size() * 8 / 10);  // the far side is beyond the 3.5 m range
   EXPECT_GT(s.with_normal, s.points * 99 / 100);
   EXPECT_LT(s.worst_deg, 1.0);
+}
+
+TEST(Normals, FullResolutionTiltedPlaneWithinOneDegree) {
+  world::TriangleMesh mesh;
+  const Vec3 n(-std::cos(deg_to_rad(50)), std::sin(deg_to_rad(50)), 0);
+  test::add_rectangle(mesh, Vec3(1.8, 0, 1), n, Vec3(0, 0, 1).cross(n), 8.0, 4.0);
+  const auto image = test::render(mesh, Vec3(0, 0, 1), Vec3(1, 0, 1));
+  const NormalStats s = check(image, n, 2, 2, 1);
+  EXPECT_GT(s.with_normal, s.points * 99 / 100);
+  EXPECT_LT(s.worst_deg, 1.0);
+}
+
+TEST(Normals, DecimatedPixelsTakeTheirSamplesNormal) {
+  // A cube face in front of a wall, both tilted: every 2x2 block whose pixels all have depth
+  // shares one normal (its sample's, or beside a depth edge the next sample's).
+  world::TriangleMesh mesh;
+  const Vec3 wall(-1, 0.2, 0);
+  test::add_rectangle(mesh, Vec3(2.5, 0, 1), wall, Vec3(0, 0, 1).cross(wall), 4, 3);
+  test::add_rectangle(mesh, Vec3(1.5, 0.2, 1), Vec3(-1, 0.4, 0.1),
+                      Vec3(0, 0, 1).cross(Vec3(-1, 0.4, 0.1)), 0.5, 0.5, 2);
+  const auto image = test::render(mesh, Vec3(0, 0, 1), Vec3(1, 0, 1));
+  const OrganizedCloud cloud = depth_to_cloud(image);
+  PerceptionParams::Normals params;
+  params.decimation = 2;
+  std::vector<Vec3f> normals;
+  NormalEstimator(params).compute(cloud, 2, &normals);
+  std::size_t blocks = 0, distinct = 0;
+  for (int v = 0; v + 1 < cloud.height; v += 2) {
+    for (int u = 0; u + 1 < cloud.width; u += 2) {
+      const std::size_t first = static_cast<std::size_t>(v) * cloud.width + u;
+      const std::size_t block[] = {first, first + 1, first + cloud.width, first + cloud.width + 1};
+      bool all_valid = true;
+      for (const auto i : block) all_valid = all_valid && OrganizedCloud::is_valid(cloud.points[i]);
+      if (!all_valid || !std::isfinite(normals[first].x())) continue;
+      ++blocks;
+      for (const auto i : block) distinct += !(normals[i] == normals[first]);
+    }
+  }
+  EXPECT_GT(blocks, 70000u);
+  EXPECT_EQ(distinct, 0u);
 }
 
 TEST(Normals, BandsAndThreadsDoNotChangeTheResult) {

@@ -28,6 +28,7 @@ void expect_equal(const PerceptionParams& a, const PerceptionParams& b) {
   EXPECT_EQ(a.planes.distance_threshold_quadratic, b.planes.distance_threshold_quadratic);
   EXPECT_EQ(a.planes.seed_angle_deg, b.planes.seed_angle_deg);
   EXPECT_EQ(a.planes.refine_steps, b.planes.refine_steps);
+  EXPECT_EQ(a.normals.decimation, b.normals.decimation);
   EXPECT_EQ(a.area.method, b.area.method);
   EXPECT_EQ(a.plane_set.merge, b.plane_set.merge);
   EXPECT_EQ(a.plane_set.merge_angle_deg, b.plane_set.merge_angle_deg);
@@ -42,6 +43,7 @@ TEST(PerceptionParams, ShippedConfigIsTheBuiltInDefault) {
 TEST(PerceptionParams, WrittenYamlReadsBackTheSame) {
   PerceptionParams p;
   p.normals.smoothing_size = 12.5;
+  p.normals.decimation = 3;
   p.planes.min_inliers = 99;
   p.area.method = AreaMethod::kBoth;
   p.plane_set.merge = true;
@@ -61,6 +63,14 @@ TEST(PerceptionParams, ErrorsNameFileLineKeyAndExpectation) {
   EXPECT_EQ(
       error_of([] { parse("perception:\n  normals:\n    bands: 40\n"); }),
       "perception.yaml:3:12: key 'perception.normals.bands': expected at most 16 bands, got 40");
+  EXPECT_EQ(error_of([] { parse("perception:\n  normals:\n    decimation: 5\n"); }),
+            "perception.yaml:3:17: key 'perception.normals.decimation': expected a number from 1 "
+            "to 4 in pixels, got 5");
+  EXPECT_EQ(error_of([] {
+              parse("perception:\n  normals:\n    smoothing_size: 8\n    decimation: 4\n");
+            }),
+            "perception.yaml:4:17: key 'perception.normals.decimation': expected a decimation "
+            "that leaves a window of 3 samples or more, got 4");
   EXPECT_EQ(error_of([] { parse("perception:\n  planes:\n    angle_threshold_deg: 90\n"); }),
             "perception.yaml:3:26: key 'perception.planes.angle_threshold_deg': expected a number "
             "from 0.1 to 45 in degrees, got 90");
