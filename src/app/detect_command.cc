@@ -32,6 +32,20 @@ struct DetectArgs {
 
 std::vector<double> vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
+// Wall-clock times of the frame's stages, apart from the results so that those are the same
+// bytes on every run.
+std::string timing_yaml(const perception::PlaneFrame& frame, const detection::FrameDetection& d) {
+  YamlWriter out;
+  out.comment("Wall-clock milliseconds of this run's stages (they vary from run to run)");
+  out.begin_map().key("time_ms").begin_map();
+  out.key("cloud").value(frame.times.cloud).key("normals").value(frame.times.normals);
+  out.key("planes").value(frame.times.planes).key("area").value(frame.times.area);
+  out.key("perception").value(frame.times.total);
+  out.key("tunnel").value(d.times.tunnel).key("manhole").value(d.times.manhole);
+  out.end_map().end_map();
+  return out.str();
+}
+
 std::string detection_yaml(const DetectArgs& args, const world::Scene& scene, const Pose& X_WC,
                            const std::string& robot, const std::string& noise,
                            const perception::PlaneFrame& frame, const detection::FrameDetection& d,
@@ -44,12 +58,6 @@ std::string detection_yaml(const DetectArgs& args, const world::Scene& scene, co
   out.key("camera_forward").numbers(vec(X_WC.linear().col(2)));
   out.key("noise").value(noise).key("seed").value(static_cast<std::int64_t>(args.sensor.seed));
   out.key("planes").value(static_cast<std::int64_t>(frame.planes.size()));
-  out.key("time_ms").begin_map();
-  out.key("cloud").value(frame.times.cloud).key("normals").value(frame.times.normals);
-  out.key("planes").value(frame.times.planes).key("area").value(frame.times.area);
-  out.key("perception").value(frame.times.total);
-  out.key("tunnel").value(d.times.tunnel).key("manhole").value(d.times.manhole);
-  out.end_map();
 
   const auto& t = d.tunnel;
   out.key("tunnel").begin_map();
@@ -146,6 +154,7 @@ void run_detect(const DetectArgs& args) {
   write_planes_png(scan.image, frame, found, path("planes.png"));
   write_text_file(path("detection.yaml"), detection_yaml(args, scene, X_WC, robot_name,
                                                          noise->name(), frame, found, scores));
+  write_text_file(path("timing.yaml"), timing_yaml(frame, found));
 
   std::ostringstream line;
   line.precision(3);

@@ -157,8 +157,7 @@ void run_sweep(const SweepArgs& args) {
   views_csv << "view,eye_x,eye_y,eye_z,target_x,target_y,target_z,planes,tunnel_visible,"
                "tunnel_found,tunnel_correct,tunnel_width,tunnel_height,tunnel_size_error,"
                "tunnel_axis_error_deg,tunnel_centre_error,manhole_visible,manhole_status,"
-               "manhole_correct,manhole_size_error,manhole_centre_error,manhole_axis_error_deg,"
-               "perception_ms,detection_ms\n";
+               "manhole_correct,manhole_size_error,manhole_centre_error,manhole_axis_error_deg\n";
   std::vector<double> t_size, t_axis, t_centre, m_size, m_axis, m_centre, m_candidate_centre;
   std::vector<double> ms_cloud, ms_normals, ms_planes, ms_area, ms_perception, ms_tunnel,
       ms_manhole, ms_total;
@@ -214,8 +213,7 @@ void run_sweep(const SweepArgs& args) {
               << (mf.found() && s.manhole_scored && s.manhole.correct) << ','
               << (s.manhole_scored ? fmt(s.manhole.size_error) : "") << ','
               << (s.manhole_scored ? fmt(s.manhole.centre_error) : "") << ','
-              << (s.manhole_scored ? fmt(rad_to_deg(s.manhole.axis_angle_error)) : "") << ','
-              << fmt(r.perception_ms) << ',' << fmt(r.detection_ms) << '\n';
+              << (s.manhole_scored ? fmt(rad_to_deg(s.manhole.axis_angle_error)) : "") << '\n';
   }
 
   std::ostringstream pr;
@@ -276,7 +274,6 @@ void run_sweep(const SweepArgs& args) {
     summary.end_map();
   }
   summary.key("manhole_candidates").value(static_cast<std::int64_t>(candidates));
-  summary.key("total_ms_median").value(stats_of(ms_total).median);
   summary.end_map().end_map();
 
   ensure_directory(args.out_dir);

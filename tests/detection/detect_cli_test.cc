@@ -32,10 +32,13 @@ TEST(DetectCli, WritesPlanesAndScoredDetections) {
   EXPECT_EQ(png.substr(1, 3), "PNG");
   const std::string yaml = read_file(out + "/detection.yaml");
   for (const char* text : {"tunnel:\n    found: true", "manhole:\n    status: found",
-                           "visible: true", "correct: true", "time_ms:"}) {
+                           "visible: true", "correct: true"}) {
     EXPECT_NE(yaml.find(text), std::string::npos) << text << "\n" << yaml;
   }
   EXPECT_EQ(yaml.find("correct: false"), std::string::npos) << yaml;
+  // Stage times live apart, so that the results are the same bytes on every run.
+  EXPECT_EQ(yaml.find("time_ms"), std::string::npos) << yaml;
+  EXPECT_NE(read_file(out + "/timing.yaml").find("time_ms:\n  cloud: "), std::string::npos);
 }
 
 TEST(DetectCli, LookingAtAWallFindsNothing) {
@@ -153,8 +156,10 @@ TEST(DetectCli, SweepTablesAreTheSameForAnyThreadCount) {
        {"views.csv", "precision_recall.csv", "errors.csv", "timing.csv", "sweep.yaml"}) {
     EXPECT_TRUE(fs::exists(dir + "/a/" + name)) << name;
   }
-  EXPECT_EQ(read_file(dir + "/a/precision_recall.csv"), read_file(dir + "/b/precision_recall.csv"));
-  EXPECT_EQ(read_file(dir + "/a/errors.csv"), read_file(dir + "/b/errors.csv"));
+  // Every result file is the same bytes; only timing.csv holds measurements that vary.
+  for (const char* name : {"views.csv", "precision_recall.csv", "errors.csv", "sweep.yaml"}) {
+    EXPECT_EQ(read_file(dir + "/a/" + name), read_file(dir + "/b/" + name)) << name;
+  }
   const std::string pr = read_file(dir + "/a/precision_recall.csv");
   EXPECT_EQ(pr.find("feature,views,visible,found,true_positives,false_positives,precision,recall\n"
                     "tunnel,12,"),
