@@ -12,7 +12,6 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/log.h"
-#include "core/random.h"
 #include "core/yaml_writer.h"
 #include "perception/perception.h"
 #include "robot/kinematics.h"
@@ -137,9 +136,7 @@ void run_detect(const DetectArgs& args) {
   const detection::DetectionParams detection_params = args.pipeline.detection();
 
   const sensor::RayCaster caster(scene.mesh);
-  sensor::Scan scan = caster.render(intrinsics, X_WC, args.sensor.threads);
-  // The same stream as `scan`, so both commands see the same image.
-  noise->apply(scan, derive_seed(args.sensor.seed, {"scan", scene.name}));
+  const sensor::Scan scan = args.sensor.expose(caster, scene, intrinsics, X_WC, *noise);
 
   perception::Perception perception(perception_params, args.sensor.threads);
   const perception::PlaneFrame frame = perception.process(scan.image);

@@ -2,6 +2,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "core/random.h"
 
 namespace sfnn::app {
 
@@ -49,6 +50,14 @@ sensor::Intrinsics SensorOptions::intrinsics() const {
 std::unique_ptr<sensor::NoiseModel> SensorOptions::noise_model() const {
   return noise_config.empty() ? sensor::make_noise_model(noise)
                               : sensor::load_noise_model(noise_config);
+}
+
+sensor::Scan SensorOptions::expose(const sensor::RayCaster& caster, const world::Scene& scene,
+                                   const sensor::Intrinsics& intrinsics, const Pose& X_WC,
+                                   const sensor::NoiseModel& noise) const {
+  sensor::Scan scan = caster.render(intrinsics, X_WC, threads);
+  noise.apply(scan, derive_seed(seed, {"scan", scene.name}));
+  return scan;
 }
 
 }  // namespace sfnn::app

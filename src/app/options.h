@@ -9,6 +9,7 @@
 #include "core/types.h"
 #include "sensor/camera.h"
 #include "sensor/noise.h"
+#include "sensor/ray_caster.h"
 #include "world/scene.h"
 
 namespace sfnn::app {
@@ -33,6 +34,11 @@ struct SensorOptions {
   void add_to(CLI::App& command);
   sensor::Intrinsics intrinsics() const;
   std::unique_ptr<sensor::NoiseModel> noise_model() const;
+  // One exposure from X_WC with `noise` on the scene's scan stream of --seed: `scan` and
+  // `detect` of the same view and seed see the same image.
+  sensor::Scan expose(const sensor::RayCaster& caster, const world::Scene& scene,
+                      const sensor::Intrinsics& intrinsics, const Pose& X_WC,
+                      const sensor::NoiseModel& noise) const;
 };
 
 }  // namespace sfnn::app

@@ -6,7 +6,6 @@
 #include "app/robot_options.h"
 #include "app/scan_output.h"
 #include "core/log.h"
-#include "core/random.h"
 #include "core/timer.h"
 #include "sensor/ray_caster.h"
 #include "world/scene.h"
@@ -31,8 +30,7 @@ void run_scan(const ScanArgs& args) {
   const Stopwatch clock;
   const sensor::RayCaster caster(scene.mesh);
   const double build_s = clock.seconds();
-  sensor::Scan scan = caster.render(intrinsics, camera.X_WC, args.sensor.threads);
-  noise->apply(scan, derive_seed(args.sensor.seed, {"scan", scene.name}));
+  const sensor::Scan scan = args.sensor.expose(caster, scene, intrinsics, camera.X_WC, *noise);
   const double render_s = clock.seconds() - build_s;
 
   write_scan_outputs(scan, scene, {args.scene_file, scene.name, noise->name(), args.sensor.seed},
