@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "robot/collision/internal_ellipsoid_shape.h"
 #include "robot/kinematics.h"
+#include "world/free_space.h"
 
 namespace sfnn::robot {
 namespace {
@@ -63,7 +65,53 @@ struct NearestPointCallback : btCollisionWorld::ContactResultCallback {
   }
 };
 
+// True when `p`, a point on `plane`, lies inside its rectangle and outside every manhole hole
+// cut in it.
+bool on_steel_of(const world::GtPlane& plane, const Vec3& p, const world::GroundTruth& truth) {
+  const Vec3 d = p - plane.centre;
+  if (std::abs(d.dot(plane.u_axis)) > plane.half_size.x() ||
+      std::abs(d.dot(plane.v_axis)) > plane.half_size.y()) {
+    return false;
+  }
+  for (const world::GtManhole& m : truth.manholes) {
+    // The hole is in this plate when the plane is one of its faces: across the hole's axis and
+    // within a plate's thickness of its centre.
+    if (std::abs(m.normal.dot(plane.normal)) < 0.99 ||
+        std::abs(plane.signed_distance(m.centre)) > 0.1) {
+      continue;
+    }
+    const Vec3 minor = m.normal.cross(m.major_axis).normalized();
+    const Vec3 r = p - m.centre;
+    const double x = r.dot(m.major_axis) / m.semi_major, y = r.dot(minor) / m.semi_minor;
+    if (x * x + y * y < 1.0) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+const char* to_string(Measure measure) {
+  switch (measure) {
+    case Measure::kMesh:
+      return "mesh";
+    case Measure::kPlane:
+      return "plane";
+    case Measure::kWall:
+      return "wall";
+  }
+  return "?";
+}
+
+std::vector<int> CollisionReport::links_in_contact() const {
+  std::vector<int> links;
+  for (const Proximity& p : contacts) {
+    links.push_back(p.link_a);
+    if (p.link_b != Proximity::kScene) links.push_back(p.link_b);
+  }
+  std::sort(links.begin(), links.end());
+  links.erase(std::unique(links.begin(), links.end()), links.end());
+  return links;
+}
 
 std::string CollisionOptions::check() const {
   if (!(distance_range > 0.0) || !std::isfinite(distance_range)) {
@@ -94,13 +142,17 @@ struct CollisionWorld::Impl {
   std::unique_ptr<btTriangleIndexVertexArray> mesh_arrays;
   std::unique_ptr<btBvhTriangleMeshShape> mesh_shape;
   std::unique_ptr<btCollisionObject> scene;
+  // The scene's ground truth, when given: planes for exact depths, walls for the free space.
+  std::optional<world::GroundTruth> truth;
+  std::optional<world::TunnelWalls> walls;
 
   std::vector<std::unique_ptr<internal::EllipsoidShape>> shapes;  // one per link
   std::vector<std::unique_ptr<btCollisionObject>> bodies;         // one per link
   std::vector<Pose> X_LE;  // ellipsoid centre frame in its link frame
   std::vector<std::pair<int, int>> pairs;
   Eigen::VectorXd reach;
-  std::vector<Pose> X_WL;  // scratch
+  std::vector<Pose> X_WL;               // scratch
+  std::vector<Proximity> scene_found;  // scratch: Bullet's scene pairs, measured on planes
 
   Impl(const RobotModel& robot, const CollisionOptions& opts) : model(robot), options(opts) {
     const std::string problem = options.check();
@@ -166,6 +218,66 @@ struct CollisionWorld::Impl {
     }
   }
 
+  // A link's ellipsoid as placed by the last link_poses().
+  world::EllipsoidBody body_of(int link) const {
+    const auto l = static_cast<std::size_t>(link);
+    const Ellipsoid& e = model.ellipsoids()[l];
+    world::EllipsoidBody body;
+    body.centre = X_WL[l] * e.centre;
+    body.rotation = X_WL[l].linear();
+    body.semi_axes = e.semi_axes;
+    return body;
+  }
+
+  // Bullet's distance to a triangle of a planar part is the distance to that triangle alone: a
+  // small triangle of a finely meshed plate, or a backing skin, reports a depth that is not the
+  // depth past the plate's face. Where the part is planar, the link's centre is on the plane's
+  // free side and the link's deepest point lies over the plate's steel (inside its rectangle, not
+  // over a hole), the depth is measured from the plane instead. Wall plates are left to the wall
+  // model. The result waits in scene_found until add_scene_proximity.
+  void measure_on_plane(Proximity p) {
+    const world::Part* part = truth->part(p.part);
+    const world::GtPlane* plane = part ? truth->plane(part->plane_id) : nullptr;
+    if (plane != nullptr && part->kind == world::PartKind::kWallPlate && walls && !walls->empty()) {
+      return;  // the wall model measures it
+    }
+    if (plane != nullptr) {
+      const world::EllipsoidBody body = body_of(p.link_a);
+      const world::SurfaceDepth d = world::depth_past_plane(body, *plane);
+      if (plane->signed_distance(body.centre) > 0.0 && on_steel_of(*plane, d.deepest, *truth)) {
+        p.distance = d.depth;
+        p.point_a = d.deepest;
+        p.point_b = d.deepest - d.depth * plane->normal;
+        p.measure = Measure::kPlane;
+      }
+    }
+    scene_found.push_back(p);
+  }
+
+  // The link's proximity to the scene: what the triangles gave, or the wall model when that is
+  // nearer (or deeper), within the distance range.
+  void add_scene_proximity(int link, CollisionReport& report) {
+    std::optional<Proximity> best;
+    for (const Proximity& p : scene_found) {
+      if (p.link_a == link) best = p;
+    }
+    if (walls && !walls->empty()) {
+      const world::SurfaceDepth d = walls->deepest(body_of(link));
+      if (d.depth <= options.distance_range && (!best || d.depth < best->distance)) {
+        const world::GtPlane* plane = truth->plane(d.plane_id);
+        Proximity p;
+        p.link_a = link;
+        p.distance = d.depth;
+        p.point_a = d.deepest;
+        p.point_b = d.deepest - d.depth * plane->normal;
+        p.part = static_cast<std::uint16_t>(plane->id);
+        p.measure = Measure::kWall;
+        best = p;
+      }
+    }
+    if (best && best->distance <= options.distance_range) report.near.push_back(*best);
+  }
+
   CollisionReport check(const Pose& X_WB, const JointVector& q) {
     link_poses(model, X_WB, q, X_WL);
     for (std::size_t i = 0; i < bodies.size(); ++i) {
@@ -192,7 +304,17 @@ struct CollisionWorld::Impl {
         p.triangle = callback.triangle;
         p.part = triangle_part[static_cast<std::size_t>(callback.triangle)];
       }
-      report.near.push_back(p);
+      if (b == Proximity::kScene && truth) {
+        measure_on_plane(p);
+      } else {
+        report.near.push_back(p);
+      }
+    }
+    if (truth) {
+      for (const auto& [a, b] : pairs) {
+        if (b == Proximity::kScene) add_scene_proximity(a, report);
+      }
+      scene_found.clear();
     }
     std::stable_sort(
         report.near.begin(), report.near.end(),
@@ -250,12 +372,20 @@ CollisionWorld::CollisionWorld(const RobotModel& model, const world::TriangleMes
   impl_->make_pairs();
 }
 
+CollisionWorld::CollisionWorld(const RobotModel& model, const world::TriangleMesh& scene,
+                               const world::GroundTruth& truth, const CollisionOptions& options)
+    : CollisionWorld(model, scene, options) {
+  impl_->truth = truth;
+  impl_->walls.emplace(truth);
+}
+
 CollisionWorld::~CollisionWorld() = default;
 CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 const RobotModel& CollisionWorld::model() const { return impl_->model; }
 const CollisionOptions& CollisionWorld::options() const { return impl_->options; }
+bool CollisionWorld::has_free_space() const { return impl_->walls && !impl_->walls->empty(); }
 const std::vector<std::pair<int, int>>& CollisionWorld::pairs() const { return impl_->pairs; }
 const Eigen::VectorXd& CollisionWorld::reach_per_joint() const { return impl_->reach; }
 
@@ -276,6 +406,7 @@ std::string describe(const Proximity& proximity, const RobotModel& model,
     text += "scene";
     if (!part_name.empty()) text += " part '" + part_name + "'";
     if (proximity.triangle >= 0) text += " (triangle " + std::to_string(proximity.triangle) + ")";
+    if (proximity.measure == Measure::kWall) text += " (wall face)";
   } else {
     text += links[static_cast<std::size_t>(proximity.link_b)].name;
   }

@@ -15,6 +15,7 @@
 
 #include "core/types.h"
 #include "robot/robot_model.h"
+#include "world/ground_truth.h"
 #include "world/mesh.h"
 
 namespace sfnn::robot {
@@ -32,16 +33,28 @@ struct CollisionOptions {
   std::string check() const;
 };
 
+// How a link-to-scene distance was measured.
+enum class Measure {
+  kMesh,   // Bullet, link ellipsoid against the nearest scene triangle (links against links too)
+  kPlane,  // exactly, against the plane of the planar part whose triangle Bullet found
+  kWall,   // exactly, against the inner face of a tunnel wall plate (world::TunnelWalls): this
+           // also finds a link that lies wholly beyond a wall, which touches no triangle
+};
+const char* to_string(Measure measure);
+
 // Two bodies near each other.
 struct Proximity {
   static constexpr int kScene = -1;
   int link_a = 0;               // index into RobotModel::links()
   int link_b = kScene;          // another link (link_a < link_b), or kScene
-  double distance = 0.0;        // signed, m: < 0 is the penetration depth
+  // Signed, m: the clearance, or < 0 the penetration depth. Against the scene, the depth past
+  // the inner (tunnel-side) surface: the plane of a planar part, the wall plate's inner face.
+  double distance = 0.0;
   Vec3 point_a = Vec3::Zero();  // nearest (deepest) point on a, world
   Vec3 point_b = Vec3::Zero();  // and on b
-  int triangle = -1;            // the scene triangle, when link_b is kScene
-  std::uint16_t part = 0;       // its part id (world::GroundTruth::part), 0 for none
+  int triangle = -1;            // the scene triangle, when Bullet measured it
+  std::uint16_t part = 0;       // the scene part (world::GroundTruth::part), 0 for none
+  Measure measure = Measure::kMesh;
 };
 
 struct CollisionReport {
@@ -52,6 +65,8 @@ struct CollisionReport {
 
   bool in_contact() const { return !contacts.empty(); }
   const Proximity* closest() const { return near.empty() ? nullptr : &near.front(); }
+  // Every link in a contact (against the scene or another link), ascending, each once.
+  std::vector<int> links_in_contact() const;
 };
 
 // A check of q + v dq for 0 <= v <= 1.
@@ -70,16 +85,24 @@ class CollisionWorld {
  public:
   // The robot alone (contacts between its own links only).
   explicit CollisionWorld(const RobotModel& model, const CollisionOptions& options = {});
-  // The robot in a scene. The base footpad is attached to the scene, so it is only checked
-  // against the robot's own links, never against the scene.
+  // The robot against a bare mesh: overlaps with its triangles only. The base footpad is
+  // attached to the scene, so it is only checked against the robot's own links, never against
+  // the scene.
   CollisionWorld(const RobotModel& model, const world::TriangleMesh& scene,
                  const CollisionOptions& options = {});
+  // The robot in a scene with its ground truth: a link is in contact when it overlaps a triangle
+  // or lies (partly or wholly) beyond the inner face of a wall plate (world::TunnelWalls), and
+  // depths are measured from the planes of the parts, not from the triangles.
+  CollisionWorld(const RobotModel& model, const world::TriangleMesh& scene,
+                 const world::GroundTruth& truth, const CollisionOptions& options = {});
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;
   CollisionWorld& operator=(CollisionWorld&&) noexcept;
 
   const RobotModel& model() const;
   const CollisionOptions& options() const;
+  // True when the scene's ground truth gave a free-space model (tunnel wall plates).
+  bool has_free_space() const;
   // The pairs measured: (link, kScene) for every moving link, then every non-adjacent link pair.
   const std::vector<std::pair<int, int>>& pairs() const;
 
