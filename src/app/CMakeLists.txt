@@ -3,7 +3,6 @@ find_package(CLI11 CONFIG REQUIRED)
 # One file per subcommand; each adds itself in main.cc through commands.h.
 set(SFNN_APP_SOURCES
   detect_command.cc
-  detect_output.cc
   detect_sweep_command.cc
   main.cc
   options.cc
@@ -18,4 +17,4 @@ add_executable(sfnn-bench ${SFNN_APP_SOURCES})
 target_compile_options(sfnn-bench PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sfnn-bench PRIVATE CLI11::CLI11 sfnn::core sfnn::world sfnn::sensor
                       sfnn::perception sfnn::detection sfnn::detection_scoring
-                      sfnn::render sfnn::robot sfnn::robot_collision)
+                      sfnn::render sfnn::robot sfnn::robot_collision sfnn::experiment)

@@ -1,21 +1,16 @@
 // `sfnn-bench detect`: one depth image through perception and both detectors, scored against
-// the scene's ground truth.
+// the scene's ground truth; or, with --sweep DIR --view K, view K of a detect-sweep replayed.
 
-#include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/detect_output.h"
 #include "app/options.h"
 #include "app/robot_options.h"
 #include "core/error.h"
-#include "core/files.h"
 #include "core/log.h"
-#include "core/yaml_writer.h"
-#include "perception/perception.h"
-#include "robot/kinematics.h"
-#include "sensor/ray_caster.h"
+#include "experiment/view_report.h"
+#include "experiment/view_sweep.h"
 
 namespace sfnn::app {
 namespace {
@@ -27,140 +22,87 @@ struct DetectArgs {
   RobotOptions robot;  // the robot's depth camera instead of --eye/--target
   SensorOptions sensor;
   PipelineOptions pipeline;
+  std::string sweep_dir;   // replay a sweep's view instead
+  std::int64_t view_index = -1;
 };
 
-std::vector<double> vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+// What to render: the scene, the camera pose, the pipeline's files and the noise seed.
+struct DetectRequest {
+  world::Scene scene;
+  Pose X_WC = Pose::Identity();
+  experiment::PipelineFiles files;
+  std::uint64_t noise_seed = 0;
+  experiment::ViewProvenance provenance;
+};
 
-// Wall-clock times of the frame's stages, apart from the results so that those are the same
-// bytes on every run.
-std::string timing_yaml(const perception::PlaneFrame& frame, const detection::FrameDetection& d) {
-  YamlWriter out;
-  out.comment("Wall-clock milliseconds of this run's stages (they vary from run to run)");
-  out.begin_map().key("time_ms").begin_map();
-  out.key("cloud").value(frame.times.cloud).key("normals").value(frame.times.normals);
-  out.key("planes").value(frame.times.planes).key("area").value(frame.times.area);
-  out.key("perception").value(frame.times.total);
-  out.key("tunnel").value(d.times.tunnel).key("manhole").value(d.times.manhole);
-  out.end_map().end_map();
-  return out.str();
+DetectRequest from_options(const DetectArgs& args) {
+  if (args.scene_file.empty()) throw UsageError("--scene is required (or --sweep DIR --view K)");
+  DetectRequest r;
+  r.scene = world::load_scene(args.scene_file);
+  const CameraPlacement camera = place_camera(args.view, args.robot, r.scene);
+  r.X_WC = camera.X_WC;
+  r.files = pipeline_files(args.sensor, args.pipeline);
+  r.noise_seed = args.sensor.view_noise_seed(r.scene);
+  r.provenance.scene_file = args.scene_file;
+  r.provenance.robot = camera.robot_name;
+  r.provenance.q_deg = args.robot.q_deg;
+  r.provenance.seed = args.sensor.seed;
+  return r;
 }
 
-std::string detection_yaml(const DetectArgs& args, const world::Scene& scene, const Pose& X_WC,
-                           const std::string& robot, const std::string& noise,
-                           const perception::PlaneFrame& frame, const detection::FrameDetection& d,
-                           const FrameScores& s) {
-  YamlWriter out;
-  out.begin_map().key("detection").begin_map();
-  out.key("scene").value(scene.name).key("scene_file").value(args.scene_file);
-  if (!robot.empty()) out.key("robot").value(robot).key("q_deg").value(args.robot.q_deg);
-  out.key("camera_position").numbers(vec(X_WC.translation()));
-  out.key("camera_forward").numbers(vec(X_WC.linear().col(2)));
-  out.key("noise").value(noise).key("seed").value(static_cast<std::int64_t>(args.sensor.seed));
-  out.key("planes").value(static_cast<std::int64_t>(frame.planes.size()));
-
-  const auto& t = d.tunnel;
-  out.key("tunnel").begin_map();
-  out.key("found").value(t.found);
-  if (t.found) {
-    out.key("confidence").value(t.confidence);
-    out.key("axis").numbers(vec(t.axis)).key("centre").numbers(vec(t.centre));
-    out.key("width_axis").numbers(vec(t.width_axis)).key("height_axis").numbers(vec(t.height_axis));
-    out.key("width").value(t.width).key("height").value(t.height);
-    out.key("wall_planes").begin_list();
-    for (const auto& wall : t.wall_planes) {
-      out.numbers(std::vector<double>(wall.begin(), wall.end()));
+DetectRequest from_sweep(const DetectArgs& args, const CLI::App& command) {
+  for (const char* option : {"--scene", "--eye", "--target", "--robot", "--camera", "--noise",
+                             "--noise-config", "--seed", "--perception-config",
+                             "--detection-config"}) {
+    if (command.count(option) > 0) {
+      throw UsageError(std::string(option) +
+                       " cannot go with --sweep: the sweep's sweep.yaml says how view K was made");
     }
-    out.end_list();
-  } else {
-    out.key("reason").value(t.reason);
   }
-  if (s.has_tunnel) {
-    out.key("truth").begin_map();
-    out.key("visible").value(s.visibility.tunnel);
-    if (t.found) {
-      out.key("width_error")
-          .value(s.tunnel.width_error)
-          .key("height_error")
-          .value(s.tunnel.height_error);
-      out.key("size_error").value(s.tunnel.size_error);
-      out.key("axis_angle_error_deg").value(rad_to_deg(s.tunnel.axis_angle_error));
-      out.key("centre_error").value(s.tunnel.centre_error);
-      out.key("correct").value(s.tunnel.correct);
-    }
-    out.end_map();
+  const experiment::SweepSettings settings = experiment::read_sweep_settings(args.sweep_dir);
+  if (args.view_index < 0 || args.view_index >= settings.views) {
+    throw UsageError("--view " + std::to_string(args.view_index) + ": the sweep in '" +
+                     args.sweep_dir + "' has views 0 to " + std::to_string(settings.views - 1));
   }
-  out.end_map();
-
-  const auto& m = d.manhole;
-  out.key("manhole").begin_map();
-  out.key("status").value(detection::to_string(m.status));
-  if (m.has_centre()) {
-    out.key("plate").value(m.plate);
-    out.key("centre").numbers(vec(m.centre)).key("normal").numbers(vec(m.normal));
-    out.key("major_axis").numbers(vec(m.major_axis));
-    out.key("semi_major").value(m.semi_major).key("semi_minor").value(m.semi_minor);
-    out.key("residual").value(m.residual).key("coverage").value(m.coverage);
-    out.key("confidence").value(m.confidence).key("edge_points").value(m.edge_points);
-    out.key("test").begin_map();
-    out.key("size_ok").value(m.size_ok).key("inside_image").value(m.inside_image);
-    out.key("residual_ok").value(m.residual_ok);
-    out.end_map();
-  }
-  if (!m.reason.empty()) out.key("reason").value(m.reason);
-  if (!scene.truth.manholes.empty()) {
-    out.key("truth").begin_map();
-    out.key("visible").value(s.visibility.manhole >= 0);
-    if (s.manhole_scored) {
-      out.key("manhole").value(s.manhole.manhole);
-      out.key("size_error").value(s.manhole.size_error);
-      out.key("centre_error").value(s.manhole.centre_error);
-      out.key("axis_angle_error_deg").value(rad_to_deg(s.manhole.axis_angle_error));
-      out.key("normal_angle_error_deg").value(rad_to_deg(s.manhole.normal_angle_error));
-      out.key("correct").value(s.manhole.correct);
-    }
-    out.end_map();
-  }
-  out.end_map();
-  out.end_map().end_map();
-  return out.str();
+  DetectRequest r;
+  r.scene = world::load_scene(settings.scene_file);
+  const world::View view = experiment::sample_view(r.scene, settings, args.view_index);
+  r.X_WC = look_at(view.eye, view.target);
+  r.files = settings.pipeline;
+  r.noise_seed = experiment::view_noise_seed(r.scene, settings, args.view_index);
+  r.provenance.scene_file = settings.scene_file;
+  r.provenance.seed = settings.seed;
+  r.provenance.sweep = args.sweep_dir;
+  r.provenance.view = args.view_index;
+  return r;
 }
 
-void run_detect(const DetectArgs& args) {
-  const world::Scene scene = world::load_scene(args.scene_file);
-  const CameraPlacement camera = place_camera(args.view, args.robot, scene);
-  const Pose& X_WC = camera.X_WC;
-  const std::string& robot_name = camera.robot_name;
-  const sensor::Intrinsics intrinsics = args.sensor.intrinsics();
-  const auto noise = args.sensor.noise_model();
-  const perception::PerceptionParams perception_params = args.pipeline.perception();
-  const detection::DetectionParams detection_params = args.pipeline.detection();
+void run_detect(const DetectArgs& args, const CLI::App& command) {
+  if (args.sweep_dir.empty() != (args.view_index < 0)) {
+    throw UsageError("--sweep and --view go together: give both or neither");
+  }
+  DetectRequest request = args.sweep_dir.empty() ? from_options(args) : from_sweep(args, command);
+  const auto noise = request.files.noise_model();
+  const auto perception = request.files.perception();
+  const auto detection = request.files.detection();
+  request.provenance.noise = noise->name();
+  experiment::ViewPipeline pipeline(request.scene, request.files.intrinsics(), *noise, perception,
+                                    detection, args.sensor.threads);
+  const experiment::ViewResult& view = pipeline.run(request.X_WC, request.noise_seed);
+  experiment::write_view_report(request.provenance, request.scene, view, args.out_dir);
 
-  const sensor::RayCaster caster(scene.mesh);
-  const sensor::Scan scan = args.sensor.expose(caster, scene, intrinsics, X_WC, *noise);
-
-  perception::Perception perception(perception_params, args.sensor.threads);
-  const perception::PlaneFrame frame = perception.process(scan.image);
-  const detection::FrameDetection found = detection::detect(frame, detection_params);
-  const FrameScores scores = score_frame(scan, scene, found);
-
-  ensure_directory(args.out_dir);
-  const auto path = [&args](const char* name) {
-    return (std::filesystem::path(args.out_dir) / name).string();
-  };
-  write_text_file(path("planes.csv"), planes_csv(frame));
-  write_planes_png(scan.image, frame, found, path("planes.png"));
-  write_text_file(path("detection.yaml"), detection_yaml(args, scene, X_WC, robot_name,
-                                                         noise->name(), frame, found, scores));
-  write_text_file(path("timing.yaml"), timing_yaml(frame, found));
-
+  const auto& found = view.found;
   std::ostringstream line;
   line.precision(3);
-  line << scene.name << (robot_name.empty() ? "" : ", camera of robot '" + robot_name + "'") << ": "
-       << frame.planes.size() << " planes; tunnel " << (found.tunnel.found ? "found" : "not found");
-  if (found.tunnel.found)
-    line << " (" << found.tunnel.width << " x " << found.tunnel.height << " m)";
+  line << request.scene.name
+       << (request.provenance.robot.empty() ? ""
+                                            : ", camera of robot '" + request.provenance.robot + "'")
+       << ": " << view.frame.planes.size() << " planes; tunnel "
+       << (found.tunnel.found ? "found" : "not found");
+  if (found.tunnel.found) line << " (" << found.tunnel.width << " x " << found.tunnel.height << " m)";
   line << "; manhole " << detection::to_string(found.manhole.status) << "; "
-       << frame.times.total + found.times.tunnel + found.times.manhole << " ms -> " << args.out_dir;
+       << view.frame.times.total + found.times.tunnel + found.times.manhole << " ms -> "
+       << args.out_dir;
   log_info(line.str());
 }
 
@@ -172,13 +114,17 @@ void add_detect_command(CLI::App& app) {
       app.add_subcommand("detect",
                          "Render one depth image, extract planes, detect tunnel and manhole; write "
                          "planes.csv, planes.png and detection.yaml (with ground-truth scores)");
-  command->add_option("--scene", args->scene_file, "Scene YAML (scenes/*.yaml)")->required();
+  command->add_option("--scene", args->scene_file, "Scene YAML (scenes/*.yaml)");
   command->add_option("--out", args->out_dir, "Output folder")->required();
   args->view.add_to(*command);
   args->robot.add_to(*command, "--robot,--urdf");
   args->sensor.add_to(*command);
   args->pipeline.add_to(*command);
-  command->callback([args] { run_detect(*args); });
+  command->add_option("--sweep", args->sweep_dir,
+                      "Replay a view of the detect-sweep in this folder (with --view)");
+  command->add_option("--view", args->view_index, "Index of the sweep's view to replay")
+      ->check(CLI::NonNegativeNumber);
+  command->callback([args, command] { run_detect(*args, *command); });
 }
 
 }  // namespace sfnn::app

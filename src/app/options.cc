@@ -2,7 +2,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
-#include "core/random.h"
+#include "experiment/seeds.h"
 
 namespace sfnn::app {
 
@@ -43,21 +43,42 @@ void SensorOptions::add_to(CLI::App& command) {
 }
 
 sensor::Intrinsics SensorOptions::intrinsics() const {
-  return camera_file.empty() ? sensor::Intrinsics::structure_sensor()
-                             : sensor::load_intrinsics(camera_file);
+  return pipeline_files(*this, {}).intrinsics();
 }
 
 std::unique_ptr<sensor::NoiseModel> SensorOptions::noise_model() const {
-  return noise_config.empty() ? sensor::make_noise_model(noise)
-                              : sensor::load_noise_model(noise_config);
+  return pipeline_files(*this, {}).noise_model();
+}
+
+std::uint64_t SensorOptions::view_noise_seed(const world::Scene& scene) const {
+  return experiment::stream_seed(seed, experiment::Stream::kSensorNoise,
+                                 experiment::StreamKey(scene.name));
 }
 
 sensor::Scan SensorOptions::expose(const sensor::RayCaster& caster, const world::Scene& scene,
                                    const sensor::Intrinsics& intrinsics, const Pose& X_WC,
                                    const sensor::NoiseModel& noise) const {
   sensor::Scan scan = caster.render(intrinsics, X_WC, threads);
-  noise.apply(scan, derive_seed(seed, {"scan", scene.name}));
+  noise.apply(scan, view_noise_seed(scene));
   return scan;
+}
+
+void PipelineOptions::add_to(CLI::App& command) {
+  command.add_option("--perception-config", perception_config,
+                     "Perception YAML (default: built in, as configs/perception.yaml)");
+  command.add_option("--detection-config", detection_config,
+                     "Detection YAML (default: built in, as configs/detection.yaml)");
+}
+
+experiment::PipelineFiles pipeline_files(const SensorOptions& sensor,
+                                         const PipelineOptions& pipeline) {
+  experiment::PipelineFiles files;
+  files.camera_file = sensor.camera_file;
+  files.noise = sensor.noise;
+  files.noise_config = sensor.noise_config;
+  files.perception_config = pipeline.perception_config;
+  files.detection_config = pipeline.detection_config;
+  return files;
 }
 
 }  // namespace sfnn::app

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/types.h"
+#include "experiment/pipeline_files.h"
 #include "sensor/camera.h"
 #include "sensor/noise.h"
 #include "sensor/ray_caster.h"
@@ -34,11 +35,26 @@ struct SensorOptions {
   void add_to(CLI::App& command);
   sensor::Intrinsics intrinsics() const;
   std::unique_ptr<sensor::NoiseModel> noise_model() const;
-  // One exposure from X_WC with `noise` on the scene's scan stream of --seed: `scan` and
-  // `detect` of the same view and seed see the same image.
+  // The seed of a single view's noise (`scan`, `detect`): the same for both, so that they see
+  // the same image of the same view.
+  std::uint64_t view_noise_seed(const world::Scene& scene) const;
+  // One exposure from X_WC with `noise` drawn from view_noise_seed.
   sensor::Scan expose(const sensor::RayCaster& caster, const world::Scene& scene,
                       const sensor::Intrinsics& intrinsics, const Pose& X_WC,
                       const sensor::NoiseModel& noise) const;
 };
+
+// The perception and detection configs of `detect` and `detect-sweep`: the built-in defaults
+// (equal to configs/perception.yaml and configs/detection.yaml) unless a file is given.
+struct PipelineOptions {
+  std::string perception_config;
+  std::string detection_config;
+
+  void add_to(CLI::App& command);
+};
+
+// The files the options name, as the experiment module takes them.
+experiment::PipelineFiles pipeline_files(const SensorOptions& sensor,
+                                         const PipelineOptions& pipeline);
 
 }  // namespace sfnn::app

@@ -1,6 +1,6 @@
 find_package(yaml-cpp REQUIRED)
 
 sfnn_library(core
-  SOURCES config.cc files.cc log.cc random.cc types.cc yaml_writer.cc
+  SOURCES config.cc files.cc format.cc log.cc random.cc types.cc yaml_writer.cc
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)

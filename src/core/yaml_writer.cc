@@ -2,8 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
-#include <cmath>
 
 namespace sfnn {
 
@@ -13,14 +11,6 @@ struct YamlWriter::Impl {
 
 YamlWriter::YamlWriter() : impl_(std::make_unique<Impl>()) {}
 YamlWriter::~YamlWriter() = default;
-
-std::string format_double(double value) {
-  if (value == 0.0) return "0";  // also folds -0 into 0
-  if (!std::isfinite(value)) return std::isnan(value) ? ".nan" : (value > 0 ? ".inf" : "-.inf");
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 YamlWriter& YamlWriter::comment(const std::string& text) {
   impl_->out << YAML::Comment(text);

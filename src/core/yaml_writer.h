@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/format.h"
+
 namespace sfnn {
 
 // Writes YAML for result and ground-truth files. Numbers are written in their shortest
@@ -37,8 +39,5 @@ class YamlWriter {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// Shortest decimal text that reads back as the same double.
-std::string format_double(double value);
 
 }  // namespace sfnn

@@ -1,7 +1,7 @@
 #pragma once
 
-// Scoring of detections against ground truth. Only the benchmark harness (the CLI, tests) uses
-// this: the detectors never include it, nor anything of world/.
+// Scoring of detections against ground truth. Only the benchmark harness (experiment, the CLI,
+// tests) uses this: the detectors never include it, nor anything of world/.
 
 #include <array>
 #include <cstddef>
@@ -14,9 +14,14 @@
 
 namespace sfnn::detection {
 
-// A detection with a larger size error (relative) or centre error is a false detection.
-constexpr double kMaxSizeError = 0.10;
-constexpr double kMaxCentreError = 0.10;  // m
+// A detection is correct when all of its errors are within these bounds. The angles follow from
+// the centre bound: 3 degrees turn a line by 0.1 m at 2 m, the middle of the camera's range, so
+// an axis or a plate normal off by more would put the template's far end outside the 0.1 m a
+// centre may be off by.
+constexpr double kMaxSizeError = 0.10;         // relative
+constexpr double kMaxCentreError = 0.10;       // m
+constexpr double kMaxAxisErrorDeg = 3.0;       // tunnel axis
+constexpr double kMaxNormalErrorDeg = 3.0;     // manhole plate normal
 
 struct TunnelScore {
   double width_error = 0.0;       // |w - w_gt| / w_gt, the pairs matched to the truth by direction
@@ -24,7 +29,7 @@ struct TunnelScore {
   double size_error = 0.0;        // the larger of the two
   double axis_angle_error = 0.0;  // rad, between the axes (either sense)
   double centre_error = 0.0;      // m, from the detected centre to the true centre line
-  bool correct = false;           // found, size_error <= 10 %, centre_error <= 0.1 m
+  bool correct = false;           // found and every error within its bound
 };
 // Scores a detection that was found (the errors of a non-found one are still computed).
 TunnelScore score_tunnel(const TunnelDetection& detection, const world::GtTunnel& truth);
@@ -35,19 +40,35 @@ struct ManholeScore {
   double centre_error = 0.0;        // m, to the true centre (mid-thickness of the plate)
   double axis_angle_error = 0.0;    // rad, between the major axes (either sense)
   double normal_angle_error = 0.0;  // rad, between the plate normals (either sense)
-  bool correct = false;             // found, size_error <= 10 %, centre_error <= 0.1 m
+  bool correct = false;             // found and size, centre and normal within their bounds
 };
 // Scores a detection that has a centre (found or candidate) against the nearest true manhole.
 ManholeScore score_manhole(const ManholeDetection& detection,
                            const std::vector<world::GtManhole>& truth);
 
-// What the ground truth says a scan shows, for recall.
+// The walls of a tunnel in Visibility's order: along +width_axis, -width_axis, +height, -height
+// (the direction each wall's inner face looks to).
+constexpr int kWalls = 4;
+const char* wall_name(int wall);  // "width_plus", "width_minus", "height_plus", "height_minus"
+
+// What the ground truth says a view shows, for recall. Judged on the ideal (noise-free) render
+// of the view, so that a view whose walls the sensor's dropouts erased still counts as one that
+// shows the feature: missing it is the detector's (and the sensor's) failure.
 struct Visibility {
-  // Pixels with depth on each wall: +width_axis, -width_axis, +height, -height normals.
-  std::array<std::size_t, 4> wall_pixels{};
-  bool tunnel = false;  // every wall covers at least 1 % of the image
-  int manhole = -1;     // index of a manhole wholly in view, else -1
+  // Area of each wall's plates in view with a reading, m^2 (each pixel's footprint on its plate).
+  std::array<double, kWalls> wall_area{};
+  bool tunnel = false;  // every wall shows at least the detector's minimum wall area
+  // Per true manhole: wholly in view, its ring seen on its own plate.
+  std::vector<bool> manhole_in_view;
+  int manhole = -1;  // the nearest manhole wholly in view, else -1
 };
-Visibility visible_features(const sensor::Scan& scan, const world::GroundTruth& truth);
+
+// `ideal` must be the noise-free render (labels and depth of what each ray hit first);
+// `min_wall_area` is the tunnel detector's own minimum (TunnelParams::min_wall_area). A manhole
+// is wholly in view when points around its hole, 10 % outside its edge, all project into the
+// image and at least 90 % of them show that manhole's plate at the point's own depth (a point
+// whose ray hits another plate first, such as a nearer diaphragm, does not count).
+Visibility visible_features(const sensor::Scan& ideal, const world::GroundTruth& truth,
+                            double min_wall_area);
 
 }  // namespace sfnn::detection

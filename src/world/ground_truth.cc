@@ -51,6 +51,11 @@ bool GtPlane::contains(const Vec3& p, double tolerance) const {
          std::abs(d.dot(v_axis)) <= half_size.y() + tolerance;
 }
 
+bool is_face_of(const GtPlane& plane, const GtManhole& manhole) {
+  return std::abs(plane.normal.dot(manhole.normal)) > 0.99 &&
+         std::abs(plane.signed_distance(manhole.centre)) < 0.1;
+}
+
 const Part* GroundTruth::part(int id) const {
   if (id < 1 || id > static_cast<int>(parts.size())) return nullptr;
   return &parts[static_cast<std::size_t>(id - 1)];

@@ -61,6 +61,10 @@ struct GtManhole {
   double semi_minor = 0.0;
 };
 
+// True when `plane` is a face of the plate `manhole` is cut in: across the hole's axis and within
+// half the thickest plate a scene allows (0.1 m) of the hole's mid-thickness centre.
+bool is_face_of(const GtPlane& plane, const GtManhole& manhole);
+
 struct GroundTruth {
   std::vector<Part> parts;          // parts[i].id == i + 1
   std::vector<GtPlane> planes;

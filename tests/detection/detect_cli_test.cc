@@ -170,5 +170,75 @@ TEST(DetectCli, SweepTablesAreTheSameForAnyThreadCount) {
   EXPECT_EQ(std::count(views.begin(), views.end(), '\n'), 13);
 }
 
+// Splits one CSV line into its cells.
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// The value after "key: " in a YAML text (the first occurrence after `after`).
+std::string yaml_value(const std::string& yaml, const std::string& key, const std::string& after) {
+  const std::size_t from = yaml.find(after);
+  const std::size_t at = yaml.find(key + ": ", from == std::string::npos ? 0 : from);
+  if (at == std::string::npos) return "";
+  const std::size_t start = at + key.size() + 2;
+  return yaml.substr(start, yaml.find('\n', start) - start);
+}
+
+TEST(DetectCli, ASweepsViewIsReplayedExactlyNoiseIncluded) {
+  const std::string dir = test::fresh_temp_dir();
+  const auto sweep = run_cli("detect-sweep --scene " + source_path("scenes/girder_b.yaml") +
+                             " --views 8 --seed 3 --max-yaw-deg 20 --noise structured_light --out " +
+                             dir + "/sweep");
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+  std::stringstream rows(read_file(dir + "/sweep/views.csv"));
+  std::string line;
+  std::getline(rows, line);
+  const std::vector<std::string> header = cells(line);
+  const auto column = [&header](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  int replayed = 0, with_detections = 0;
+  while (std::getline(rows, line)) {
+    const std::vector<std::string> row = cells(line);
+    with_detections += row[column("tunnel_found")] == "1" || row[column("manhole_status")] != "none";
+    const std::string view = row[column("view")];
+    const auto r = run_cli("detect --sweep " + dir + "/sweep --view " + view + " --out " + dir +
+                           "/view" + view);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string yaml = read_file(dir + "/view" + view + "/detection.yaml");
+    EXPECT_EQ(yaml_value(yaml, "noise", ""), "structured_light");
+    EXPECT_EQ(yaml_value(yaml, "view", ""), view);
+    EXPECT_EQ(yaml_value(yaml, "planes", ""), row[column("planes")]) << "view " << view;
+    EXPECT_EQ(yaml_value(yaml, "found", "tunnel:"), row[column("tunnel_found")] == "1" ? "true" : "false");
+    if (row[column("tunnel_found")] == "1") {
+      EXPECT_NEAR(std::stod(yaml_value(yaml, "width", "tunnel:")),
+                  std::stod(row[column("tunnel_width")]), 1e-5);
+    }
+    EXPECT_EQ(yaml_value(yaml, "status", "manhole:"), row[column("manhole_status")]);
+    ++replayed;
+  }
+  EXPECT_EQ(replayed, 8);
+  EXPECT_GT(with_detections, 0);
+
+  auto r = run_cli("detect --sweep " + dir + "/sweep --view 8 --out " + dir + "/x");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--view 8: the sweep in '" + dir + "/sweep' has views 0 to 7"),
+            std::string::npos)
+      << r.output;
+  r = run_cli("detect --sweep " + dir + "/sweep --view 1 --seed 4 --out " + dir + "/x");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--seed cannot go with --sweep"), std::string::npos) << r.output;
+  r = run_cli("detect --sweep " + dir + "/sweep --out " + dir + "/x");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--sweep and --view go together"), std::string::npos) << r.output;
+  r = run_cli("detect --sweep " + dir + "/nowhere --view 0 --out " + dir + "/x");
+  EXPECT_EQ(r.exit_code, 66) << r.output;
+}
+
 }  // namespace
 }  // namespace sfnn

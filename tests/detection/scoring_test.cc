@@ -53,6 +53,35 @@ TEST(Scoring, TunnelSizeAndCentreDecideCorrectness) {
   EXPECT_FALSE(score_tunnel(not_found, t).correct);
 }
 
+TEST(Scoring, ATiltedTunnelAxisIsNotCorrect) {
+  const auto t = truth_tunnel();
+  for (const double degrees : {2.9, 3.1}) {
+    TunnelDetection d = detection(1.8, 1.5, Vec3(2, 0, 0.75));
+    d.axis = Vec3(std::cos(deg_to_rad(degrees)), std::sin(deg_to_rad(degrees)), 0);
+    const TunnelScore s = score_tunnel(d, t);
+    EXPECT_NEAR(rad_to_deg(s.axis_angle_error), degrees, 1e-9);
+    EXPECT_EQ(s.correct, degrees <= kMaxAxisErrorDeg) << degrees;
+  }
+}
+
+TEST(Scoring, ATiltedPlateNormalIsNotCorrect) {
+  std::vector<world::GtManhole> truth(1);
+  truth[0].centre = Vec3(4.5, 0, 0.75);
+  truth[0].semi_major = 0.35;
+  truth[0].semi_minor = 0.25;
+  for (const double degrees : {2.9, 3.1}) {
+    ManholeDetection d;
+    d.status = ManholeStatus::kFound;
+    d.centre = truth[0].centre;
+    d.semi_major = 0.35;
+    d.semi_minor = 0.25;
+    d.normal = -Vec3(std::cos(deg_to_rad(degrees)), 0, std::sin(deg_to_rad(degrees)));
+    const ManholeScore s = score_manhole(d, truth);
+    EXPECT_NEAR(rad_to_deg(s.normal_angle_error), degrees, 1e-9);
+    EXPECT_EQ(s.correct, degrees <= kMaxNormalErrorDeg) << degrees;
+  }
+}
+
 TEST(Scoring, ManholeAgainstTheNearestTrueManhole) {
   std::vector<world::GtManhole> truth(2);
   truth[0].centre = Vec3(2, 0, 0.75);
@@ -85,17 +114,21 @@ TEST(Scoring, ManholeAgainstTheNearestTrueManhole) {
 }
 
 TEST(Scoring, VisibilityFromTheScansLabels) {
+  const double min_area = TunnelParams{}.min_wall_area;
   const auto down = test::detect_default_view("girder_b");
-  const Visibility a = visible_features(down.scan, down.scene.truth);
+  const Visibility a = visible_features(down.scan, down.scene.truth, min_area);
   EXPECT_TRUE(a.tunnel);
   EXPECT_EQ(a.manhole, 0);
+  ASSERT_EQ(a.manhole_in_view.size(), 1u);
+  EXPECT_TRUE(a.manhole_in_view[0]);
   const auto wall = test::detect_view("girder_b", Vec3(2, 0, 0.75), Vec3(2, 1, 0.75));
-  const Visibility b = visible_features(wall.scan, wall.scene.truth);
+  const Visibility b = visible_features(wall.scan, wall.scene.truth, min_area);
   EXPECT_FALSE(b.tunnel);
   EXPECT_EQ(b.manhole, -1);
-  EXPECT_GT(b.wall_pixels[1], wall.scan.labels.size() / 2);  // the wall facing -y, at +y
+  EXPECT_GT(b.wall_area[1], 0.5);  // the wall facing -y, at +y, fills the view
+  EXPECT_EQ(b.wall_area[0], 0.0);
   const auto partial = test::detect_view("girder_b", Vec3(3.2, 0, 0.75), Vec3(4.5, 0.6, 0.75));
-  EXPECT_EQ(visible_features(partial.scan, partial.scene.truth).manhole, -1);
+  EXPECT_EQ(visible_features(partial.scan, partial.scene.truth, min_area).manhole, -1);
 }
 
 }  // namespace

@@ -74,12 +74,7 @@ bool on_steel_of(const world::GtPlane& plane, const Vec3& p, const world::Ground
     return false;
   }
   for (const world::GtManhole& m : truth.manholes) {
-    // The hole is in this plate when the plane is one of its faces: across the hole's axis and
-    // within a plate's thickness of its centre.
-    if (std::abs(m.normal.dot(plane.normal)) < 0.99 ||
-        std::abs(plane.signed_distance(m.centre)) > 0.1) {
-      continue;
-    }
+    if (!world::is_face_of(plane, m)) continue;
     const Vec3 minor = m.normal.cross(m.major_axis).normalized();
     const Vec3 r = p - m.centre;
     const double x = r.dot(m.major_axis) / m.semi_major, y = r.dot(minor) / m.semi_minor;

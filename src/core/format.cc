@@ -1,0 +1,25 @@
+#include "core/format.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace sfnn {
+
+std::string format_double(double value) {
+  if (value == 0.0) return "0";  // also folds -0 into 0
+  if (!std::isfinite(value)) return std::isnan(value) ? ".nan" : (value > 0 ? ".inf" : "-.inf");
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string format_significant(double value, int digits) {
+  if (std::isnan(value)) return "";
+  if (value == 0.0) return "0";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
+}
+
+}  // namespace sfnn

@@ -1,0 +1,18 @@
+#pragma once
+
+// Numbers as text for result files. Both forms give equal bytes for equal values on every
+// platform, so result files compare byte for byte.
+
+#include <string>
+
+namespace sfnn {
+
+// Shortest decimal text that reads back as the same double (YAML spelling of inf and nan:
+// .inf, -.inf, .nan); -0 is written 0.
+std::string format_double(double value);
+
+// `digits` significant digits, as printf's %g (for CSV tables people read); "" for NaN, so an
+// absent value is an empty CSV cell.
+std::string format_significant(double value, int digits = 6);
+
+}  // namespace sfnn
