@@ -40,8 +40,8 @@ std::vector<int> walls_of_parts(const world::GroundTruth& truth) {
 
 // Sum of each wall's pixel footprints: a pixel at depth z along a ray r (z = 1) meeting its
 // surface at incidence cosine c covers z^2 / (fx fy |r| c) of it.
-std::array<double, kWalls> wall_areas(const sensor::Scan& ideal, const std::vector<int>& wall_of) {
-  std::array<double, kWalls> area{};
+void measure_walls(const sensor::Scan& ideal, const std::vector<int>& wall_of, Visibility& vis) {
+  auto& area = vis.wall_area;
   const auto& image = ideal.image;
   const auto& k = image.intrinsics;
   const double pixel = 1.0 / (k.fx * k.fy);
@@ -54,9 +54,9 @@ std::array<double, kWalls> wall_areas(const sensor::Scan& ideal, const std::vect
       const double c = std::abs(ideal.incidence_cos[i]);
       if (!(c > 1e-6)) continue;
       area[wall_of[id]] += z * z * pixel / (k.ray(u, v).norm() * c);
+      ++vis.wall_pixels[wall_of[id]];
     }
   }
-  return area;
 }
 
 // Part ids of the faces of the plate `manhole` is cut in.
@@ -149,12 +149,15 @@ const char* wall_name(int wall) {
 }
 
 Visibility visible_features(const sensor::Scan& ideal, const world::GroundTruth& truth,
-                            double min_wall_area) {
+                            const WallMinimum& minimum) {
   Visibility vis;
   if (truth.tunnel) {
-    vis.wall_area = wall_areas(ideal, walls_of_parts(truth));
-    vis.tunnel = std::all_of(vis.wall_area.begin(), vis.wall_area.end(),
-                             [min_wall_area](double a) { return a >= min_wall_area; });
+    measure_walls(ideal, walls_of_parts(truth), vis);
+    vis.tunnel = true;
+    for (int w = 0; w < kWalls; ++w) {
+      vis.tunnel = vis.tunnel && vis.wall_area[w] >= minimum.area &&
+                   vis.wall_pixels[w] >= minimum.pixels;
+    }
   }
   const Vec3 eye = ideal.image.X_WC.translation();
   double nearest = 0.0;

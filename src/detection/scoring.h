@@ -57,18 +57,26 @@ const char* wall_name(int wall);  // "width_plus", "width_minus", "height_plus",
 struct Visibility {
   // Area of each wall's plates in view with a reading, m^2 (each pixel's footprint on its plate).
   std::array<double, kWalls> wall_area{};
-  bool tunnel = false;  // every wall shows at least the detector's minimum wall area
+  std::array<std::size_t, kWalls> wall_pixels{};  // and the pixels
+  bool tunnel = false;  // every wall shows at least the pipeline's minimum area and pixels
   // Per true manhole: wholly in view, its ring seen on its own plate.
   std::vector<bool> manhole_in_view;
   int manhole = -1;  // the nearest manhole wholly in view, else -1
 };
 
-// `ideal` must be the noise-free render (labels and depth of what each ray hit first);
-// `min_wall_area` is the tunnel detector's own minimum (TunnelParams::min_wall_area). A manhole
+// The least a wall must show for the pipeline to use it, by its own parameters: the tunnel
+// detector's minimum wall area (TunnelParams::min_wall_area) and perception's minimum plane
+// (PerceptionParams::Planes::min_inliers pixels).
+struct WallMinimum {
+  double area = 0.15;        // m^2
+  std::size_t pixels = 1500;
+};
+
+// `ideal` must be the noise-free render (labels and depth of what each ray hit first). A manhole
 // is wholly in view when points around its hole, 10 % outside its edge, all project into the
 // image and at least 90 % of them show that manhole's plate at the point's own depth (a point
 // whose ray hits another plate first, such as a nearer diaphragm, does not count).
 Visibility visible_features(const sensor::Scan& ideal, const world::GroundTruth& truth,
-                            double min_wall_area);
+                            const WallMinimum& minimum);
 
 }  // namespace sfnn::detection

@@ -2,12 +2,19 @@
 
 namespace sfnn::experiment {
 
+detection::WallMinimum wall_minimum(const perception::PerceptionParams& perception,
+                                    const detection::DetectionParams& detection) {
+  detection::WallMinimum minimum;
+  minimum.area = detection.tunnel.min_wall_area;
+  minimum.pixels = static_cast<std::size_t>(perception.planes.min_inliers);
+  return minimum;
+}
+
 ViewScore score_view(const sensor::Scan& ideal, const world::Scene& scene,
                      const detection::FrameDetection& found,
-                     const detection::DetectionParams& detection_params) {
+                     const detection::WallMinimum& minimum) {
   ViewScore s;
-  s.visibility =
-      detection::visible_features(ideal, scene.truth, detection_params.tunnel.min_wall_area);
+  s.visibility = detection::visible_features(ideal, scene.truth, minimum);
   if (scene.truth.tunnel) {
     s.has_tunnel = true;
     s.tunnel = detection::score_tunnel(found.tunnel, *scene.truth.tunnel);
@@ -27,6 +34,7 @@ ViewPipeline::ViewPipeline(const world::Scene& scene, const sensor::Intrinsics& 
       intrinsics_(intrinsics),
       noise_(noise),
       detection_(detection),
+      minimum_(wall_minimum(perception, detection)),
       threads_(threads),
       caster_(scene.mesh),
       perception_(perception, threads) {}
@@ -40,7 +48,7 @@ const ViewResult& ViewPipeline::run(const Pose& X_WC, std::uint64_t noise_seed) 
   noise_.apply(r.measured, noise_seed);
   r.frame = perception_.process(r.measured.image);
   r.found = detection::detect(r.frame, detection_);
-  r.score = score_view(r.ideal, scene_, r.found, detection_);
+  r.score = score_view(r.ideal, scene_, r.found, minimum_);
   return r;
 }
 

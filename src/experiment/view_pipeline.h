@@ -34,11 +34,15 @@ struct ViewScore {
   }
 };
 
+// The pipeline's own minimum for a wall: the tunnel detector's area, perception's plane size.
+detection::WallMinimum wall_minimum(const perception::PerceptionParams& perception,
+                                    const detection::DetectionParams& detection);
+
 // Scores `found` against the scene's truth; visibility is judged on `ideal`, the noise-free
-// render of the same view, against the tunnel detector's own minimum wall area.
+// render of the same view.
 ViewScore score_view(const sensor::Scan& ideal, const world::Scene& scene,
                      const detection::FrameDetection& found,
-                     const detection::DetectionParams& detection_params);
+                     const detection::WallMinimum& minimum);
 
 struct ViewResult {
   sensor::Scan ideal;     // the render: noise-free depth and the ground-truth channels
@@ -67,6 +71,7 @@ class ViewPipeline {
   sensor::Intrinsics intrinsics_;
   const sensor::NoiseModel& noise_;
   const detection::DetectionParams& detection_;
+  detection::WallMinimum minimum_;
   int threads_;
   sensor::RayCaster caster_;
   perception::Perception perception_;

@@ -82,6 +82,70 @@ TEST(Scoring, ATiltedPlateNormalIsNotCorrect) {
   }
 }
 
+// A made-up 100 x 60 image: the first `floor` pixels see the floor, the rest each of the other
+// three walls in turn, every pixel at depth 2 m head-on (footprint 4 / (fx fy) m^2).
+sensor::Scan synthetic_scan(const world::GroundTruth& truth, std::size_t floor_pixels,
+                            double fx) {
+  sensor::Scan scan;
+  auto& k = scan.image.intrinsics;
+  k.width = 100;
+  k.height = 60;
+  k.fx = k.fy = fx;
+  k.cx = k.cy = 0.0;  // every ray near the axis is fine: |r| is taken into account
+  scan.image.depth.assign(k.pixel_count(), 2.0f);
+  scan.incidence_cos.assign(k.pixel_count(), 1.0f);
+  scan.labels.resize(k.pixel_count());
+  std::vector<int> walls;
+  for (const world::Part& part : truth.parts) walls.push_back(part.id);
+  for (std::size_t i = 0; i < scan.labels.size(); ++i) {
+    scan.labels[i] = static_cast<std::uint16_t>(
+        i < floor_pixels ? walls[0] : walls[1 + (i - floor_pixels) % 3]);
+  }
+  return scan;
+}
+
+TEST(Scoring, AWallNeedsThePipelinesAreaAndPixels) {
+  world::GroundTruth truth;
+  truth.tunnel = truth_tunnel();
+  const Vec3 normals[4] = {Vec3::UnitZ(), Vec3::UnitY(), -Vec3::UnitZ(), -Vec3::UnitY()};
+  for (const Vec3& n : normals) {
+    world::GtPlane plane;
+    plane.normal = n;
+    truth.add_part("wall", world::PartKind::kWallPlate, plane);
+  }
+  WallMinimum minimum;
+  minimum.area = 0.15;
+  minimum.pixels = 1000;
+  // Every pixel's footprint: 4 / fx^2 / |r|, |r| from its ray (cx = cy = 0).
+  const auto area_of = [](const sensor::Scan& scan, std::uint16_t id) {
+    double a = 0.0;
+    const auto& k = scan.image.intrinsics;
+    for (int v = 0; v < k.height; ++v) {
+      for (int u = 0; u < k.width; ++u) {
+        if (scan.labels[static_cast<std::size_t>(v) * k.width + u] == id)
+          a += 4.0 / (k.fx * k.fy) / k.ray(u, v).norm();
+      }
+    }
+    return a;
+  };
+  // Enough pixels, too little area (fx large: small footprints).
+  const sensor::Scan small = synthetic_scan(truth, 1200, 400.0);
+  const Visibility a = visible_features(small, truth, minimum);
+  EXPECT_EQ(a.wall_pixels[2], 1200u);  // the floor: normal +height
+  EXPECT_NEAR(a.wall_area[2], area_of(small, 1), 1e-12);
+  EXPECT_LT(a.wall_area[2], 0.15);
+  EXPECT_FALSE(a.tunnel);
+  // Area enough, too few pixels (fx small: large footprints).
+  const sensor::Scan few = synthetic_scan(truth, 900, 40.0);
+  const Visibility b = visible_features(few, truth, minimum);
+  EXPECT_GT(b.wall_area[2], 0.15);
+  EXPECT_EQ(b.wall_pixels[2], 900u);
+  EXPECT_FALSE(b.tunnel);
+  // Both enough: visible.
+  const Visibility c = visible_features(synthetic_scan(truth, 1200, 40.0), truth, minimum);
+  EXPECT_TRUE(c.tunnel);
+}
+
 TEST(Scoring, ManholeAgainstTheNearestTrueManhole) {
   std::vector<world::GtManhole> truth(2);
   truth[0].centre = Vec3(2, 0, 0.75);
@@ -114,7 +178,7 @@ TEST(Scoring, ManholeAgainstTheNearestTrueManhole) {
 }
 
 TEST(Scoring, VisibilityFromTheScansLabels) {
-  const double min_area = TunnelParams{}.min_wall_area;
+  const WallMinimum min_area;  // the pipeline's defaults
   const auto down = test::detect_default_view("girder_b");
   const Visibility a = visible_features(down.scan, down.scene.truth, min_area);
   EXPECT_TRUE(a.tunnel);

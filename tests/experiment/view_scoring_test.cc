@@ -35,6 +35,20 @@ struct Harness {
                  detection, 1) {}
 };
 
+TEST(ViewScoring, TheWallMinimumIsThePipelinesOwn) {
+  perception::PerceptionParams perception;
+  perception.planes.min_inliers = 1234;
+  detection::DetectionParams detection;
+  detection.tunnel.min_wall_area = 0.2;
+  const detection::WallMinimum m = wall_minimum(perception, detection);
+  EXPECT_EQ(m.pixels, 1234u);
+  EXPECT_EQ(m.area, 0.2);
+  // The defaults agree with the pipeline's defaults.
+  const detection::WallMinimum d = wall_minimum({}, {});
+  EXPECT_EQ(d.pixels, detection::WallMinimum{}.pixels);
+  EXPECT_EQ(d.area, detection::WallMinimum{}.area);
+}
+
 // Two diaphragms on the centre line: a 0.4 x 0.5 m hole at x = 3 m and a 0.5 x 0.7 m hole at
 // x = 3.6 m. From x = 1 m the far one's ring lies just outside the near hole's outline: its rays
 // hit the near plate, so the far manhole is hidden, and only the near one is in view.
