@@ -33,6 +33,16 @@ std::optional<Vec3> lowest_point_on_cut(const Vec3& c, const Mat3& L, const Vec3
   return c + L * u;
 }
 
+// Keeps in `best` the depth of `point` past `plane` when it is the smallest so far.
+void keep_deepest(SurfaceDepth& best, const GtPlane& plane, const Vec3& point) {
+  const double depth = plane.signed_distance(point);
+  if (depth < best.depth) {
+    best.depth = depth;
+    best.plane_id = plane.id;
+    best.deepest = point;
+  }
+}
+
 }  // namespace
 
 SurfaceDepth depth_past_plane(const EllipsoidBody& body, const GtPlane& plane) {
@@ -77,12 +87,7 @@ SurfaceDepth TunnelWalls::deepest(const EllipsoidBody& body) const {
       if (!cut) continue;
       point = *cut;
     }
-    const double depth = plate.plane.signed_distance(point);
-    if (depth < best.depth) {
-      best.depth = depth;
-      best.plane_id = plate.plane.id;
-      best.deepest = point;
-    }
+    keep_deepest(best, plate.plane, point);
   }
   return best;
 }
@@ -92,12 +97,7 @@ SurfaceDepth TunnelWalls::at(const Vec3& point) const {
   const double s = axis_.dot(point - origin_);
   for (const Plate& plate : plates_) {
     if (s < plate.axial_min || s > plate.axial_max) continue;
-    const double depth = plate.plane.signed_distance(point);
-    if (depth < best.depth) {
-      best.depth = depth;
-      best.plane_id = plate.plane.id;
-      best.deepest = point;
-    }
+    keep_deepest(best, plate.plane, point);
   }
   return best;
 }

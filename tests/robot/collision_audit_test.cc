@@ -198,15 +198,6 @@ TEST(CollisionAudit, AClosedUserMeshWithSolidWallsIsAuditedFromItsSidecar) {
   world::TriangleMesh mesh;
   world::MeshBuilder build(mesh);
   world::GroundTruth truth;
-  const auto add_box = [&build](const Vec3& lo, const Vec3& hi, std::uint16_t part) {
-    const auto corner = [&](int i) {
-      return Vec3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
-    };
-    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& f : faces)
-      build.add_quad(corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3]), part);
-  };
   struct Slab {
     const char* name;
     Vec3 normal;
@@ -230,7 +221,7 @@ TEST(CollisionAudit, AClosedUserMeshWithSolidWallsIsAuditedFromItsSidecar) {
     face.v_axis = s.normal.cross(Vec3::UnitX());
     face.half_size = Vec2(length / 2, 1.2);
     const int id = truth.add_part(s.name, world::PartKind::kWallPlate, face);
-    add_box(s.lo, s.hi, static_cast<std::uint16_t>(id));
+    test::add_box(build, s.lo, s.hi, static_cast<std::uint16_t>(id));
   }
   world::GtTunnel tunnel;
   tunnel.centre = Vec3(length / 2, 0, height / 2);

@@ -22,17 +22,6 @@ world::TriangleMesh plate_at(double z) {
   return mesh;
 }
 
-// A closed box between `lo` and `hi`.
-void add_box(world::MeshBuilder& build, const Vec3& lo, const Vec3& hi, std::uint16_t part) {
-  const auto corner = [&](int i) {
-    return Vec3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
-  };
-  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : faces)
-    build.add_quad(corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3]), part);
-}
-
 const Proximity* find_pair(const CollisionReport& report, int a, int b) {
   for (const Proximity& p : report.near) {
     if (p.link_a == a && p.link_b == b) return &p;
@@ -191,7 +180,7 @@ TEST(CollisionWorld, SweptMotionThroughAThinPlateIsCaught) {
   const RobotModel model = test::climber();
   world::TriangleMesh mesh = plate_at(0.0);
   world::MeshBuilder build(mesh);
-  add_box(build, Vec3(0.45, -0.0025, 0.4), Vec3(1.5, 0.0025, 1.2), 2);
+  test::add_box(build, Vec3(0.45, -0.0025, 0.4), Vec3(1.5, 0.0025, 1.2), 2);
   CollisionWorld world(model, mesh);
   const JointVector start = q_from_degrees({-40, 0, 0, 45, 50, 0, 0});
   const JointVector dq = q_from_degrees({80, 0, 0, 0, 0, 0, 0});

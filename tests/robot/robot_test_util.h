@@ -7,6 +7,7 @@
 #include <string>
 
 #include "robot/robot_model.h"
+#include "world/mesh.h"
 #include "support/error_matchers.h"
 #include "support/test_support.h"
 
@@ -30,6 +31,18 @@ inline std::string replace_once(const std::string& text, const std::string& from
   EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "'" << from << "' found twice";
   if (at == std::string::npos) return text;
   return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
+// A closed box between `lo` and `hi`, its faces wound outwards.
+inline void add_box(world::MeshBuilder& build, const Vec3& lo, const Vec3& hi,
+                    std::uint16_t part) {
+  const auto corner = [&](int i) {
+    return Vec3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+  };
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces)
+    build.add_quad(corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3]), part);
 }
 
 // 1-based line of the first occurrence of `needle` in `text`.
