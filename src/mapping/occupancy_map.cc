@@ -1,0 +1,340 @@
+#include "mapping/occupancy_map.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace sfnn::mapping {
+namespace {
+
+float log_odds_of(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
+
+// The cells a segment from `a` to `b` (grid coordinates: cell units from the grid's origin)
+// crosses, in order, by Amanatides and Woo's traversal: visit(cell) for each cell before the one
+// holding `b`; a visit that returns false stops the walk. Returns true when the walk reached the
+// cell holding `b`, which is then in `*end`.
+template <typename Visit>
+bool traverse(const Vec3& a, const Vec3& b, Visit&& visit, CellIndex* end) {
+  CellIndex c(static_cast<int>(std::floor(a.x())), static_cast<int>(std::floor(a.y())),
+              static_cast<int>(std::floor(a.z())));
+  *end = CellIndex(static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y())),
+                   static_cast<int>(std::floor(b.z())));
+  const Vec3 d = b - a;
+  int step[3];
+  double t_max[3];
+  double t_delta[3];
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] > 0) {
+      step[k] = 1;
+      t_delta[k] = 1.0 / d[k];
+      t_max[k] = (c[k] + 1 - a[k]) * t_delta[k];
+    } else if (d[k] < 0) {
+      step[k] = -1;
+      t_delta[k] = -1.0 / d[k];
+      t_max[k] = (a[k] - c[k]) * t_delta[k];
+    } else {
+      step[k] = 0;
+      t_delta[k] = std::numeric_limits<double>::infinity();
+      t_max[k] = std::numeric_limits<double>::infinity();
+    }
+  }
+  // Each step crosses one cell face, so the walk takes exactly this many steps.
+  const int steps =
+      std::abs(end->x() - c.x()) + std::abs(end->y() - c.y()) + std::abs(end->z() - c.z());
+  for (int n = 0; n < steps; ++n) {
+    if (!visit(c)) return false;
+    const int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2)
+                                      : (t_max[1] < t_max[2] ? 1 : 2);
+    c[k] += step[k];
+    t_max[k] += t_delta[k];
+  }
+  return true;
+}
+
+}  // namespace
+
+const char* to_string(CellState state) {
+  switch (state) {
+    case CellState::kUnknown:
+      return "unknown";
+    case CellState::kFree:
+      return "free";
+    case CellState::kOccupied:
+      return "occupied";
+  }
+  return "?";
+}
+
+std::string MapParams::check() const {
+  if (!(resolution >= 0.002 && resolution <= 1.0)) return "resolution must be 0.002 to 1 m";
+  if (!(margin >= 0.0 && margin <= 10.0)) return "margin must be 0 to 10 m";
+  const auto probability = [](double p) { return p > 0.0 && p < 1.0; };
+  if (!probability(p_hit) || !probability(p_miss) || !probability(p_min) ||
+      !probability(p_max) || !probability(p_occupied)) {
+    return "probabilities must lie strictly between 0 and 1";
+  }
+  if (!(p_hit > 0.5)) return "p_hit must be above 0.5 (a hit is evidence of occupancy)";
+  if (!(p_miss < 0.5)) return "p_miss must be below 0.5 (a miss is evidence of free space)";
+  if (!(p_min < p_occupied && p_occupied < p_max)) return "p_min < p_occupied < p_max is needed";
+  if (ray_stride < 1 || ray_stride > 64) return "ray_stride must be 1 to 64";
+  return "";
+}
+
+MapParams read_map_params(const ConfigNode& node) {
+  const MapReader map(node);
+  MapParams p;
+  p.resolution = map.number_or("resolution", NumberRule::between(0.002, 1.0, "metres"),
+                               p.resolution);
+  p.margin = map.number_or("margin", NumberRule::between(0.0, 10.0, "metres"), p.margin);
+  const NumberRule probability{"a probability strictly between 0 and 1", 0.0, 1.0, true, true};
+  p.p_hit = map.number_or("p_hit", probability, p.p_hit);
+  p.p_miss = map.number_or("p_miss", probability, p.p_miss);
+  p.p_min = map.number_or("p_min", probability, p.p_min);
+  p.p_max = map.number_or("p_max", probability, p.p_max);
+  p.p_occupied = map.number_or("p_occupied", probability, p.p_occupied);
+  p.ray_stride = static_cast<int>(
+      map.integer_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.ray_stride));
+  map.finish();
+  // Name the key at fault: the first given key that the failed rule involves.
+  const auto fail_on = [&map, &node](std::initializer_list<const char*> keys, const std::string& what) {
+    for (const char* key : keys) {
+      if (map.has(key)) map.get(key).fail(what);
+    }
+    node.fail(what);
+  };
+  if (!(p.p_hit > 0.5)) fail_on({"p_hit"}, "p_hit must be above 0.5 (a hit is evidence of occupancy)");
+  if (!(p.p_miss < 0.5)) fail_on({"p_miss"}, "p_miss must be below 0.5 (a miss is evidence of free space)");
+  if (!(p.p_min < p.p_occupied && p.p_occupied < p.p_max)) {
+    fail_on({"p_occupied", "p_min", "p_max"}, "p_min < p_occupied < p_max is needed");
+  }
+  return p;
+}
+
+OccupancyMap::OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& params)
+    : params_(params) {
+  const std::string problem = params.check();
+  if (!problem.empty()) throw std::invalid_argument("MapParams: " + problem);
+  if (bounds.isEmpty()) throw std::invalid_argument("OccupancyMap: empty bounds");
+  const double r = params.resolution;
+  origin_ = bounds.min() - Vec3::Constant(params.margin);
+  const Vec3 span = bounds.sizes() + Vec3::Constant(2 * params.margin);
+  double cells = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    dims_[k] = std::max(1, static_cast<int>(std::ceil(span[k] / r - 1e-9)));
+    cells *= dims_[k];
+  }
+  if (cells > 2147483647.0) {
+    throw std::invalid_argument("OccupancyMap: " + std::to_string(cells) +
+                                " cells is more than 2^31; use coarser cells");
+  }
+  for (int k = 0; k < 3; ++k) blocks_[k] = (dims_[k] + kBlock - 1) / kBlock;
+  const auto n = static_cast<std::size_t>(cells);
+  l_hit_ = log_odds_of(params.p_hit);
+  l_miss_ = log_odds_of(params.p_miss);
+  l_min_ = log_odds_of(params.p_min);
+  l_max_ = log_odds_of(params.p_max);
+  l_occupied_ = log_odds_of(params.p_occupied);
+  log_odds_.assign(n, 0.0f);
+  state_.assign(n, CellState::kUnknown);
+  block_non_free_.assign(static_cast<std::size_t>(blocks_.prod()), 0);
+  for (int z = 0; z < dims_.z(); ++z) {
+    for (int y = 0; y < dims_.y(); ++y) {
+      for (int x = 0; x < dims_.x(); ++x) ++block_non_free_[block_of(CellIndex(x, y, z))];
+    }
+  }
+  free_mark_.reset(new std::atomic<std::uint8_t>[n]);
+  hit_mark_.reset(new std::atomic<std::uint8_t>[n]);
+  for (std::size_t i = 0; i < n; ++i) {
+    free_mark_[i].store(0, std::memory_order_relaxed);
+    hit_mark_[i].store(0, std::memory_order_relaxed);
+  }
+}
+
+OccupancyMap::~OccupancyMap() = default;
+
+bool OccupancyMap::in_grid(const CellIndex& c) const {
+  return c.x() >= 0 && c.y() >= 0 && c.z() >= 0 && c.x() < dims_.x() && c.y() < dims_.y() &&
+         c.z() < dims_.z();
+}
+
+bool OccupancyMap::contains(const Vec3& p) const { return in_grid(cell_of(p)); }
+
+CellIndex OccupancyMap::cell_of(const Vec3& p) const {
+  const Vec3 g = (p - origin_) / params_.resolution;
+  // Clamped so that far-away or non-finite points give an index outside the grid, not overflow.
+  const auto to_int = [](double v) {
+    if (!(v > -1e9)) return -1000000000;
+    if (!(v < 1e9)) return 1000000000;
+    return static_cast<int>(std::floor(v));
+  };
+  return CellIndex(to_int(g.x()), to_int(g.y()), to_int(g.z()));
+}
+
+Vec3 OccupancyMap::centre_of(const CellIndex& c) const {
+  return origin_ + (c.cast<double>() + Vec3::Constant(0.5)) * params_.resolution;
+}
+
+CellState OccupancyMap::state(const CellIndex& c) const {
+  return in_grid(c) ? state_[linear(c)] : CellState::kUnknown;
+}
+
+float OccupancyMap::log_odds(const CellIndex& c) const {
+  return in_grid(c) ? log_odds_[linear(c)] : 0.0f;
+}
+
+void OccupancyMap::set_state(std::size_t index, const CellIndex& c, CellState next) {
+  const CellState before = state_[index];
+  if (before == next) return;
+  state_[index] = next;
+  const bool was_free = before == CellState::kFree;
+  const bool is_free = next == CellState::kFree;
+  if (was_free != is_free) {
+    std::uint16_t& count = block_non_free_[block_of(c)];
+    count = static_cast<std::uint16_t>(is_free ? count - 1 : count + 1);
+  }
+}
+
+void OccupancyMap::integrate(const sensor::DepthImage& image, int threads) {
+  const auto& k = image.intrinsics;
+  if (image.depth.size() != k.pixel_count()) {
+    throw std::invalid_argument("OccupancyMap::integrate: depth buffer does not match the image");
+  }
+  const double r = params_.resolution;
+  const Vec3 eye = image.X_WC.translation();
+  const Mat3 R = image.X_WC.linear();
+  const Vec3 eye_grid = (eye - origin_) / r;
+  const int stride = params_.ray_stride;
+  const int rows = (k.height + stride - 1) / stride;
+  // Every cell a ray can reach lies in the box around the eye and the far corners of the view.
+  Eigen::AlignedBox3d reach(eye);
+  for (const double u : {0.0, k.width - 1.0}) {
+    for (const double v : {0.0, k.height - 1.0}) reach.extend(eye + R * (k.ray(u, v) * k.max_range));
+  }
+  const CellIndex lo = cell_of(reach.min()).cwiseMax(CellIndex::Zero());
+  const CellIndex hi = cell_of(reach.max()).cwiseMin(dims_ - CellIndex::Ones());
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for num_threads(team) schedule(dynamic, 4)
+  for (int row = 0; row < rows; ++row) {
+    const int v = row * stride;
+    for (int u = 0; u < k.width; u += stride) {
+      const float depth = image.depth[static_cast<std::size_t>(v) * k.width + u];
+      if (!(depth > 0.0f) || depth > k.max_range) continue;  // no reading: no evidence
+      const Vec3 hit = eye + R * (k.ray(u, v) * static_cast<double>(depth));
+      const Vec3 hit_grid = (hit - origin_) / r;
+      CellIndex last;
+      const bool reached = traverse(eye_grid, hit_grid, [&](const CellIndex& c) {
+        if (!in_grid(c)) return false;
+        free_mark_[linear(c)].store(1, std::memory_order_relaxed);
+        return true;
+      }, &last);
+      if (reached && in_grid(last)) hit_mark_[linear(last)].store(1, std::memory_order_relaxed);
+    }
+  }
+  apply_marks(lo, hi, team);
+}
+
+void OccupancyMap::apply_marks(const CellIndex& lo, const CellIndex& hi, int threads) {
+  // Whole blocks of z per thread, so that no two threads update one block's count.
+  const int first_block = lo.z() / kBlock, last_block = hi.z() / kBlock;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int bz = first_block; bz <= last_block; ++bz) {
+    const int z0 = std::max(lo.z(), bz * kBlock), z1 = std::min(hi.z(), bz * kBlock + kBlock - 1);
+    for (int z = z0; z <= z1; ++z) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          const CellIndex c(x, y, z);
+          const std::size_t i = linear(c);
+          const bool hit = hit_mark_[i].load(std::memory_order_relaxed) != 0;
+          const bool crossed = free_mark_[i].load(std::memory_order_relaxed) != 0;
+          if (!hit && !crossed) continue;
+          float& l = log_odds_[i];
+          l = hit ? std::min(l + l_hit_, l_max_) : std::max(l + l_miss_, l_min_);
+          set_state(i, c, l > l_occupied_ ? CellState::kOccupied : CellState::kFree);
+          hit_mark_[i].store(0, std::memory_order_relaxed);
+          free_mark_[i].store(0, std::memory_order_relaxed);
+        }
+      }
+    }
+  }
+}
+
+int OccupancyMap::unknown_crossings(const Vec3& origin, const Vec3& direction,
+                                    double max_range) const {
+  const double r = params_.resolution;
+  const Vec3 a = (origin - origin_) / r;
+  const Vec3 b = (origin + direction * max_range - origin_) / r;
+  int unknown = 0;
+  CellIndex last;
+  const bool reached = traverse(a, b, [&](const CellIndex& c) {
+    if (!in_grid(c)) return false;
+    const CellState s = state_[linear(c)];
+    if (s == CellState::kOccupied) return false;
+    unknown += s == CellState::kUnknown;
+    return true;
+  }, &last);
+  if (reached && in_grid(last) && state_[linear(last)] == CellState::kUnknown) ++unknown;
+  return unknown;
+}
+
+std::array<std::size_t, 3> OccupancyMap::counts() const {
+  std::array<std::size_t, 3> n{};
+  for (const CellState s : state_) ++n[static_cast<std::size_t>(s)];
+  return n;
+}
+
+std::string OccupancyMap::ply(bool frontier) const {
+  struct Vertex {
+    float x, y, z;
+    std::uint8_t r, g, b;
+  };
+  std::vector<Vertex> vertices;
+  const auto add = [&](const CellIndex& c, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    const Vec3 p = centre_of(c);
+    vertices.push_back(
+        {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()), r, g, b});
+  };
+  for (int z = 0; z < dims_.z(); ++z) {
+    for (int y = 0; y < dims_.y(); ++y) {
+      for (int x = 0; x < dims_.x(); ++x) {
+        const CellIndex c(x, y, z);
+        const CellState s = state_[linear(c)];
+        if (s == CellState::kOccupied) {
+          add(c, 160, 160, 160);
+        } else if (frontier && s == CellState::kUnknown) {
+          bool next_to_free = false;
+          for (int k = 0; k < 3 && !next_to_free; ++k) {
+            for (const int d : {-1, 1}) {
+              CellIndex n = c;
+              n[k] += d;
+              if (in_grid(n) && state_[linear(n)] == CellState::kFree) next_to_free = true;
+            }
+          }
+          if (next_to_free) add(c, 255, 140, 0);
+        }
+      }
+    }
+  }
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment sfnn-bench occupancy map, " +
+                    std::to_string(params_.resolution) +
+                    " m cells: occupied grey, unknown frontier orange\nelement vertex " +
+                    std::to_string(vertices.size()) +
+                    "\nproperty float x\nproperty float y\nproperty float z\n"
+                    "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  for (const Vertex& v : vertices) {
+    char bytes[15];
+    std::memcpy(bytes, &v.x, 4);
+    std::memcpy(bytes + 4, &v.y, 4);
+    std::memcpy(bytes + 8, &v.z, 4);
+    bytes[12] = static_cast<char>(v.r);
+    bytes[13] = static_cast<char>(v.g);
+    bytes[14] = static_cast<char>(v.b);
+    out.append(bytes, sizeof bytes);
+  }
+  return out;
+}
+
+}  // namespace sfnn::mapping

@@ -1,0 +1,186 @@
+#pragma once
+
+// The robot's occupancy map: a dense grid of cubic cells, each unknown, free or occupied, built
+// from its own depth images only. A scan is integrated by 3D DDA (Amanatides and Woo 1987) along
+// the ray of every (ray_stride-th) pixel, with OctoMap's sensor model (Hornung et al. 2013):
+// log-odds updates, clamped, each cell updated once per scan (a hit wins over a miss in the same
+// scan), so that one noisy scan can neither erase a wall nor punch a hole in it.
+//
+// What a pixel says:
+// - a valid reading at depth d: the cells from the camera centre to the hit are free (the space
+//   before the 0.4 m near range included: light crossed it), the cell of the hit is occupied;
+// - no reading (0): nothing. A structured-light camera drops pixels on grazing or rusty surfaces
+//   and on surfaces nearer than its near range, so an invalid pixel is no evidence of free space;
+//   carving it to the far range would punch holes in the walls the camera sees at grazing
+//   incidence.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/types.h"
+#include "sensor/scan.h"
+
+namespace sfnn::mapping {
+
+enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+const char* to_string(CellState state);
+
+struct MapParams {
+  // Cell edge, m. 0.02 m against the 0.07 m semi-axes of the links' ellipsoids: eq. 13 tests
+  // cell centres, and a surface through a cell lies within half its diagonal (0.017 m) of the
+  // centre, so the safety check grows each ellipsoid by that much (a quarter of its smallest
+  // semi-axis at this size, two thirds at 0.05 m, which would keep the 1.3 m robot from most of a
+  // 1.5 m tunnel).
+  double resolution = 0.02;
+  // The grid spans the environment's bounds grown by this much, m.
+  double margin = 0.2;
+  // OctoMap's default sensor model: probability of a cell given a hit / a miss, the clamping
+  // bounds and the occupancy threshold.
+  double p_hit = 0.7;
+  double p_miss = 0.4;
+  double p_min = 0.12;
+  double p_max = 0.97;
+  double p_occupied = 0.5;
+  // Every ray_stride-th pixel of every ray_stride-th row is integrated. A 0.02 m cell facing the
+  // camera spans at least 3.3 pixels anywhere within 3.5 m, so a stride of 2 still sends a ray
+  // into every such cell, for a quarter of the work. (On a wall seen at grazing incidence, below
+  // about 15 degrees, even neighbouring pixels land more than a cell apart; the cells between
+  // stay unknown or are freed by the rays that pass them, and what lies behind stays unknown.)
+  int ray_stride = 2;
+
+  // "" when usable, else what is wrong.
+  std::string check() const;
+};
+MapParams read_map_params(const ConfigNode& node);
+
+// Integer cell coordinates.
+using CellIndex = Eigen::Vector3i;
+
+class OccupancyMap {
+ public:
+  // A grid over `bounds` grown by params.margin. Throws std::invalid_argument for bad params or
+  // a grid of more than 2^31 cells.
+  OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& params = {});
+  ~OccupancyMap();
+  OccupancyMap(const OccupancyMap&) = delete;
+  OccupancyMap& operator=(const OccupancyMap&) = delete;
+
+  const MapParams& params() const { return params_; }
+  double resolution() const { return params_.resolution; }
+  const Vec3& origin() const { return origin_; }  // corner of cell (0, 0, 0)
+  const CellIndex& dims() const { return dims_; }
+  std::size_t cell_count() const { return state_.size(); }
+
+  // Integrates one depth image taken from image.X_WC. threads <= 0: OpenMP's default. The map
+  // afterwards is the same for any thread count.
+  void integrate(const sensor::DepthImage& image, int threads = 0);
+
+  // Marks as free, with the clamped free log-odds, every cell whose centre satisfies `inside`
+  // among the cells overlapping `box` (prior knowledge: where the robot's body is or has been).
+  template <typename Inside>
+  void mark_free(const Eigen::AlignedBox3d& box, Inside&& inside);
+
+  // Queries. Points outside the grid are unknown.
+  bool contains(const Vec3& p) const;
+  CellIndex cell_of(const Vec3& p) const;  // may be outside the grid
+  Vec3 centre_of(const CellIndex& c) const;
+  bool in_grid(const CellIndex& c) const;
+  CellState state(const CellIndex& c) const;
+  CellState state_at(const Vec3& p) const { return state(cell_of(p)); }
+  float log_odds(const CellIndex& c) const;
+
+  // Calls visit(centre, state) for every cell that is not free among those overlapping `box`
+  // (cells outside the grid count as unknown and are visited too); stops early when visit
+  // returns false. For the safety check of eq. 13.
+  template <typename Visit>
+  void for_each_non_free(const Eigen::AlignedBox3d& box, Visit&& visit) const;
+
+  // Unknown cells a ray from `origin` along unit `direction` crosses before the first occupied
+  // cell or `max_range` (NN's information gain). Cells outside the grid end the ray.
+  int unknown_crossings(const Vec3& origin, const Vec3& direction, double max_range) const;
+
+  std::array<std::size_t, 3> counts() const;  // unknown, free, occupied
+
+  // Binary PLY of the occupied cells' centres (grey) and, with `frontier`, the unknown cells
+  // next to a free cell (orange), as a point cloud MeshLab, CloudCompare and Open3D open.
+  std::string ply(bool frontier) const;
+
+ private:
+  static constexpr int kBlock = 8;  // cells per block edge, for skipping free space
+
+  std::size_t linear(const CellIndex& c) const {
+    return (static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x();
+  }
+  std::size_t block_of(const CellIndex& c) const {
+    return (static_cast<std::size_t>(c.z() / kBlock) * blocks_.y() + c.y() / kBlock) *
+               blocks_.x() +
+           c.x() / kBlock;
+  }
+  void set_state(std::size_t index, const CellIndex& c, CellState next);
+  void apply_marks(const CellIndex& lo, const CellIndex& hi, int threads);
+
+  MapParams params_;
+  Vec3 origin_ = Vec3::Zero();
+  CellIndex dims_ = CellIndex::Zero();
+  CellIndex blocks_ = CellIndex::Zero();
+  float l_hit_ = 0, l_miss_ = 0, l_min_ = 0, l_max_ = 0, l_occupied_ = 0;
+  std::vector<float> log_odds_;
+  std::vector<CellState> state_;
+  std::vector<std::uint16_t> block_non_free_;  // cells of each block that are not free
+  // Marks of the scan being integrated, set by any thread (relaxed stores of a constant).
+  std::unique_ptr<std::atomic<std::uint8_t>[]> free_mark_;
+  std::unique_ptr<std::atomic<std::uint8_t>[]> hit_mark_;
+};
+
+// ---------------------------------------------------------------------------------------------
+
+template <typename Inside>
+void OccupancyMap::mark_free(const Eigen::AlignedBox3d& box, Inside&& inside) {
+  const CellIndex lo = cell_of(box.min()).cwiseMax(CellIndex::Zero());
+  const CellIndex hi = cell_of(box.max()).cwiseMin(dims_ - CellIndex::Ones());
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const CellIndex c(x, y, z);
+        if (!inside(centre_of(c))) continue;
+        const std::size_t i = linear(c);
+        log_odds_[i] = l_min_;
+        set_state(i, c, CellState::kFree);
+      }
+    }
+  }
+}
+
+template <typename Visit>
+void OccupancyMap::for_each_non_free(const Eigen::AlignedBox3d& box, Visit&& visit) const {
+  const CellIndex lo = cell_of(box.min());
+  const CellIndex hi = cell_of(box.max());
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      int x = lo.x();
+      while (x <= hi.x()) {
+        const CellIndex c(x, y, z);
+        if (!in_grid(c)) {
+          if (!visit(centre_of(c), CellState::kUnknown)) return;
+          ++x;
+          continue;
+        }
+        // A block with no non-free cell is skipped to its end along x.
+        if (block_non_free_[block_of(c)] == 0) {
+          x = (x / kBlock + 1) * kBlock;
+          continue;
+        }
+        const CellState s = state_[linear(c)];
+        if (s != CellState::kFree && !visit(centre_of(c), s)) return;
+        ++x;
+      }
+    }
+  }
+}
+
+}  // namespace sfnn::mapping

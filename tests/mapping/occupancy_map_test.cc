@@ -1,0 +1,272 @@
+#include "mapping/occupancy_map.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "sensor/noise.h"
+#include "sensor/ray_caster.h"
+#include "support/error_matchers.h"
+#include "support/test_support.h"
+#include "world/scene.h"
+
+namespace sfnn::mapping {
+namespace {
+
+// A one-pixel camera at `eye` looking along +x with a reading at `depth` (0: none).
+sensor::DepthImage one_ray(const Vec3& eye, float depth, double max_range = 3.5) {
+  sensor::DepthImage image;
+  image.intrinsics = sensor::Intrinsics::from_horizontal_fov(1, 1, 0.1, 0.0, max_range);
+  image.X_WC = look_at(eye, eye + Vec3::UnitX());
+  image.depth = {depth};
+  return image;
+}
+
+// A 2 m x 0.1 m x 0.1 m row of 0.1 m cells along x, no margin.
+OccupancyMap row_map() {
+  MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  params.ray_stride = 1;
+  return OccupancyMap(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(2.0, 0.1, 0.1)), params);
+}
+
+TEST(OccupancyMap, AReadingFreesTheCellsBeforeItAndOccupiesItsOwn) {
+  OccupancyMap map = row_map();
+  ASSERT_EQ(map.dims(), CellIndex(20, 1, 1));
+  map.integrate(one_ray(Vec3(0.05, 0.05, 0.05), 0.6f), 1);  // hit at x = 0.65: cell 6
+  for (int x = 0; x < 6; ++x) EXPECT_EQ(map.state(CellIndex(x, 0, 0)), CellState::kFree) << x;
+  EXPECT_EQ(map.state(CellIndex(6, 0, 0)), CellState::kOccupied);
+  for (int x = 7; x < 20; ++x) EXPECT_EQ(map.state(CellIndex(x, 0, 0)), CellState::kUnknown) << x;
+  EXPECT_EQ(map.counts(), (std::array<std::size_t, 3>{13, 6, 1}));
+  // OctoMap's log-odds: one miss log(0.4 / 0.6), one hit log(0.7 / 0.3).
+  EXPECT_NEAR(map.log_odds(CellIndex(2, 0, 0)), std::log(0.4 / 0.6), 1e-6);
+  EXPECT_NEAR(map.log_odds(CellIndex(6, 0, 0)), std::log(0.7 / 0.3), 1e-6);
+  // Outside the grid everything is unknown.
+  EXPECT_EQ(map.state_at(Vec3(-1, 0, 0)), CellState::kUnknown);
+  EXPECT_EQ(map.state_at(Vec3(std::nan(""), 0, 0)), CellState::kUnknown);
+}
+
+TEST(OccupancyMap, NoReadingCarvesNothing) {
+  OccupancyMap map = row_map();
+  map.integrate(one_ray(Vec3(0.05, 0.05, 0.05), 0.0f), 1);
+  EXPECT_EQ(map.counts()[0], map.cell_count());
+}
+
+TEST(OccupancyMap, LogOddsAreClampedSoRepeatedHitsCanBeUndone) {
+  OccupancyMap map = row_map();
+  for (int k = 0; k < 20; ++k) map.integrate(one_ray(Vec3(0.05, 0.05, 0.05), 0.6f), 1);
+  EXPECT_NEAR(map.log_odds(CellIndex(6, 0, 0)), std::log(0.97 / 0.03), 1e-5);
+  EXPECT_NEAR(map.log_odds(CellIndex(2, 0, 0)), std::log(0.12 / 0.88), 1e-5);
+  // Clamped at 3.48, a wall cell takes 9 misses to turn free: the door opened.
+  int misses = 0;
+  while (map.state(CellIndex(6, 0, 0)) == CellState::kOccupied) {
+    map.integrate(one_ray(Vec3(0.05, 0.05, 0.05), 1.2f), 1);
+    ++misses;
+  }
+  EXPECT_EQ(misses, static_cast<int>(std::ceil(std::log(0.97 / 0.03) / -std::log(0.4 / 0.6))));
+}
+
+TEST(OccupancyMap, UnknownCrossingsStopAtTheFirstOccupiedCell) {
+  OccupancyMap map = row_map();
+  // Cells 0-4 known free (their centres below x = 0.5).
+  map.mark_free(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(0.49, 0.1, 0.1)),
+                [](const Vec3&) { return true; });
+  EXPECT_EQ(map.counts()[1], 5u);
+  const Vec3 eye(0.05, 0.05, 0.05);
+  // To x = 1.55: cells 0 to 15, of which 5 to 15 are unknown.
+  EXPECT_EQ(map.unknown_crossings(eye, Vec3::UnitX(), 1.5), 11);
+  // Past the grid's end the count stops at its last cell.
+  EXPECT_EQ(map.unknown_crossings(eye, Vec3::UnitX(), 5.0), 15);
+  // An occupied cell at 12 ends every ray there.
+  map.integrate(one_ray(Vec3(0.45, 0.05, 0.05), 0.8f), 1);  // frees 4-11, hits 12
+  EXPECT_EQ(map.state(CellIndex(12, 0, 0)), CellState::kOccupied);
+  EXPECT_EQ(map.unknown_crossings(eye, Vec3::UnitX(), 5.0), 0);
+  EXPECT_EQ(map.unknown_crossings(eye, -Vec3::UnitX(), 5.0), 0);  // cell 0 free, then outside
+}
+
+TEST(OccupancyMap, NonFreeCellsOfABoxAreVisitedAndFreeBlocksSkipped) {
+  MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  OccupancyMap map(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(2, 2, 2)), params);
+  // Everything free but a 2 x 1 x 1 patch.
+  map.mark_free(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(2, 2, 2)),
+                [](const Vec3& p) { return !(p.x() > 1.0 && p.x() < 1.2 && p.y() < 0.1 && p.z() < 0.1); });
+  std::vector<Vec3> seen;
+  map.for_each_non_free(Eigen::AlignedBox3d(Vec3(0.01, 0.01, 0.01), Vec3(1.99, 0.5, 0.5)),
+                        [&](const Vec3& centre, CellState state) {
+                          EXPECT_EQ(state, CellState::kUnknown);
+                          seen.push_back(centre);
+                          return true;
+                        });
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_TRUE(seen[0].isApprox(Vec3(1.05, 0.05, 0.05)));
+  EXPECT_TRUE(seen[1].isApprox(Vec3(1.15, 0.05, 0.05)));
+  // A box reaching outside the grid visits the outside cells as unknown.
+  int outside = 0;
+  map.for_each_non_free(Eigen::AlignedBox3d(Vec3(-0.15, 0.55, 0.55), Vec3(0.05, 0.65, 0.65)),
+                        [&](const Vec3& centre, CellState state) {
+                          outside += centre.x() < 0 && state == CellState::kUnknown;
+                          return true;
+                        });
+  EXPECT_EQ(outside, 2 * 2 * 2);
+}
+
+struct TunnelScan {
+  world::Scene scene;
+  sensor::Scan scan;
+};
+
+TunnelScan tunnel_scan(const std::string& noise = "none", std::uint64_t seed = 1) {
+  TunnelScan t;
+  t.scene = world::load_scene(test::source_path("scenes/lab_c.yaml"));  // 1.2 x 1.0 x 4 m
+  const sensor::RayCaster caster(t.scene.mesh);
+  t.scan = caster.render(sensor::Intrinsics::structure_sensor(),
+                         look_at(Vec3(0.5, 0.1, 0.45), Vec3(3.0, -0.1, 0.55)), 1);
+  sensor::make_noise_model(noise)->apply(t.scan, seed);
+  return t;
+}
+
+// The camera looks down lab_c: the space in front of the walls is free, the walls are occupied,
+// what lies behind them (and behind the camera) is unknown. lab_c's walls lie on cell
+// boundaries, so a wall's hits fill the cell on either side of its plane. The wall points are
+// within 2 m, where the rays of every second pixel meet even the side walls less than a cell
+// apart (farther, at under 15 degrees of incidence, they land more than a cell apart).
+TEST(OccupancyMap, ABoxTunnelScanIsFreeInsideOccupiedAtTheWallsUnknownBehind) {
+  const TunnelScan t = tunnel_scan();
+  OccupancyMap map(t.scene.mesh.bounds());
+  map.integrate(t.scan.image, 2);
+  const Vec3 eye = t.scan.image.X_WC.translation();
+  const double half = 0.5 * map.resolution();
+  int wall_points = 0, occupied = 0;
+  for (double x = 1.8; x <= 2.45; x += 0.1) {
+    // On each wall's plane, with the wall's inward normal.
+    const std::pair<Vec3, Vec3> walls[] = {{Vec3(x, 0.6, 0.5), -Vec3::UnitY()},
+                                           {Vec3(x, -0.6, 0.5), Vec3::UnitY()},
+                                           {Vec3(x, 0.0, 0.0), Vec3::UnitZ()},
+                                           {Vec3(x, 0.0, 1.0), -Vec3::UnitZ()}};
+    for (const auto& [p, inward] : walls) {
+      ++wall_points;
+      const bool hit = map.state_at(p + half * inward) == CellState::kOccupied ||
+                       map.state_at(p - half * inward) == CellState::kOccupied;
+      occupied += hit;
+      // Half way from the camera to the wall the rays crossed free space.
+      EXPECT_EQ(map.state_at(0.5 * (eye + p)), CellState::kFree) << p.transpose();
+      // Beyond the wall nothing is known.
+      EXPECT_EQ(map.state_at(p - 0.1 * inward), CellState::kUnknown) << p.transpose();
+    }
+  }
+  EXPECT_EQ(occupied, wall_points);
+  EXPECT_EQ(map.state_at(Vec3(0.2, 0.1, 0.45)), CellState::kUnknown);  // behind the camera
+  // The middle of the view sees the open end beyond the far range: no reading, no free space.
+  EXPECT_EQ(map.state_at(Vec3(2.0, 0.0, 0.5)), CellState::kUnknown);
+}
+
+TEST(OccupancyMap, TheMapIsTheSameForAnyThreadCount) {
+  const TunnelScan t = tunnel_scan("structured_light", 4);
+  OccupancyMap one(t.scene.mesh.bounds());
+  OccupancyMap two(t.scene.mesh.bounds());
+  one.integrate(t.scan.image, 1);
+  two.integrate(t.scan.image, 2);
+  ASSERT_EQ(one.cell_count(), two.cell_count());
+  std::size_t differ = 0;
+  for (int z = 0; z < one.dims().z(); ++z) {
+    for (int y = 0; y < one.dims().y(); ++y) {
+      for (int x = 0; x < one.dims().x(); ++x) {
+        const CellIndex c(x, y, z);
+        differ += one.state(c) != two.state(c) || one.log_odds(c) != two.log_odds(c);
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(one.ply(true), two.ply(true));
+}
+
+// Structured-light noise (axial noise, grazing and rust dropout, quantisation) neither erases a
+// wall the map knows nor punches holes in one it sees for the first time.
+TEST(OccupancyMap, ANoisyScanNeitherErasesNorPunchesAWall) {
+  const TunnelScan ideal = tunnel_scan();
+  OccupancyMap map(ideal.scene.mesh.bounds());
+  for (int k = 0; k < 3; ++k) map.integrate(ideal.scan.image, 2);
+  std::vector<CellIndex> wall;
+  for (int z = 0; z < map.dims().z(); ++z) {
+    for (int y = 0; y < map.dims().y(); ++y) {
+      for (int x = 0; x < map.dims().x(); ++x) {
+        if (map.state(CellIndex(x, y, z)) == CellState::kOccupied) wall.emplace_back(x, y, z);
+      }
+    }
+  }
+  ASSERT_GT(wall.size(), 1000u);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    map.integrate(tunnel_scan("structured_light", seed).scan.image, 2);
+  }
+  std::size_t erased = 0;
+  for (const CellIndex& c : wall) erased += map.state(c) != CellState::kOccupied;
+  EXPECT_EQ(erased, 0u);
+
+  // From scratch, one noisy scan: noise moves a wall's hits by a cell or so, but leaves no hole,
+  // a free wall cell with no occupied cell within two cells of it.
+  OccupancyMap fresh(ideal.scene.mesh.bounds());
+  fresh.integrate(tunnel_scan("structured_light", 7).scan.image, 2);
+  std::size_t holes = 0, seen = 0;
+  for (const CellIndex& c : wall) {
+    seen += fresh.state(c) == CellState::kOccupied;
+    if (fresh.state(c) != CellState::kFree) continue;
+    bool near_occupied = false;
+    for (int dz = -2; dz <= 2 && !near_occupied; ++dz) {
+      for (int dy = -2; dy <= 2 && !near_occupied; ++dy) {
+        for (int dx = -2; dx <= 2 && !near_occupied; ++dx) {
+          near_occupied = fresh.state(c + CellIndex(dx, dy, dz)) == CellState::kOccupied;
+        }
+      }
+    }
+    holes += !near_occupied;
+  }
+  EXPECT_LT(holes, wall.size() / 200) << holes << " of " << wall.size();
+  EXPECT_GT(seen, wall.size() / 2);
+}
+
+TEST(OccupancyMap, PlyHoldsTheOccupiedCellsAndTheFrontier) {
+  OccupancyMap map = row_map();
+  map.integrate(one_ray(Vec3(0.05, 0.05, 0.05), 0.6f), 1);
+  const std::string occupied = map.ply(false);
+  const std::string header_end = "end_header\n";
+  const std::size_t body = occupied.find(header_end) + header_end.size();
+  EXPECT_EQ(occupied.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  EXPECT_NE(occupied.find("element vertex 1\n"), std::string::npos);
+  ASSERT_EQ(occupied.size() - body, 15u);  // x, y, z floats and r, g, b bytes
+  float x = 0;
+  std::memcpy(&x, occupied.data() + body, 4);
+  EXPECT_FLOAT_EQ(x, 0.65f);
+  // No unknown cell touches a free one but cell 6 (occupied) blocks it: the frontier is empty
+  // on this row, since the only free cells' neighbours are free, occupied or outside.
+  EXPECT_NE(map.ply(true).find("element vertex 1\n"), std::string::npos);
+  map.mark_free(Eigen::AlignedBox3d(Vec3(1.0, 0, 0), Vec3(1.09, 0.1, 0.1)),
+                [](const Vec3&) { return true; });  // cell 10 free: 9 and 11 are frontier
+  EXPECT_NE(map.ply(true).find("element vertex 3\n"), std::string::npos);
+}
+
+TEST(OccupancyMap, ParamsAreReadStrictly) {
+  const MapParams p = read_map_params(
+      ConfigNode::parse_string("resolution: 0.05\nray_stride: 3\n", "map.yaml"));
+  EXPECT_EQ(p.resolution, 0.05);
+  EXPECT_EQ(p.ray_stride, 3);
+  EXPECT_EQ(p.p_hit, 0.7);
+  EXPECT_EQ(test::error_of([] {
+              read_map_params(ConfigNode::parse_string("p_hit: 0.4\n", "map.yaml"));
+            }),
+            "map.yaml:1:8: key 'p_hit': p_hit must be above 0.5 (a hit is evidence of occupancy)");
+  EXPECT_NE(test::error_of([] {
+              read_map_params(ConfigNode::parse_string("cells: 3\n", "map.yaml"));
+            }).find("cells"),
+            std::string::npos);
+  MapParams bad;
+  bad.resolution = 0.0;
+  EXPECT_THROW(OccupancyMap(Eigen::AlignedBox3d(Vec3::Zero(), Vec3::Ones()), bad),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sfnn::mapping
