@@ -155,4 +155,67 @@ Clearance min_algebraic_distance(const std::vector<PlacedEllipsoid>& ellipsoids,
   return best;
 }
 
+std::vector<bool> stationary_ellipsoids(const RobotModel& model) {
+  std::vector<bool> stationary(model.links().size(), false);
+  if (model.dof() < 1) return stationary;
+  // Link 1 is turned by joint 0 only. Its frame is the joint frame rotated about the axis, so the
+  // axis has the same coordinates in the link frame.
+  const Ellipsoid& e = model.ellipsoids()[1];
+  const Vec3 axis = model.joints()[0].axis.normalized();
+  const bool centred = (e.centre - e.centre.dot(axis) * axis).norm() < 1e-9;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(std::abs(axis[k]) - 1.0) > 1e-9) continue;  // the axis along link axis k
+    const double a = e.semi_axes[(k + 1) % 3], b = e.semi_axes[(k + 2) % 3];
+    stationary[1] = centred && std::abs(a - b) < 1e-12;
+  }
+  return stationary;
+}
+
+SelfCollisionCheck::SelfCollisionCheck(const RobotModel& model, double margin, int samples)
+    : ellipsoids_(model.ellipsoids()) {
+  // Points of the unit sphere on a Fibonacci spiral: even spacing, no randomness.
+  std::vector<Vec3> unit;
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < samples; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / samples;
+    const double r = std::sqrt(1.0 - z * z);
+    unit.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+  }
+  for (const Ellipsoid& e : ellipsoids_) {
+    grown_.push_back(e.semi_axes + Vec3::Constant(margin));
+    std::vector<Vec3> points;
+    for (const Vec3& u : unit) points.push_back(e.centre + e.semi_axes.cwiseProduct(u));
+    surface_.push_back(std::move(points));
+  }
+  const int links = static_cast<int>(ellipsoids_.size());
+  for (int a = 0; a < links; ++a) {
+    for (int b = a + 2; b < links; ++b) pairs_.emplace_back(a, b);
+  }
+}
+
+std::optional<std::pair<int, int>> SelfCollisionCheck::first_overlap(
+    const std::vector<Pose>& X_WL) const {
+  // Does a surface point of `from` lie inside `into` grown?
+  const auto pierces = [&](int from, int into) {
+    const Pose X = X_WL[static_cast<std::size_t>(into)].inverse() *
+                   X_WL[static_cast<std::size_t>(from)];
+    const Ellipsoid& e = ellipsoids_[static_cast<std::size_t>(into)];
+    const Vec3 inverse = grown_[static_cast<std::size_t>(into)].cwiseInverse();
+    // Cheap rejection: the two bounding spheres apart.
+    const Vec3 offset = X * ellipsoids_[static_cast<std::size_t>(from)].centre - e.centre;
+    if (offset.norm() > grown_[static_cast<std::size_t>(into)].maxCoeff() +
+                            ellipsoids_[static_cast<std::size_t>(from)].semi_axes.maxCoeff()) {
+      return false;
+    }
+    for (const Vec3& p : surface_[static_cast<std::size_t>(from)]) {
+      if ((X * p - e.centre).cwiseProduct(inverse).squaredNorm() < 1.0) return true;
+    }
+    return false;
+  };
+  for (const auto& [a, b] : pairs_) {
+    if (pierces(a, b) || pierces(b, a)) return std::make_pair(a, b);
+  }
+  return std::nullopt;
+}
+
 }  // namespace sfnn::robot

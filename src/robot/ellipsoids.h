@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -96,6 +98,29 @@ class PointGrid {
 // and an infinite distance.
 Clearance min_algebraic_distance(const std::vector<PlacedEllipsoid>& ellipsoids,
                                  const PointGrid& grid, double cap = 4.0);
+
+// Links whose ellipsoid no joint motion moves: the link is turned by one joint only, about an
+// axis through the ellipsoid's centre along which it is round (the base turret's yaw). Its
+// clearance is the same in every pose, so a safety check against a map need not test it.
+std::vector<bool> stationary_ellipsoids(const RobotModel& model);
+
+// The robot's own links against each other, by their ellipsoids: what the robot knows without
+// any map. Every non-adjacent pair (links a and b >= a + 2) is tested by points spread evenly on
+// each one's surface against the other grown by `margin` along its axes, so a shallow overlap
+// between two samples is caught too.
+class SelfCollisionCheck {
+ public:
+  explicit SelfCollisionCheck(const RobotModel& model, double margin = 0.01, int samples = 200);
+
+  // The first overlapping pair (a < b) for link poses X_WL, or nothing.
+  std::optional<std::pair<int, int>> first_overlap(const std::vector<Pose>& X_WL) const;
+
+ private:
+  std::vector<Ellipsoid> ellipsoids_;
+  std::vector<Vec3> grown_;  // semi-axes plus the margin
+  std::vector<std::vector<Vec3>> surface_;  // per link, points on its ellipsoid, link frame
+  std::vector<std::pair<int, int>> pairs_;
+};
 
 // ---------------------------------------------------------------------------------------------
 

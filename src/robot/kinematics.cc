@@ -1,5 +1,6 @@
 #include "robot/kinematics.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -52,6 +53,23 @@ Pose camera_pose(const RobotModel& model, const Pose& X_WB, const JointVector& q
 
 CameraRay camera_ray(const Pose& X_WC) {
   return CameraRay{X_WC.translation(), X_WC.linear().col(2)};
+}
+
+Eigen::VectorXd reach_per_joint(const RobotModel& model) {
+  // A point of link l > i is at most the joint offsets from link i + 1 to link l plus its
+  // ellipsoid's extent away from joint i's axis.
+  const auto& joints = model.joints();
+  const auto& ellipsoids = model.ellipsoids();
+  Eigen::VectorXd reach = Eigen::VectorXd::Zero(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    double offsets = 0.0;
+    for (int l = i + 1; l < static_cast<int>(ellipsoids.size()); ++l) {
+      const Ellipsoid& e = ellipsoids[static_cast<std::size_t>(l)];
+      reach[i] = std::max(reach[i], offsets + e.centre.norm() + e.semi_axes.maxCoeff());
+      if (l < model.dof()) offsets += joints[static_cast<std::size_t>(l)].X_PJ.translation().norm();
+    }
+  }
+  return reach;
 }
 
 JointVector q_from_degrees(const std::vector<double>& degrees) {

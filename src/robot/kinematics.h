@@ -30,6 +30,11 @@ struct CameraRay {
 };
 CameraRay camera_ray(const Pose& X_WC);
 
+// Bound on how far any point of the robot's ellipsoids moves per radian of each joint (m/rad):
+// for joint i, the farthest any ellipsoid it moves can lie from its axis, from the link offsets
+// and the ellipsoids. A motion dq moves no point farther than reach.dot(|dq|).
+Eigen::VectorXd reach_per_joint(const RobotModel& model);
+
 // Joint angles from degrees (CLI and YAML boundary).
 JointVector q_from_degrees(const std::vector<double>& degrees);
 std::vector<double> q_to_degrees(const JointVector& q);

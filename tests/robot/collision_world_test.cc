@@ -174,6 +174,37 @@ TEST(CollisionWorld, SelfContactAgreesWithEq13) {
   EXPECT_GT(contacts, 0);  // the sample does fold the robot onto itself
 }
 
+// The map-free self-collision check of the robot's side agrees with Bullet's ground truth: every
+// overlap Bullet measures is found, and no pair farther apart than the check's margin is.
+TEST(CollisionWorld, SelfCollisionCheckAgreesWithBullet) {
+  const RobotModel model = test::climber();
+  CollisionWorld world(model);
+  const double margin = 0.01;
+  const SelfCollisionCheck check(model, margin);
+  Rng rng(5);
+  int overlaps = 0, clear = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    JointVector q(7);
+    for (int i = 0; i < 7; ++i) {
+      q[i] = rng.uniform(model.joints()[static_cast<std::size_t>(i)].lower,
+                         model.joints()[static_cast<std::size_t>(i)].upper);
+    }
+    const CollisionReport report = world.check(Pose::Identity(), q);
+    const auto found = check.first_overlap(link_poses(model, Pose::Identity(), q));
+    const double nearest = report.min_distance;
+    if (nearest < 0.0) {
+      EXPECT_TRUE(found.has_value()) << "Bullet: " << nearest;
+      ++overlaps;
+    } else if (nearest > margin + 0.005) {
+      EXPECT_FALSE(found.has_value()) << "Bullet: " << nearest << " between " << found->first
+                                      << " and " << found->second;
+      ++clear;
+    }
+  }
+  EXPECT_GT(overlaps, 20);
+  EXPECT_GT(clear, 20);
+}
+
 // The hand sweeps across a 5 mm plate standing in its way, by turning the base yaw from -40 to
 // +40 deg: both end poses are clear of it, the middle of the motion is not.
 TEST(CollisionWorld, SweptMotionThroughAThinPlateIsCaught) {

@@ -202,5 +202,27 @@ TEST(Eq13, EmptyPointSet) {
   EXPECT_TRUE(min_algebraic_distance(placed, PointGrid(none)).safe());
 }
 
+TEST(Ellipsoids, OnlyTheBaseTurretIsStationary) {
+  const RobotModel model = test::climber();
+  const std::vector<bool> stationary = stationary_ellipsoids(model);
+  ASSERT_EQ(stationary.size(), 8u);
+  for (std::size_t l = 0; l < stationary.size(); ++l) EXPECT_EQ(stationary[l], l == 1) << l;
+  // The turret's ellipsoid really does not move with its yaw ...
+  const auto a = place_ellipsoids(model, link_poses(model, Pose::Identity(), JointVector::Zero(7)));
+  JointVector q = JointVector::Zero(7);
+  q[0] = 1.3;
+  const auto b = place_ellipsoids(model, link_poses(model, Pose::Identity(), q));
+  EXPECT_TRUE(a[0].centre.isApprox(b[0].centre));
+  EXPECT_TRUE((a[0].A.transpose() * a[0].A).isApprox(b[0].A.transpose() * b[0].A, 1e-6f));
+  // ... unless it sits off the axis or is not round about it.
+  RobotConfig config = test::climber_config();
+  config.ellipsoids[1].centre = Vec3(0.01, 0, 0.05);
+  config.ellipsoids[1].semi_axes = Vec3(0.09, 0.09, 0.075);  // still enclosing the turret
+  EXPECT_FALSE(stationary_ellipsoids(RobotModel::load(test::kClimberUrdf, config))[1]);
+  config = test::climber_config();
+  config.ellipsoids[1].semi_axes = Vec3(0.07, 0.08, 0.075);
+  EXPECT_FALSE(stationary_ellipsoids(RobotModel::load(test::kClimberUrdf, config))[1]);
+}
+
 }  // namespace
 }  // namespace sfnn::robot

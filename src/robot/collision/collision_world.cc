@@ -164,7 +164,7 @@ struct CollisionWorld::Impl {
       X.translation() = ellipsoid.centre;
       X_LE.push_back(X);
     }
-    compute_reach();
+    reach = robot::reach_per_joint(model);
   }
 
   void add_scene(const world::TriangleMesh& mesh) {
@@ -193,23 +193,6 @@ struct CollisionWorld::Impl {
     }
     for (int a = 0; a < links; ++a) {
       for (int b = a + 2; b < links; ++b) pairs.emplace_back(a, b);
-    }
-  }
-
-  // reach[i]: how far from joint i's axis any point moved by it can be. A point of link l > i is
-  // at most the joint offsets from link i + 1 to link l plus its ellipsoid's extent away.
-  void compute_reach() {
-    const auto& joints = model.joints();
-    const auto& ellipsoids = model.ellipsoids();
-    reach = Eigen::VectorXd::Zero(model.dof());
-    for (int i = 0; i < model.dof(); ++i) {
-      double offsets = 0.0;
-      for (int l = i + 1; l < static_cast<int>(ellipsoids.size()); ++l) {
-        const Ellipsoid& e = ellipsoids[static_cast<std::size_t>(l)];
-        reach[i] = std::max(reach[i], offsets + e.centre.norm() + e.semi_axes.maxCoeff());
-        if (l < model.dof())
-          offsets += joints[static_cast<std::size_t>(l)].X_PJ.translation().norm();
-      }
     }
   }
 
