@@ -17,6 +17,10 @@ scene:
       point: [1.0, 0.0, 0.0]   # on the floor, on the centre line
       normal: [0.0, 0.0, 1.0]
       heading_deg: 0     # robot forward = down the tunnel (+x)
+    - name: floor_before_manhole   # 1.5 m before the diaphragm, 3 m from the open start
+      point: [3.0, 0.0, 0.0]
+      normal: [0.0, 0.0, 1.0]
+      heading_deg: 0
   box_girder:
     tunnel:
       width: 1.8

@@ -12,6 +12,10 @@ scene:
       point: [0.6, 0.0, 0.0]   # on the floor, on the centre line
       normal: [0.0, 0.0, 1.0]
       heading_deg: 0     # robot forward = down the tunnel (+x)
+    - name: right_wall   # on the side wall, the robot's forward (the centre toe) into the tunnel
+      point: [1.5, -0.6, 0.5]
+      normal: [0.0, 1.0, 0.0]
+      heading_deg: 0
   box_girder:
     tunnel:
       width: 1.2

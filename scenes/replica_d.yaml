@@ -12,6 +12,10 @@ scene:
       point: [0.6, 0.0, 0.0]   # on the floor, on the centre line
       normal: [0.0, 0.0, 1.0]
       heading_deg: 0     # robot forward = down the tunnel (+x)
+    - name: floor_before_manhole   # 1 m before the manhole plate
+      point: [1.6, 0.0, 0.0]
+      normal: [0.0, 0.0, 1.0]
+      heading_deg: 0
   box_girder:
     tunnel:
       width: 1.4

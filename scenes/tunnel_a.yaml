@@ -16,6 +16,10 @@ scene:
       point: [1.0, 0.0, 0.0]   # on the floor, on the centre line
       normal: [0.0, 0.0, 1.0]
       heading_deg: 0     # robot forward = down the tunnel (+x)
+    - name: floor_mid        # half way along the tunnel: 5 m of tunnel on either side
+      point: [5.0, 0.0, 0.0]
+      normal: [0.0, 0.0, 1.0]
+      heading_deg: 0
   box_girder:
     tunnel:
       width: 1.8    # m, wall to wall (y)

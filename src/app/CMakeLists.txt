@@ -4,6 +4,7 @@ find_package(CLI11 CONFIG REQUIRED)
 set(SFNN_APP_SOURCES
   detect_command.cc
   detect_sweep_command.cc
+  explore_command.cc
   main.cc
   options.cc
   robot_command.cc

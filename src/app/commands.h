@@ -7,6 +7,7 @@ namespace sfnn::app {
 // Each subcommand adds itself to the application; its callback throws sfnn::Error on failure.
 void add_detect_command(CLI::App& app);
 void add_detect_sweep_command(CLI::App& app);
+void add_explore_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
 void add_scene_command(CLI::App& app);

@@ -1,0 +1,230 @@
+#include "experiment/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/random.h"
+#include "experiment/seeds.h"
+#include "experiment/view_pipeline.h"
+#include "robot/attachment.h"
+#include "robot/collision/collision_world.h"
+#include "robot/kinematics.h"
+#include "world/free_space.h"
+
+namespace sfnn::experiment {
+namespace {
+
+std::string relative_file(const MapReader& map, const std::string& key, const std::string& source) {
+  const auto node = map.find(key);
+  if (!node) return "";
+  return resolve_relative_to(source, node->to_string());
+}
+
+// A registered model's name, a noise file (relative to the scenario), or an inline `noise:` map.
+std::unique_ptr<sensor::NoiseModel> read_noise(const ConfigNode& node, const std::string& source) {
+  if (node.kind() != ConfigNode::Kind::kScalar) return sensor::read_noise_model(node);
+  const std::string text = node.to_string();
+  for (const std::string& name : sensor::noise_model_names()) {
+    if (text == name) return sensor::make_noise_model(name);
+  }
+  if (text.size() < 5 || text.substr(text.size() - 5) != ".yaml") {
+    node.to_choice(sensor::noise_model_names());  // fails naming the known models
+  }
+  const std::string file = resolve_relative_to(source, text);
+  require_readable_file(file, "noise config");
+  return sensor::load_noise_model(file);
+}
+
+Eigen::AlignedBox3d read_box(const ConfigNode& node) {
+  const MapReader map(node);
+  const Vec3 lo = map.vec3("min", NumberRule::any("metres"));
+  const Vec3 hi = map.vec3("max", NumberRule::any("metres"));
+  if ((hi.array() <= lo.array()).any()) {
+    map.get("max").fail_expected("a corner above 'min' on every axis");
+  }
+  map.finish();
+  return Eigen::AlignedBox3d(lo, hi);
+}
+
+}  // namespace
+
+Scenario read_scenario(const ConfigNode& root) {
+  const ConfigNode section = read_section(root, "scenario");
+  const MapReader map(section);
+  Scenario s;
+  s.source = root.file();
+  s.name = map.string("name");
+  s.scene_file = relative_file(map, "scene", s.source);
+  if (s.scene_file.empty()) map.get("scene", "the scene file");
+  s.urdf = relative_file(map, "robot", s.source);
+  if (s.urdf.empty()) map.get("robot", "the robot's URDF");
+  s.robot_config = relative_file(map, "robot_config", s.source);
+  s.base = map.string_or("base", "");
+  s.c_max = static_cast<int>(map.integer_or("c_max", NumberRule::between(1, 1000, "scans"), 20));
+  if (const auto stop = map.find("stop_on")) {
+    s.stop_on.tunnel = s.stop_on.manhole = false;
+    for (const ConfigNode& feature : stop->elements()) {
+      const std::string name = feature.to_choice({"tunnel", "manhole"});
+      (name == "tunnel" ? s.stop_on.tunnel : s.stop_on.manhole) = true;
+    }
+    if (!s.stop_on.tunnel && !s.stop_on.manhole) stop->fail_expected("at least one feature");
+  }
+  s.seed = static_cast<std::uint64_t>(
+      map.integer_or("seed", NumberRule::non_negative_integer("a seed"), 1));
+  s.noise = sensor::make_noise_model("none");
+  if (const auto sensor_node = map.find("sensor")) {
+    const MapReader sensor(*sensor_node);
+    s.camera_file = relative_file(sensor, "camera", s.source);
+    if (const auto noise = sensor.find("noise")) s.noise = read_noise(*noise, s.source);
+    s.encoder_error_deg = sensor.number_or(
+        "encoder_error_deg", NumberRule::between(0, 10, "degrees"), 0.0);
+    sensor.finish();
+  }
+  s.perception_file = relative_file(map, "perception", s.source);
+  s.detection_file = relative_file(map, "detection", s.source);
+  if (const auto map_node = map.find("map")) s.map = mapping::read_map_params(*map_node);
+  if (const auto prior = map.find("prior_free")) {
+    const MapReader p(*prior);
+    s.start_margin =
+        p.number_or("start_margin", NumberRule::between(0, 1, "metres"), s.start_margin);
+    s.swept_from_default = p.boolean_or("swept_from_default_pose", s.swept_from_default);
+    if (const auto boxes = p.find("boxes")) {
+      for (const ConfigNode& box : boxes->elements()) s.free_boxes.push_back(read_box(box));
+    }
+    p.finish();
+  }
+  if (const auto exploration = map.find("exploration")) {
+    s.exploration = exploration::read_exploration_params(*exploration);
+  }
+  const auto listed = map.find("start_poses");
+  const auto sampler = map.find("start_sampler");
+  if (listed && sampler) sampler->fail("give start_poses or start_sampler, not both");
+  if (listed) {
+    for (const ConfigNode& pose : listed->elements()) {
+      s.start_poses_deg.push_back(read_numbers(pose, NumberRule::any("degrees"), 0));
+    }
+  } else if (sampler) {
+    const MapReader m(*sampler);
+    StartSampler sp;
+    sp.count = static_cast<int>(m.integer("count", NumberRule::between(1, 10000, "poses")));
+    sp.clearance = m.number_or("clearance", NumberRule::between(0, 0.5, "metres"), sp.clearance);
+    sp.camera_inside =
+        m.number_or("camera_inside", NumberRule::between(0, 2, "metres"), sp.camera_inside);
+    sp.max_draws = static_cast<int>(
+        m.integer_or("max_draws", NumberRule::between(1, 10000000, "draws"), sp.max_draws));
+    m.finish();
+    s.sampler = sp;
+  } else {
+    map.get("start_poses", "a list of start poses (degrees) or a start_sampler");
+  }
+  map.finish();
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  require_readable_file(path, "scenario");
+  return read_scenario(ConfigNode::parse_file(path));
+}
+
+LoadedScenario load_all(const Scenario& scenario) {
+  world::Scene scene = world::load_scene(scenario.scene_file);
+  robot::RobotModel model = robot::load_robot(scenario.urdf, scenario.robot_config);
+  const world::BaseSite& site = scenario.base.empty()
+                                    ? (scene.bases.empty() ? throw DataError(
+                                                                 scenario.source +
+                                                                 ": the scene has no base site")
+                                                           : scene.bases.front())
+                                    : scene.base(scenario.base);
+  const Pose X_WB = robot::attach_base(site);
+  for (std::size_t i = 0; i < scenario.start_poses_deg.size(); ++i) {
+    const robot::JointVector q = robot::q_from_degrees(scenario.start_poses_deg[i]);
+    const std::string problem = model.check_q(q);
+    if (!problem.empty()) {
+      throw DataError(scenario.source + ": start_poses[" + std::to_string(i) + "]: " + problem);
+    }
+  }
+  LoadedScenario loaded{scenario,
+                        std::move(scene),
+                        std::move(model),
+                        scenario.camera_file.empty()
+                            ? sensor::Intrinsics::structure_sensor()
+                            : sensor::load_intrinsics(scenario.camera_file),
+                        scenario.perception_file.empty()
+                            ? perception::PerceptionParams{}
+                            : perception::load_perception_params(scenario.perception_file),
+                        scenario.detection_file.empty()
+                            ? detection::DetectionParams{}
+                            : detection::load_detection_params(scenario.detection_file),
+                        X_WB};
+  loaded.scenario.base = site.name;
+  return loaded;
+}
+
+robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
+  const Scenario& s = loaded.scenario;
+  if (index < 0 || index >= s.start_count()) {
+    throw UsageError("start " + std::to_string(index) + ": scenario '" + s.name + "' has starts 0 to " +
+                     std::to_string(s.start_count() - 1));
+  }
+  if (!s.sampler) return robot::q_from_degrees(s.start_poses_deg[static_cast<std::size_t>(index)]);
+
+  const StartSampler& sampler = *s.sampler;
+  const robot::RobotModel& model = loaded.model;
+  Rng rng(stream_seed(s.seed, Stream::kStartPose,
+                      StreamKey(loaded.scene.name).trial(s.base, index, "")));
+  robot::CollisionOptions options;
+  options.distance_range = std::max(options.distance_range, 2 * sampler.clearance);
+  robot::CollisionWorld audit(model, loaded.scene.mesh, loaded.scene.truth, options);
+  const world::TunnelWalls walls(loaded.scene.truth);
+  const sensor::NoNoise ideal;
+  ViewPipeline view(loaded.scene, loaded.intrinsics, ideal, loaded.perception, loaded.detection, 1);
+  const robot::JointVector lower = model.lower_limits(), upper = model.upper_limits();
+  for (int draw = 0; draw < sampler.max_draws; ++draw) {
+    robot::JointVector q(model.dof());
+    for (int j = 0; j < model.dof(); ++j) q[j] = rng.uniform(lower[j], upper[j]);
+    // Whole degrees, as the visited database stores poses.
+    for (int j = 0; j < model.dof(); ++j) q[j] = deg_to_rad(std::round(rad_to_deg(q[j])));
+    if (!model.within_limits(q)) continue;
+    if (audit.check(loaded.X_WB, q).min_distance < sampler.clearance) continue;
+    const Pose X_WC = robot::camera_pose(model, loaded.X_WB, q);
+    if (!walls.empty() && walls.at(X_WC.translation()).depth < sampler.camera_inside) continue;
+    const ViewResult& r = view.run(X_WC, 0);
+    const bool found = (s.stop_on.tunnel && r.found.tunnel.found) ||
+                       (s.stop_on.manhole && r.found.manhole.found());
+    if (found) continue;
+    return q;
+  }
+  throw DataError(s.source + ": start_sampler found no start pose " + std::to_string(index) +
+                  " in " + std::to_string(sampler.max_draws) + " draws");
+}
+
+exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::string& strategy,
+                                    int start_index, const robot::JointVector& q_start,
+                                    std::uint64_t run_seed, int threads) {
+  const Scenario& s = loaded.scenario;
+  exploration::TrialSetup t;
+  t.model = &loaded.model;
+  t.X_WB = loaded.X_WB;
+  t.base = s.base;
+  t.start = q_start;
+  t.strategy = strategy;
+  t.exploration = s.exploration;
+  t.perception = loaded.perception;
+  t.detection = loaded.detection;
+  t.intrinsics = loaded.intrinsics;
+  t.map = s.map;
+  t.map_bounds = loaded.scene.mesh.bounds();
+  t.start_margin = s.start_margin;
+  if (s.swept_from_default) t.swept_from = loaded.model.default_q();
+  t.free_boxes = s.free_boxes;
+  t.c_max = s.c_max;
+  t.stop_on = s.stop_on;
+  t.strategy_seed = stream_seed(
+      run_seed, Stream::kStrategy, StreamKey(loaded.scene.name).trial(s.base, start_index, strategy));
+  t.threads = threads;
+  return t;
+}
+
+}  // namespace sfnn::experiment

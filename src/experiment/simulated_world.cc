@@ -1,0 +1,84 @@
+#include "experiment/simulated_world.h"
+
+#include "core/random.h"
+#include "experiment/seeds.h"
+#include "robot/kinematics.h"
+
+namespace sfnn::experiment {
+
+SimulatedWorld::SimulatedWorld(const LoadedScenario& loaded, const sensor::RayCaster& caster,
+                               const robot::JointVector& start, const std::string& strategy,
+                               int start_index, std::uint64_t run_seed, int threads)
+    : loaded_(loaded),
+      caster_(caster),
+      audit_(loaded.model, loaded.scene.mesh, loaded.scene.truth),
+      minimum_(wall_minimum(loaded.perception, loaded.detection)),
+      strategy_(strategy),
+      start_index_(start_index),
+      run_seed_(run_seed),
+      threads_(threads),
+      executed_(start) {
+  start_audit_ = audit_.check(loaded.X_WB, start);
+}
+
+robot::JointVector SimulatedWorld::executed_pose(const robot::JointVector& commanded, int move) {
+  const double sd = loaded_.scenario.encoder_error_deg;
+  if (!(sd > 0.0)) return commanded;
+  Rng rng(stream_seed(run_seed_, Stream::kEncoder,
+                      StreamKey(loaded_.scene.name)
+                          .trial(loaded_.scenario.base, start_index_, strategy_)
+                          .scan(move)));
+  robot::JointVector q = commanded;
+  for (Eigen::Index j = 0; j < q.size(); ++j) q[j] += deg_to_rad(rng.normal(0.0, sd));
+  // The joints stop at their limits.
+  return q.cwiseMax(loaded_.model.lower_limits()).cwiseMin(loaded_.model.upper_limits());
+}
+
+void SimulatedWorld::move(const robot::JointVector& /*from*/, const robot::JointVector& to) {
+  // The joints go from where they really are to the commanded pose, reached within the error.
+  const robot::JointVector target = executed_pose(to, moves_made_++);
+  const robot::SweepReport sweep =
+      audit_.check_motion(loaded_.X_WB, executed_, target - executed_);
+  MoveAudit a;
+  a.to_scan = static_cast<int>(truths_.size());
+  a.collision = !sweep.collision_free();
+  a.min_distance = sweep.min_distance;
+  if (a.collision) {
+    const robot::Proximity& first = sweep.at_first_contact.contacts.front();
+    const world::Part* part = loaded_.scene.truth.part(first.part);
+    a.contact = robot::describe(first, loaded_.model,
+                                first.link_b == robot::Proximity::kScene && part ? part->name : "");
+    a.links = sweep.at_first_contact.links_in_contact();
+  }
+  moves_.push_back(std::move(a));
+  executed_ = target;
+}
+
+sensor::DepthImage SimulatedWorld::scan(const robot::JointVector& /*q*/, int scan) {
+  const Pose X_WC = robot::camera_pose(loaded_.model, loaded_.X_WB, executed_);
+  caster_.render(loaded_.intrinsics, X_WC, ideal_, threads_);
+  measured_ = ideal_;
+  // The start scan is the same for every strategy from a start, so paired comparisons begin
+  // from the same image; later scans draw from the strategy's own stream.
+  const std::string owner = scan == 0 ? std::string() : strategy_;
+  loaded_.scenario.noise->apply(
+      measured_, stream_seed(run_seed_, Stream::kSensorNoise,
+                             StreamKey(loaded_.scene.name)
+                                 .trial(loaded_.scenario.base, start_index_, owner)
+                                 .scan(scan)));
+  return measured_.image;
+}
+
+void SimulatedWorld::observed(int scan, const perception::PlaneFrame& frame,
+                              const detection::FrameDetection& found) {
+  if (on_scan) on_scan(scan, ideal_, measured_, frame, found);
+  ScanTruth t;
+  t.score = score_view(ideal_, loaded_.scene, found, minimum_);
+  t.tunnel_correct = t.score.tunnel_correct(found);
+  t.manhole_correct = t.score.manhole_correct(found);
+  t.false_detection = (found.tunnel.found && !t.tunnel_correct) ||
+                      (found.manhole.found() && !t.manhole_correct);
+  truths_.push_back(t);
+}
+
+}  // namespace sfnn::experiment

@@ -1,0 +1,240 @@
+#include "experiment/trial_run.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "core/files.h"
+#include "core/format.h"
+#include "core/yaml_writer.h"
+#include "experiment/view_report.h"
+#include "render/image_io.h"
+#include "robot/kinematics.h"
+
+namespace sfnn::experiment {
+namespace {
+
+std::string g(double value) { return format_significant(value); }
+
+std::string path_in(const std::string& dir, const std::string& name) {
+  return (std::filesystem::path(dir) / name).string();
+}
+
+std::string scan_name(int scan) {
+  char text[32];
+  std::snprintf(text, sizeof text, "scan_%02d", scan);
+  return text;
+}
+
+const char* tunnel_status(const detection::FrameDetection& found) {
+  return found.tunnel.found ? "found" : "none";
+}
+
+}  // namespace
+
+int TrialRun::collisions() const {
+  int n = 0;
+  for (const MoveAudit& m : moves) n += m.collision;
+  return n;
+}
+
+int TrialRun::false_detections() const {
+  int n = 0;
+  for (const ScanTruth& t : truths) n += t.false_detection;
+  return n;
+}
+
+TrialRun run_trial(const LoadedScenario& loaded, const std::string& strategy, int start,
+                   const robot::JointVector& q_start, std::uint64_t run_seed,
+                   const TrialRunOptions& options) {
+  const sensor::RayCaster caster(loaded.scene.mesh);
+  SimulatedWorld world(loaded, caster, q_start, strategy, start, run_seed, options.threads);
+  if (options.keep_scans) {
+    ensure_directory(options.out_dir);
+    world.on_scan = [&options](int scan, const sensor::Scan& /*ideal*/,
+                               const sensor::Scan& measured, const perception::PlaneFrame& frame,
+                               const detection::FrameDetection& found) {
+      const std::string base = path_in(options.out_dir, scan_name(scan));
+      const auto& k = measured.image.intrinsics;
+      render::write_depth_png(measured.image, base + "_depth.png");
+      render::write_depth_preview_png(measured.image, k.min_range, k.max_range,
+                                      base + "_depth_preview.png");
+      write_planes_png(measured.image, frame, found, base + "_planes.png");
+    };
+  }
+  exploration::TrialSetup setup =
+      trial_setup(loaded, strategy, start, q_start, run_seed, options.threads);
+  std::unique_ptr<mapping::OccupancyMap> map;
+  TrialRun run;
+  run.result = exploration::run_trial(setup, world, options.save_map ? &map : nullptr);
+  run.scenario = loaded.scenario.name;
+  run.scene = loaded.scene.name;
+  run.strategy = strategy;
+  run.start = start;
+  run.q_start = q_start;
+  run.seed = run_seed;
+  run.moves = world.moves();
+  run.truths = world.truths();
+  run.start_audit = world.start_audit();
+  if (options.save_map && map) {
+    ensure_directory(options.out_dir);
+    write_text_file(path_in(options.out_dir, "map.ply"), map->ply(true));
+  }
+  return run;
+}
+
+std::string steps_csv(const TrialRun& run) {
+  std::ostringstream csv;
+  const int dof = static_cast<int>(run.q_start.size());
+  csv << "scan";
+  for (int j = 1; j <= dof; ++j) csv << ",q" << j << "_deg";
+  csv << ",camera_x,camera_y,camera_z,forward_x,forward_y,forward_z,score,backtracked";
+  for (int v = 0; v < exploration::kVerdicts; ++v) {
+    csv << ",candidates_" << exploration::to_string(static_cast<exploration::Verdict>(v));
+  }
+  csv << ",planes,tunnel,manhole,manhole_centre_known,move_collision,move_min_distance,"
+         "tunnel_visible,tunnel_correct,manhole_visible,manhole_correct\n";
+  for (const exploration::StepRecord& s : run.result.steps) {
+    csv << s.scan;
+    for (const double d : robot::q_to_degrees(s.q)) csv << ',' << g(d);
+    const Vec3 p = s.X_WC.translation();
+    const Vec3 f = s.X_WC.linear().col(2);
+    csv << ',' << g(p.x()) << ',' << g(p.y()) << ',' << g(p.z()) << ',' << g(f.x()) << ','
+        << g(f.y()) << ',' << g(f.z()) << ',' << g(s.score) << ',' << s.backtracked;
+    for (const int n : s.verdicts) csv << ',' << n;
+    csv << ',' << s.planes << ',' << tunnel_status(s.found) << ','
+        << detection::to_string(s.found.manhole.status) << ',' << s.manhole_centre.has_value();
+    const MoveAudit* move = nullptr;
+    for (const MoveAudit& m : run.moves) {
+      if (m.to_scan == s.scan) move = &m;
+    }
+    csv << ',' << (move ? std::to_string(move->collision) : "") << ','
+        << (move ? g(move->min_distance) : "");
+    const ScanTruth* truth =
+        s.scan < static_cast<int>(run.truths.size()) ? &run.truths[static_cast<std::size_t>(s.scan)]
+                                                     : nullptr;
+    if (truth) {
+      csv << ',' << truth->score.visibility.tunnel << ',' << truth->tunnel_correct << ','
+          << (truth->score.visibility.manhole >= 0) << ',' << truth->manhole_correct;
+    } else {
+      csv << ",,,,";
+    }
+    csv << '\n';
+  }
+  return csv.str();
+}
+
+std::string candidates_csv(const TrialRun& run) {
+  std::ostringstream csv;
+  const int dof = static_cast<int>(run.q_start.size());
+  csv << "scan,candidate,around,joint,sign";
+  for (int j = 1; j <= dof; ++j) csv << ",q" << j << "_deg";
+  csv << ",objective,gain,verdict,motion_checked\n";
+  const auto rows = [&csv](int scan, const std::vector<exploration::Candidate>& candidates) {
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      const exploration::Candidate& c = candidates[i];
+      csv << scan << ',' << i << ',' << c.around << ',' << (c.joint >= 0 ? std::to_string(c.joint + 1) : "")
+          << ',' << (c.joint >= 0 ? std::to_string(c.sign) : "");
+      for (const double d : robot::q_to_degrees(c.q)) csv << ',' << g(d);
+      csv << ',' << g(c.objective) << ',' << g(c.gain) << ',' << exploration::to_string(c.verdict)
+          << ',' << c.motion_checked << '\n';
+    }
+  };
+  for (const exploration::StepRecord& s : run.result.steps) rows(s.scan, s.candidates);
+  // The choice that found nothing, for the scan that was never taken.
+  rows(run.result.scans, run.result.last_candidates);
+  return csv.str();
+}
+
+std::string timing_csv(const TrialRun& run) {
+  std::ostringstream csv;
+  csv << "scan,choose_ms,move_ms,scan_ms,perception_ms,detection_ms,mapping_ms\n";
+  for (const exploration::StepRecord& s : run.result.steps) {
+    const exploration::StepTimes& t = s.times;
+    csv << s.scan << ',' << g(t.choose) << ',' << g(t.move) << ',' << g(t.scan) << ','
+        << g(t.perception) << ',' << g(t.detection) << ',' << g(t.mapping) << '\n';
+  }
+  return csv.str();
+}
+
+std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
+  const Scenario& s = loaded.scenario;
+  YamlWriter out;
+  out.begin_map().key("trial").begin_map();
+  out.key("scenario").value(run.scenario).key("scenario_file").value(s.source);
+  out.key("scene").value(run.scene).key("base").value(s.base);
+  out.key("strategy").value(run.strategy);
+  out.key("start").value(run.start);
+  out.key("q_start_deg").numbers(robot::q_to_degrees(run.q_start));
+  out.key("seed").value(std::to_string(run.seed));
+  out.key("c_max").value(s.c_max);
+  out.key("scans").value(run.result.scans);
+  out.key("found").value(run.result.found.empty() ? std::string("none") : run.result.found);
+  out.key("end").value(exploration::to_string(run.result.end));
+  if (run.result.end == exploration::TrialEnd::kNoCandidate) {
+    out.key("last_candidates").begin_map();
+    for (int v = 0; v < exploration::kVerdicts; ++v) {
+      out.key(exploration::to_string(static_cast<exploration::Verdict>(v)))
+          .value(run.result.last_verdicts[static_cast<std::size_t>(v)]);
+    }
+    out.end_map();
+  }
+
+  out.key("ground_truth").begin_map();
+  out.key("start_in_contact").value(run.start_audit.in_contact());
+  out.key("collisions").value(run.collisions());
+  out.key("moves").value(static_cast<int>(run.moves.size()));
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const MoveAudit& m : run.moves) nearest = std::min(nearest, m.min_distance);
+  out.key("min_distance_m").value(nearest);
+  out.key("contacts").begin_list();
+  for (const MoveAudit& m : run.moves) {
+    if (m.collision) out.value("before scan " + std::to_string(m.to_scan) + ": " + m.contact);
+  }
+  out.end_list();
+  out.key("false_detections").value(run.false_detections());
+  int first_visible = -1, first_correct = -1;
+  for (std::size_t i = 0; i < run.truths.size(); ++i) {
+    const ScanTruth& t = run.truths[i];
+    const bool visible = (s.stop_on.tunnel && t.score.visibility.tunnel) ||
+                         (s.stop_on.manhole && t.score.visibility.manhole >= 0);
+    const bool correct = (s.stop_on.tunnel && t.tunnel_correct) ||
+                         (s.stop_on.manhole && t.manhole_correct);
+    if (visible && first_visible < 0) first_visible = static_cast<int>(i);
+    if (correct && first_correct < 0) first_correct = static_cast<int>(i);
+  }
+  out.key("first_scan_showing_feature").value(first_visible);
+  out.key("first_correct_detection").value(first_correct);
+  out.end_map();
+
+  const auto& e = s.exploration;
+  out.key("exploration").begin_map();
+  out.key("delta_q_deg").value(e.delta_q_deg);
+  out.key("objective").value(e.objective);
+  out.key("plane_set").value(e.merge_planes ? "merged" : "latest");
+  out.key("map_resolution").value(s.map.resolution);
+  out.key("prior_free").begin_map();
+  out.key("start_margin").value(s.start_margin);
+  out.key("boxes").value(static_cast<int>(s.free_boxes.size()));
+  out.end_map();
+  out.end_map();
+  out.key("map_cells").begin_map();
+  out.key("unknown").value(static_cast<std::int64_t>(run.result.map_counts[0]));
+  out.key("free").value(static_cast<std::int64_t>(run.result.map_counts[1]));
+  out.key("occupied").value(static_cast<std::int64_t>(run.result.map_counts[2]));
+  out.end_map();
+  out.end_map().end_map();
+  return out.str();
+}
+
+void write_trial(const TrialRun& run, const LoadedScenario& loaded, const std::string& dir) {
+  ensure_directory(dir);
+  write_text_file(path_in(dir, "steps.csv"), steps_csv(run));
+  write_text_file(path_in(dir, "candidates.csv"), candidates_csv(run));
+  write_text_file(path_in(dir, "timing.csv"), timing_csv(run));
+  write_text_file(path_in(dir, "trial.yaml"), trial_yaml(run, loaded));  // last: it finished
+}
+
+}  // namespace sfnn::experiment

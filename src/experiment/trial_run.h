@@ -1,0 +1,53 @@
+#pragma once
+
+// One trial of a scenario run end to end (`sfnn-bench explore`): the robot's side
+// (exploration::run_trial) in the simulator's world, and the files it writes.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exploration/trial.h"
+#include "experiment/scenario.h"
+#include "experiment/simulated_world.h"
+#include "mapping/occupancy_map.h"
+
+namespace sfnn::experiment {
+
+struct TrialRunOptions {
+  bool keep_scans = false;  // each scan's depth, preview and planes pictures
+  bool save_map = false;    // the final map as PLY (occupied cells and the unknown frontier)
+  std::string out_dir;      // where the pictures and the map go
+  int threads = 0;
+};
+
+struct TrialRun {
+  std::string scenario;
+  std::string scene;
+  std::string strategy;
+  int start = -1;  // index, -1 for a pose given directly
+  robot::JointVector q_start;
+  std::uint64_t seed = 1;
+  exploration::TrialResult result;
+  std::vector<MoveAudit> moves;
+  std::vector<ScanTruth> truths;
+  robot::CollisionReport start_audit;
+
+  int collisions() const;        // executed moves in contact with the steel or the robot itself
+  int false_detections() const;  // scans with a detection the truth calls wrong
+};
+
+// Runs the trial of `strategy` from start `start` (or from `q_start` when start < 0).
+TrialRun run_trial(const LoadedScenario& loaded, const std::string& strategy, int start,
+                   const robot::JointVector& q_start, std::uint64_t run_seed,
+                   const TrialRunOptions& options);
+
+// The trial's files: steps.csv, candidates.csv, timing.csv and trial.yaml (written last).
+std::string steps_csv(const TrialRun& run);
+std::string candidates_csv(const TrialRun& run);
+std::string timing_csv(const TrialRun& run);
+std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded);
+void write_trial(const TrialRun& run, const LoadedScenario& loaded, const std::string& dir);
+
+}  // namespace sfnn::experiment

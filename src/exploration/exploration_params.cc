@@ -1,0 +1,88 @@
+#include "exploration/exploration_params.h"
+
+#include <algorithm>
+
+#include "exploration/objective.h"
+
+namespace sfnn::exploration {
+std::string ExplorationParams::check() const {
+  if (!(delta_q_deg > 0.0 && delta_q_deg <= 90.0)) return "delta_q_deg must be 0 to 90 degrees";
+  if (!(safety.self_margin >= 0.0 && safety.self_margin <= 0.1)) {
+    return "safety.self_margin must be 0 to 0.1 m";
+  }
+  if (!(safety.cell_margin <= 0.5)) return "safety.cell_margin must be at most 0.5 m";
+  if (gain.ray_stride < 1 || gain.ray_stride > 64) return "gain.ray_stride must be 1 to 64";
+  if (!(gain.min_gain_fraction >= 0.0 && gain.min_gain_fraction <= 1.0)) {
+    return "gain.min_gain_fraction must be 0 to 1";
+  }
+  if (sampled_nbv.samples < 1 || sampled_nbv.samples > 100000) {
+    return "sampled_nbv.samples must be 1 to 100000";
+  }
+  return "";
+}
+
+ExplorationParams read_exploration_params(const ConfigNode& node) {
+  const MapReader map(node);
+  ExplorationParams p;
+  p.delta_q_deg = map.number_or("delta_q_deg", NumberRule::between(0.1, 90, "degrees"),
+                                p.delta_q_deg);
+  p.merge_planes =
+      map.choice_or("plane_set", {"latest", "merged"}, p.merge_planes ? "merged" : "latest") ==
+      "merged";
+  p.objective = map.choice_or("objective", objective_names(), p.objective);
+  if (const auto safety = map.find("safety")) {
+    const MapReader s(*safety);
+    p.safety.cell_margin = s.number_or("cell_margin", NumberRule::between(0, 0.5, "metres"),
+                                       p.safety.cell_margin);
+    p.safety.self_margin = s.number_or("self_margin", NumberRule::between(0, 0.1, "metres"),
+                                       p.safety.self_margin);
+    p.safety.self_collision = s.boolean_or("self_collision", p.safety.self_collision);
+    s.finish();
+  }
+  if (const auto objectives = map.find("objectives")) {
+    const MapReader o(*objectives);
+    if (const auto manhole = o.find("manhole")) {
+      const MapReader m(*manhole);
+      auto& mp = p.objectives.manhole;
+      mp.theta_ignore_deg = m.number_or("theta_ignore_deg", NumberRule::between(0, 90, "degrees"),
+                                        mp.theta_ignore_deg);
+      mp.d_max = m.number_or("d_max", NumberRule::positive("metres"), mp.d_max);
+      mp.d_star = m.number_or("d_star", NumberRule::positive("metres"), mp.d_star);
+      m.finish();
+    }
+    if (const auto weighted = o.find("weighted")) {
+      const MapReader w(*weighted);
+      p.objectives.weighted.clear();
+      for (const ConfigNode& term_node : w.get("terms", "a list of {objective, weight}").elements()) {
+        const MapReader t(term_node);
+        ObjectiveParams::Term term;
+        std::vector<std::string> names = objective_names();
+        names.erase(std::find(names.begin(), names.end(), "weighted"));
+        term.objective = t.choice("objective", names);
+        term.weight = t.number("weight", NumberRule::any());
+        t.finish();
+        p.objectives.weighted.push_back(term);
+      }
+      w.finish();
+    }
+    o.finish();
+  }
+  if (const auto gain = map.find("gain")) {
+    const MapReader g(*gain);
+    p.gain.ray_stride = static_cast<int>(
+        g.integer_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.gain.ray_stride));
+    p.gain.min_gain_fraction = g.number_or(
+        "min_gain_fraction", NumberRule::between(0, 1, "a fraction"), p.gain.min_gain_fraction);
+    g.finish();
+  }
+  if (const auto nbv = map.find("sampled_nbv")) {
+    const MapReader s(*nbv);
+    p.sampled_nbv.samples = static_cast<int>(s.integer_or(
+        "samples", NumberRule::between(1, 100000, "poses"), p.sampled_nbv.samples));
+    s.finish();
+  }
+  map.finish();
+  return p;
+}
+
+}  // namespace sfnn::exploration

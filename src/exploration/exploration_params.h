@@ -1,0 +1,82 @@
+#pragma once
+
+// Parameters of exploration (Algorithm 1, the safety check, the objectives and the strategies),
+// read strictly from the `exploration:` map of a scenario file. The paper gives none of these
+// numbers but c_max; each default below is chosen on physical grounds, stated beside it, before
+// any full run, and the same for every strategy.
+
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+
+namespace sfnn::exploration {
+
+struct SafetyParams {
+  // Eq. 13 tests cell centres; each ellipsoid is grown by this much along its axes so that a
+  // cell the ellipsoid itself reaches into is caught. < 0: half the map cell's diagonal.
+  double cell_margin = -1.0;
+  // The robot's own links: non-adjacent ellipsoids grown by this much must not overlap, m.
+  // 0.01 m is the sampling gap of the check's 200 surface points on a 0.07 x 0.19 m ellipsoid.
+  double self_margin = 0.01;
+  bool self_collision = true;
+};
+
+struct ObjectiveParams {
+  // g_m (eq. 7-12).
+  struct Manhole {
+    // Planes seen at more than this angle between the view and their normal are dropped: the
+    // structured-light camera loses readings from 70 degrees of incidence on.
+    double theta_ignore_deg = 70.0;
+    // Planes farther than this (eq. 4's distance) are dropped: beyond 2.8 m the sensor's axial
+    // noise (1.2 mm + 1.9 mm (z - 0.4)^2) exceeds the manhole detector's 12 mm residual bound.
+    double d_max = 2.8;
+    // Ideal distance to the plate: a 0.7 m manhole and its rim fill 60 % of the camera's 45
+    // degree vertical field of view at 1.4 m.
+    double d_star = 1.4;
+  } manhole;
+  // The `weighted` objective: sum of weight * g over named objectives (the paper's future work).
+  struct Term {
+    std::string objective;
+    double weight = 1.0;
+  };
+  std::vector<Term> weighted{{"tunnel", 1.0}, {"manhole", 1.0}};
+};
+
+struct GainParams {
+  // NN's information gain casts every ray_stride-th pixel's ray of a candidate camera: 16 gives
+  // 40 x 30 rays, 2.8 cm apart at 1 m, about one per 0.02 m map cell across a wall at 0.7 m.
+  int ray_stride = 16;
+  // A candidate is worth moving to (NNB, sampled NBV) when its rays would cross at least this
+  // fraction of what a scan into wholly unknown space would (every ray unknown to the far
+  // range): 1 %, about 0.13 m^3 of the 13 m^3 the camera's frustum holds.
+  double min_gain_fraction = 0.01;
+};
+
+struct SampledNbvParams {
+  int samples = 100;  // poses drawn over the whole joint space per step
+};
+
+struct ExplorationParams {
+  // Algorithm 1's step: each joint +-delta_q. 10 degrees turns the camera by under a quarter of
+  // its 45 degree vertical field of view, so successive scans overlap by three quarters, and
+  // moves the hand by at most 0.2 m, well inside the 0.6-0.75 m from a tunnel's centre line to
+  // its walls.
+  double delta_q_deg = 10.0;
+  // Which planes the objectives read: the latest scan's (the paper's "latest plane set") or all
+  // scans merged.
+  bool merge_planes = false;
+  std::string objective = "tunnel";  // SFNN's
+  SafetyParams safety;
+  ObjectiveParams objectives;
+  GainParams gain;
+  SampledNbvParams sampled_nbv;
+
+  // "" when usable, else what is wrong.
+  std::string check() const;
+};
+
+// Reads an `exploration:` map; every error names the file, line and key.
+ExplorationParams read_exploration_params(const ConfigNode& node);
+
+}  // namespace sfnn::exploration

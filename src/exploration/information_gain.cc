@@ -1,0 +1,35 @@
+#include "exploration/information_gain.h"
+
+#include <algorithm>
+
+namespace sfnn::exploration {
+
+InformationGain::InformationGain(const sensor::Intrinsics& k, int ray_stride) {
+  // Ray centres of the stride blocks, so the rays spread evenly over the image.
+  const double offset = 0.5 * (ray_stride - 1);
+  for (int v = 0; v < k.height; v += ray_stride) {
+    for (int u = 0; u < k.width; u += ray_stride) {
+      const Vec3 ray = k.ray(std::min(u + offset, k.width - 1.0), std::min(v + offset, k.height - 1.0));
+      directions_.push_back(ray.normalized());
+      lengths_.push_back(k.max_range * ray.norm());  // depth is along the optical axis
+    }
+  }
+}
+
+double InformationGain::gain(const mapping::OccupancyMap& map, const Pose& X_WC) const {
+  const Vec3 eye = X_WC.translation();
+  const Mat3 R = X_WC.linear();
+  double total = 0.0;
+  for (std::size_t i = 0; i < directions_.size(); ++i) {
+    total += map.unknown_crossings(eye, R * directions_[i], lengths_[i]);
+  }
+  return total;
+}
+
+double InformationGain::full_gain(double cell) const {
+  double total = 0.0;
+  for (const double length : lengths_) total += length / cell;
+  return total;
+}
+
+}  // namespace sfnn::exploration

@@ -1,0 +1,30 @@
+#pragma once
+
+// NN's information gain (after the paper's ref. [5]): how many unknown map cells a candidate
+// camera's rays would cross, each ray until the first occupied cell or the camera's depth limit.
+// Rays are every ray_stride-th pixel's of every ray_stride-th row.
+
+#include <vector>
+
+#include "core/types.h"
+#include "mapping/occupancy_map.h"
+#include "sensor/camera.h"
+
+namespace sfnn::exploration {
+
+class InformationGain {
+ public:
+  InformationGain(const sensor::Intrinsics& intrinsics, int ray_stride);
+
+  double gain(const mapping::OccupancyMap& map, const Pose& X_WC) const;
+  // The gain of a camera looking into wholly unknown space (every ray crossing unknown cells to
+  // the far range), against which thresholds are set.
+  double full_gain(double cell) const;
+  std::size_t rays() const { return directions_.size(); }
+
+ private:
+  std::vector<Vec3> directions_;  // unit, camera frame
+  std::vector<double> lengths_;   // to the depth limit along each, m
+};
+
+}  // namespace sfnn::exploration

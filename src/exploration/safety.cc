@@ -1,0 +1,91 @@
+#include "exploration/safety.h"
+
+#include <cmath>
+
+#include "robot/kinematics.h"
+
+namespace sfnn::exploration {
+
+const char* to_string(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kChosen:
+      return "chosen";
+    case Verdict::kSafe:
+      return "safe";
+    case Verdict::kJointLimit:
+      return "joint_limit";
+    case Verdict::kVisited:
+      return "visited";
+    case Verdict::kSelfCollision:
+      return "self_collision";
+    case Verdict::kObstacle:
+      return "obstacle";
+    case Verdict::kUnknown:
+      return "unknown";
+    case Verdict::kSweptMotion:
+      return "swept_motion";
+  }
+  return "?";
+}
+
+SafetyCheck::SafetyCheck(const robot::RobotModel& model, const Pose& X_WB,
+                         const SafetyParams& params, double cell_size)
+    : model_(model),
+      X_WB_(X_WB),
+      self_collision_(params.self_collision),
+      margin_(params.cell_margin >= 0.0 ? params.cell_margin : 0.5 * std::sqrt(3.0) * cell_size),
+      step_(0.5 * cell_size),
+      skip_(robot::stationary_ellipsoids(model)),
+      reach_(robot::reach_per_joint(model)),
+      self_(model, params.self_margin) {
+  skip_[0] = true;  // the base footpad is attached: its ellipsoid reaches into its surface
+}
+
+Verdict SafetyCheck::pose(const mapping::OccupancyMap& map, const robot::JointVector& q) {
+  robot::link_poses(model_, X_WB_, q, X_WL_);
+  if (self_collision_ && self_.first_overlap(X_WL_)) return Verdict::kSelfCollision;
+  bool unknown = false;
+  const auto& ellipsoids = model_.ellipsoids();
+  for (std::size_t l = 0; l < ellipsoids.size(); ++l) {
+    if (skip_[l]) continue;
+    const robot::Ellipsoid& e = ellipsoids[l];
+    const Mat3 R = X_WL_[l].linear();
+    const Vec3 centre = X_WL_[l] * e.centre;
+    const Vec3 grown = e.semi_axes + Vec3::Constant(margin_);
+    // Eq. 13 in the link's frame: d = R^T (p - c), inside when sum (d_i / a_i)^2 < 1.
+    const Mat3 A = grown.cwiseInverse().asDiagonal() * R.transpose();
+    const Vec3 half = (R * grown.asDiagonal()).rowwise().norm();
+    bool occupied = false;
+    map.for_each_non_free(Eigen::AlignedBox3d(centre - half, centre + half),
+                          [&](const Vec3& p, mapping::CellState state) {
+                            if (state == mapping::CellState::kUnknown && unknown) return true;
+                            if ((A * (p - centre)).squaredNorm() >= 1.0) return true;
+                            if (state == mapping::CellState::kOccupied) {
+                              occupied = true;
+                              return false;
+                            }
+                            unknown = true;
+                            return true;
+                          });
+    if (occupied) return Verdict::kObstacle;
+  }
+  return unknown ? Verdict::kUnknown : Verdict::kSafe;
+}
+
+int SafetyCheck::motion_samples(const robot::JointVector& from,
+                                const robot::JointVector& to) const {
+  const double travel = reach_.dot((to - from).cwiseAbs());
+  return std::max(1, static_cast<int>(std::ceil(travel / step_)));
+}
+
+Verdict SafetyCheck::motion(const mapping::OccupancyMap& map, const robot::JointVector& from,
+                            const robot::JointVector& to) {
+  const int n = motion_samples(from, to);
+  for (int k = 1; k < n; ++k) {
+    const double v = static_cast<double>(k) / n;
+    if (pose(map, from + v * (to - from)) != Verdict::kSafe) return Verdict::kSweptMotion;
+  }
+  return Verdict::kSafe;
+}
+
+}  // namespace sfnn::exploration

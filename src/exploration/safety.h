@@ -1,0 +1,62 @@
+#pragma once
+
+// Whether the robot may take a pose or a motion, by what it knows: eq. 13 (the algebraic distance
+// of every occupied and unknown map cell to every moving link's ellipsoid must exceed 1) and its
+// own links against each other. Each ellipsoid is tested only against the non-free cells of its
+// own bounding box. Unknown cells are obstacles, as in the paper.
+
+#include <string>
+#include <vector>
+
+#include "exploration/exploration_params.h"
+#include "mapping/occupancy_map.h"
+#include "robot/ellipsoids.h"
+#include "robot/robot_model.h"
+
+namespace sfnn::exploration {
+
+// Why a candidate pose is or is not taken.
+enum class Verdict {
+  kChosen,         // taken
+  kSafe,           // safe at its end pose, not taken (its motion checked only if it was tried)
+  kJointLimit,     // outside the joint limits
+  kVisited,        // its rounded pose is in the visited database
+  kSelfCollision,  // two of the robot's links overlap
+  kObstacle,       // an occupied cell inside an ellipsoid (eq. 13)
+  kUnknown,        // an unknown cell inside an ellipsoid (eq. 13), no occupied one
+  kSweptMotion,    // safe at its end, not along the motion there
+};
+constexpr int kVerdicts = 8;
+const char* to_string(Verdict verdict);
+
+class SafetyCheck {
+ public:
+  SafetyCheck(const robot::RobotModel& model, const Pose& X_WB, const SafetyParams& params,
+              double cell_size);
+
+  // kSafe, or kSelfCollision, kObstacle, kUnknown.
+  Verdict pose(const mapping::OccupancyMap& map, const robot::JointVector& q);
+  // kSafe when every intermediate pose of the straight joint-space motion is safe (the ends are
+  // not checked), sampled so that no point of the robot moves more than half a cell between
+  // checks; else kSweptMotion. The paper assumes two safe end poses make a safe motion; this
+  // checks it.
+  Verdict motion(const mapping::OccupancyMap& map, const robot::JointVector& from,
+                 const robot::JointVector& to);
+  // Steps the motion is cut into; it is checked at the poses between them.
+  int motion_samples(const robot::JointVector& from, const robot::JointVector& to) const;
+
+  double cell_margin() const { return margin_; }
+
+ private:
+  const robot::RobotModel& model_;
+  Pose X_WB_;
+  bool self_collision_;
+  double margin_;
+  double step_;  // largest move of any robot point between checks of a motion, m
+  std::vector<bool> skip_;  // links eq. 13 leaves out: the attached base, stationary links
+  Eigen::VectorXd reach_;
+  robot::SelfCollisionCheck self_;
+  std::vector<Pose> X_WL_;  // scratch
+};
+
+}  // namespace sfnn::exploration

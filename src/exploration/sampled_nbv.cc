@@ -1,0 +1,42 @@
+// A global next-best-view baseline in the style of NBVP (Bircher et al. 2016), beyond the paper's
+// table: sample poses uniformly over the whole joint space, keep the unvisited safe ones, and go
+// to the one with the best information gain per joint-space distance (radians), reached by a
+// straight joint-space motion checked like any other.
+
+#include "exploration/strategy.h"
+
+namespace sfnn::exploration {
+namespace {
+
+class SampledNbv final : public Strategy {
+ public:
+  explicit SampledNbv(const ExplorationParams& params) : samples_(params.sampled_nbv.samples) {}
+  std::string name() const override { return "sampled_nbv"; }
+  std::optional<Decision> choose(Step& step) override {
+    const robot::RobotModel& model = step.knowledge().model;
+    const robot::JointVector lower = model.lower_limits();
+    const robot::JointVector upper = model.upper_limits();
+    std::vector<int> drawn;
+    for (int s = 0; s < samples_; ++s) {
+      robot::JointVector q(model.dof());
+      for (int j = 0; j < model.dof(); ++j) q[j] = step.rng().uniform(lower[j], upper[j]);
+      drawn.push_back(step.consider(q, step.here()));
+    }
+    const auto utility = [&step](int i) {
+      const double distance = (step.candidate(i).q - step.q()).norm();
+      return distance > 0.0 ? step.gain(i) / distance : 0.0;
+    };
+    return best_reachable(step, drawn, utility, 0.0);
+  }
+
+ private:
+  int samples_;
+};
+
+}  // namespace
+
+std::unique_ptr<Strategy> make_sampled_nbv(const ExplorationParams& params) {
+  return std::make_unique<SampledNbv>(params);
+}
+
+}  // namespace sfnn::exploration

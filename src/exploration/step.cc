@@ -1,0 +1,89 @@
+#include "exploration/step.h"
+
+#include <cmath>
+
+#include "robot/kinematics.h"
+
+namespace sfnn::exploration {
+
+Step::Step(const Knowledge& knowledge) : k_(knowledge) {}
+
+Verdict Step::end_pose_verdict(const robot::JointVector& q) {
+  if (!k_.model.within_limits(q)) return Verdict::kJointLimit;
+  if (k_.visited.contains(k_.base, q)) return Verdict::kVisited;
+  return k_.safety.pose(k_.map, q);
+}
+
+std::vector<int> Step::neighbours(int around) {
+  const robot::JointVector& centre = k_.path[static_cast<std::size_t>(around)];
+  const double dq = deg_to_rad(k_.params.delta_q_deg);
+  std::vector<int> added;
+  for (int joint = 0; joint < k_.model.dof(); ++joint) {
+    for (const int sign : {+1, -1}) {
+      Candidate c;
+      c.q = centre;
+      c.q[joint] += sign * dq;
+      c.joint = joint;
+      c.sign = sign;
+      c.around = around;
+      c.verdict = end_pose_verdict(c.q);
+      candidates_.push_back(std::move(c));
+      added.push_back(static_cast<int>(candidates_.size()) - 1);
+    }
+  }
+  return added;
+}
+
+int Step::consider(const robot::JointVector& q, int around) {
+  Candidate c;
+  c.q = q;
+  c.around = around;
+  c.verdict = end_pose_verdict(q);
+  candidates_.push_back(std::move(c));
+  return static_cast<int>(candidates_.size()) - 1;
+}
+
+bool Step::motion_safe(int i) {
+  Candidate& c = candidate(i);
+  if (c.verdict != Verdict::kSafe) return false;
+  if (!c.motion_checked) {
+    c.motion_checked = true;
+    const robot::JointVector& from = k_.path[static_cast<std::size_t>(c.around)];
+    if (k_.safety.motion(k_.map, from, c.q) != Verdict::kSafe) c.verdict = Verdict::kSweptMotion;
+  }
+  return c.verdict == Verdict::kSafe;
+}
+
+bool Step::path_motion_safe(int from, int to) {
+  return k_.safety.motion(k_.map, k_.path[static_cast<std::size_t>(from)],
+                          k_.path[static_cast<std::size_t>(to)]) == Verdict::kSafe;
+}
+
+double Step::objective(int i) {
+  Candidate& c = candidate(i);
+  if (std::isnan(c.objective)) {
+    const Pose X_WC = robot::camera_pose(k_.model, k_.X_WB, c.q);
+    c.objective = k_.objective.score(robot::camera_ray(X_WC), {k_.planes, k_.manhole_centre});
+  }
+  return c.objective;
+}
+
+double Step::gain(int i) {
+  Candidate& c = candidate(i);
+  if (std::isnan(c.gain)) c.gain = k_.gain.gain(k_.map, robot::camera_pose(k_.model, k_.X_WB, c.q));
+  return c.gain;
+}
+
+double Step::min_useful_gain() const {
+  return k_.params.gain.min_gain_fraction * k_.gain.full_gain(k_.map.resolution());
+}
+
+std::vector<int> Step::safe(const std::vector<int>& indices) const {
+  std::vector<int> out;
+  for (const int i : indices) {
+    if (candidates_[static_cast<std::size_t>(i)].verdict == Verdict::kSafe) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace sfnn::exploration

@@ -1,0 +1,59 @@
+#pragma once
+
+// A strategy picks the robot's next pose from what it knows (exploration/step.h). Each is a small
+// class behind this interface, registered by name so that a scenario can select it.
+//
+// Adding one: a class deriving from Strategy in its own file with a factory
+// `std::unique_ptr<Strategy> make_NAME(const ExplorationParams&)`, and one line in
+// exploration/strategies.def.
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exploration/exploration_params.h"
+#include "exploration/step.h"
+
+namespace sfnn::exploration {
+
+struct Decision {
+  int candidate = -1;  // index into Step::candidates()
+  double score = std::numeric_limits<double>::quiet_NaN();  // what chose it (objective, gain)
+  // When >= 0, the robot first moves back along its path to path()[backtrack_to] (passing the
+  // poses in between, without scanning), then to the candidate.
+  int backtrack_to = -1;
+};
+
+class Strategy {
+ public:
+  virtual ~Strategy() = default;
+  virtual std::string name() const = 0;
+  // The next pose, or nothing when no candidate is left. A decision's candidate must be safe at
+  // its end, unvisited, within the limits, and its motion checked.
+  virtual std::optional<Decision> choose(Step& step) = 0;
+};
+
+using StrategyFactory = std::unique_ptr<Strategy> (*)(const ExplorationParams& params);
+
+struct StrategyInfo {
+  const char* name;
+  const char* summary;
+  StrategyFactory make;
+};
+
+// Every registered strategy, in a fixed order.
+const std::vector<StrategyInfo>& strategies();
+std::vector<std::string> strategy_names();
+// Throws UsageError listing the known names.
+std::unique_ptr<Strategy> make_strategy(const std::string& name, const ExplorationParams& params);
+
+// Of `indices`, the safe candidate with the highest score above `floor` whose motion is safe,
+// ties to the earlier index (Algorithm 1's strict "score > best"); motions are checked lazily,
+// best first. Nothing when none qualifies.
+std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indices,
+                                       const std::function<double(int)>& score, double floor);
+
+}  // namespace sfnn::exploration

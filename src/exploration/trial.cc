@@ -1,0 +1,191 @@
+#include "exploration/trial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/timer.h"
+#include "perception/perception.h"
+#include "perception/plane_set.h"
+#include "robot/ellipsoids.h"
+#include "robot/kinematics.h"
+
+namespace sfnn::exploration {
+namespace {
+
+double ms_since(const Stopwatch& clock) { return clock.seconds() * 1e3; }
+
+std::array<int, kVerdicts> count_verdicts(const std::vector<Candidate>& candidates) {
+  std::array<int, kVerdicts> counts{};
+  for (const Candidate& c : candidates) ++counts[static_cast<std::size_t>(c.verdict)];
+  return counts;
+}
+
+// The cells inside the moving links' ellipsoids at `q`, grown by `margin`, become free: the
+// robot's body is there (the base footpad is left out: it stands in its surface).
+void free_body(mapping::OccupancyMap& map, const robot::RobotModel& model, const Pose& X_WB,
+               const robot::JointVector& q, double margin) {
+  const std::vector<Pose> X_WL = robot::link_poses(model, X_WB, q);
+  for (const robot::Ellipsoid& e : model.ellipsoids()) {
+    if (e.link == 0) continue;
+    const Pose& X = X_WL[static_cast<std::size_t>(e.link)];
+    const Vec3 grown = e.semi_axes + Vec3::Constant(margin);
+    const Mat3 A = grown.cwiseInverse().asDiagonal() * X.linear().transpose();
+    const Vec3 centre = X * e.centre;
+    const Vec3 half = (X.linear() * grown.asDiagonal()).rowwise().norm();
+    map.mark_free(Eigen::AlignedBox3d(centre - half, centre + half),
+                  [&](const Vec3& p) { return (A * (p - centre)).squaredNorm() < 1.0; });
+  }
+}
+
+}  // namespace
+
+const char* to_string(TrialEnd end) {
+  switch (end) {
+    case TrialEnd::kFound:
+      return "found";
+    case TrialEnd::kMaxScans:
+      return "c_max";
+    case TrialEnd::kNoCandidate:
+      return "no_candidate";
+  }
+  return "?";
+}
+
+TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
+                      std::unique_ptr<mapping::OccupancyMap>* map_out) {
+  if (setup.model == nullptr) throw std::invalid_argument("run_trial: no robot model");
+  const robot::RobotModel& model = *setup.model;
+  const std::string problem = setup.exploration.check();
+  if (!problem.empty()) throw std::invalid_argument("ExplorationParams: " + problem);
+  if (setup.c_max < 1) throw std::invalid_argument("run_trial: c_max must be at least 1");
+  const std::string limits = model.check_q(setup.start);
+  if (!limits.empty()) throw std::invalid_argument("run_trial: start pose: " + limits);
+
+  auto map = std::make_unique<mapping::OccupancyMap>(setup.map_bounds, setup.map);
+  free_body(*map, model, setup.X_WB, setup.start, setup.start_margin);
+  if (setup.swept_from) {
+    // Poses half a cell apart, as the safety check's motions are sampled.
+    const robot::JointVector& from = *setup.swept_from;
+    const double travel = robot::reach_per_joint(model).dot((setup.start - from).cwiseAbs());
+    const int n = std::max(1, static_cast<int>(std::ceil(travel / (0.5 * map->resolution()))));
+    for (int k = 0; k < n; ++k) {
+      free_body(*map, model, setup.X_WB, from + (static_cast<double>(k) / n) * (setup.start - from),
+                setup.start_margin);
+    }
+  }
+  for (const Eigen::AlignedBox3d& box : setup.free_boxes) {
+    map->mark_free(box, [](const Vec3&) { return true; });
+  }
+
+  perception::Perception perception(setup.perception, setup.threads);
+  perception::PerceptionParams::PlaneSetParams plane_set_params = setup.perception.plane_set;
+  plane_set_params.merge = setup.exploration.merge_planes;
+  perception::PlaneSet plane_set(plane_set_params);
+  SafetyCheck safety(model, setup.X_WB, setup.exploration.safety, map->resolution());
+  const std::unique_ptr<Objective> objective =
+      make_objective(setup.exploration.objective, setup.exploration.objectives);
+  const std::unique_ptr<Strategy> strategy = make_strategy(setup.strategy, setup.exploration);
+  const InformationGain gain(setup.intrinsics, setup.exploration.gain.ray_stride);
+  Rng rng(setup.strategy_seed);
+  VisitedSet visited;
+  std::vector<robot::JointVector> path{setup.start};
+  visited.add(setup.base, setup.start);
+  std::optional<Vec3> manhole_centre;
+  std::optional<Vec3> tunnel_axis;
+
+  // Scan from q, perceive, detect, map: true when a feature that ends the trial was found.
+  const auto observe = [&](const robot::JointVector& q, int index, StepRecord& record) {
+    record.scan = index;
+    record.q = q;
+    record.X_WC = robot::camera_pose(model, setup.X_WB, q);
+    Stopwatch clock;
+    sensor::DepthImage image = world.scan(q, index);
+    image.X_WC = record.X_WC;  // the robot knows its camera by its own kinematics only
+    record.times.scan = ms_since(clock);
+    clock.restart();
+    const perception::PlaneFrame frame = perception.process(image);
+    plane_set.add(frame);
+    record.times.perception = ms_since(clock);
+    clock.restart();
+    record.found = detection::detect(frame, setup.detection, tunnel_axis);
+    record.times.detection = ms_since(clock);
+    world.observed(index, frame, record.found);
+    if (record.found.tunnel.found) tunnel_axis = record.found.tunnel.axis;
+    if (record.found.manhole.status == detection::ManholeStatus::kCandidate) {
+      manhole_centre = record.found.manhole.centre;
+    }
+    record.manhole_centre = manhole_centre;
+    record.planes = frame.planes.size();
+    clock.restart();
+    map->integrate(image, setup.threads);
+    record.times.mapping = ms_since(clock);
+    const bool tunnel = setup.stop_on.tunnel && record.found.tunnel.found;
+    const bool manhole = setup.stop_on.manhole && record.found.manhole.found();
+    return std::make_pair(tunnel, manhole);
+  };
+
+  TrialResult result;
+  const auto finish = [&](TrialEnd end, std::pair<bool, bool> found) {
+    result.end = end;
+    result.found = found.first && found.second ? "tunnel+manhole"
+                   : found.first               ? "tunnel"
+                   : found.second              ? "manhole"
+                                               : "";
+  };
+
+  StepRecord first;
+  auto found = observe(setup.start, 0, first);
+  result.steps.push_back(std::move(first));
+  result.scans = 1;
+  for (;;) {
+    if (found.first || found.second) {
+      finish(TrialEnd::kFound, found);
+      break;
+    }
+    if (result.scans >= setup.c_max) {
+      finish(TrialEnd::kMaxScans, found);
+      break;
+    }
+    StepRecord record;
+    Stopwatch clock;
+    Step step(Knowledge{model, setup.X_WB, setup.base, path, plane_set.planes(), manhole_centre,
+                        *map, visited, setup.exploration, safety, *objective, gain, rng});
+    const std::optional<Decision> decision = strategy->choose(step);
+    record.times.choose = ms_since(clock);
+    if (!decision) {
+      result.last_candidates = step.candidates();
+      result.last_verdicts = count_verdicts(result.last_candidates);
+      finish(TrialEnd::kNoCandidate, found);
+      break;
+    }
+    step.candidate(decision->candidate).verdict = Verdict::kChosen;
+    record.candidates = step.candidates();
+    record.verdicts = count_verdicts(record.candidates);
+    record.score = decision->score;
+    const robot::JointVector target = step.candidate(decision->candidate).q;
+
+    clock.restart();
+    if (decision->backtrack_to >= 0) {
+      for (int k = static_cast<int>(path.size()) - 1; k > decision->backtrack_to; --k) {
+        world.move(path[static_cast<std::size_t>(k)], path[static_cast<std::size_t>(k) - 1]);
+        ++record.backtracked;
+      }
+      path.resize(static_cast<std::size_t>(decision->backtrack_to) + 1);
+    }
+    world.move(path.back(), target);
+    const double move_ms = ms_since(clock);
+    path.push_back(target);
+    visited.add(setup.base, target);
+
+    found = observe(target, result.scans, record);
+    record.times.move = move_ms;
+    result.steps.push_back(std::move(record));
+    ++result.scans;
+  }
+  result.map_counts = map->counts();
+  if (map_out) *map_out = std::move(map);
+  return result;
+}
+
+}  // namespace sfnn::exploration

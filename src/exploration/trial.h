@@ -1,0 +1,122 @@
+#pragma once
+
+// One exploration trial (the paper's Section III): from a start pose the robot scans, perceives,
+// detects and maps; while the key feature is not found and scans remain, its strategy picks the
+// next pose, the robot moves there and scans again. The world it moves and scans in is behind
+// RobotWorld: the simulator implements it (rendering, the ground-truth audit, scoring), and the
+// trial never sees more of it than a depth image.
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "detection/detection_params.h"
+#include "detection/detector.h"
+#include "exploration/exploration_params.h"
+#include "exploration/step.h"
+#include "exploration/strategy.h"
+#include "mapping/occupancy_map.h"
+#include "perception/perception_params.h"
+#include "perception/plane.h"
+#include "robot/robot_model.h"
+#include "sensor/scan.h"
+
+namespace sfnn::exploration {
+
+// The robot's outside world.
+class RobotWorld {
+ public:
+  virtual ~RobotWorld() = default;
+  // Moves the robot along the straight joint-space line from `from` to `to`. The robot learns
+  // nothing from it.
+  virtual void move(const robot::JointVector& from, const robot::JointVector& to) = 0;
+  // A depth image from the camera with the joints commanded to `q`; `scan` counts from 0 (the
+  // start). The image's X_WC is ignored: the robot places its camera by its own kinematics.
+  virtual sensor::DepthImage scan(const robot::JointVector& q, int scan) = 0;
+  // Each scan's planes and detections, as the robot made them (the simulator may score them).
+  virtual void observed(int /*scan*/, const perception::PlaneFrame& /*frame*/,
+                        const detection::FrameDetection& /*found*/) {}
+};
+
+// Which detections end a trial.
+struct StopOn {
+  bool tunnel = true;
+  bool manhole = true;
+};
+
+struct TrialSetup {
+  const robot::RobotModel* model = nullptr;
+  Pose X_WB = Pose::Identity();
+  std::string base;  // the base location's name (the visited database is per base)
+  robot::JointVector start;
+  std::string strategy = "sfnn";
+  ExplorationParams exploration;
+  perception::PerceptionParams perception;
+  detection::DetectionParams detection;
+  sensor::Intrinsics intrinsics;  // of the robot's depth camera (for NN's gain)
+  mapping::MapParams map;
+  Eigen::AlignedBox3d map_bounds;  // the environment's extent, as drawings would give it
+  // Prior free space: the cells inside the start pose's ellipsoids grown by start_margin (the
+  // robot is there); with swept_from, those its ellipsoids swept (grown the same) on the straight
+  // joint-space motion from that pose to the start (how it got there); and each box (e.g. where
+  // its body swept on the way to its base).
+  double start_margin = 0.0;
+  std::optional<robot::JointVector> swept_from;
+  std::vector<Eigen::AlignedBox3d> free_boxes;
+  int c_max = 20;
+  StopOn stop_on;
+  std::uint64_t strategy_seed = 1;  // RAND's and the sampler's draws
+  int threads = 0;                  // for perception and map integration
+};
+
+enum class TrialEnd {
+  kFound,        // a key feature the scenario names was detected
+  kMaxScans,     // c_max scans taken without it
+  kNoCandidate,  // the strategy had no pose left to go to
+};
+const char* to_string(TrialEnd end);
+
+// Wall-clock time of a step's stages, milliseconds.
+struct StepTimes {
+  double choose = 0.0;  // candidates, checks, objectives, gains
+  double move = 0.0;    // the world's move (the simulator's audit)
+  double scan = 0.0;    // the world's scan (rendering and noise)
+  double perception = 0.0;
+  double detection = 0.0;
+  double mapping = 0.0;
+};
+
+struct StepRecord {
+  int scan = 0;  // 0 for the start scan
+  robot::JointVector q;
+  Pose X_WC = Pose::Identity();  // as the robot computes it from q
+  double score = std::numeric_limits<double>::quiet_NaN();  // that chose q (NaN at the start)
+  int backtracked = 0;  // path poses passed on the way back before this move
+  std::vector<Candidate> candidates;  // of the choice that led here
+  std::array<int, kVerdicts> verdicts{};
+  std::size_t planes = 0;
+  detection::FrameDetection found;
+  std::optional<Vec3> manhole_centre;  // p_mc known after this scan
+  StepTimes times;
+};
+
+struct TrialResult {
+  int scans = 0;
+  TrialEnd end = TrialEnd::kNoCandidate;
+  std::string found;  // "tunnel", "manhole", "tunnel+manhole" or ""
+  std::vector<StepRecord> steps;
+  // When the trial ended for want of a candidate: the candidates of that last choice.
+  std::vector<Candidate> last_candidates;
+  std::array<int, kVerdicts> last_verdicts{};
+  std::array<std::size_t, 3> map_counts{};  // unknown, free, occupied cells at the end
+};
+
+// Runs the trial; `map_out`, when given, receives the final map.
+TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
+                      std::unique_ptr<mapping::OccupancyMap>* map_out = nullptr);
+
+}  // namespace sfnn::exploration
