@@ -84,6 +84,9 @@ class OccupancyMap {
   // among the cells overlapping `box` (prior knowledge: where the robot's body is or has been).
   template <typename Inside>
   void mark_free(const Eigen::AlignedBox3d& box, Inside&& inside);
+  // The same with the clamped occupied log-odds (known structure).
+  template <typename Inside>
+  void mark_occupied(const Eigen::AlignedBox3d& box, Inside&& inside);
 
   // Queries. Points outside the grid are unknown.
   bool contains(const Vec3& p) const;
@@ -122,6 +125,8 @@ class OccupancyMap {
            c.x() / kBlock;
   }
   void set_state(std::size_t index, const CellIndex& c, CellState next);
+  template <typename Inside>
+  void mark(const Eigen::AlignedBox3d& box, Inside&& inside, CellState state);
   void apply_marks(const CellIndex& lo, const CellIndex& hi, int threads);
 
   MapParams params_;
@@ -140,7 +145,7 @@ class OccupancyMap {
 // ---------------------------------------------------------------------------------------------
 
 template <typename Inside>
-void OccupancyMap::mark_free(const Eigen::AlignedBox3d& box, Inside&& inside) {
+void OccupancyMap::mark(const Eigen::AlignedBox3d& box, Inside&& inside, CellState state) {
   const CellIndex lo = cell_of(box.min()).cwiseMax(CellIndex::Zero());
   const CellIndex hi = cell_of(box.max()).cwiseMin(dims_ - CellIndex::Ones());
   for (int z = lo.z(); z <= hi.z(); ++z) {
@@ -149,11 +154,21 @@ void OccupancyMap::mark_free(const Eigen::AlignedBox3d& box, Inside&& inside) {
         const CellIndex c(x, y, z);
         if (!inside(centre_of(c))) continue;
         const std::size_t i = linear(c);
-        log_odds_[i] = l_min_;
-        set_state(i, c, CellState::kFree);
+        log_odds_[i] = state == CellState::kFree ? l_min_ : l_max_;
+        set_state(i, c, state);
       }
     }
   }
+}
+
+template <typename Inside>
+void OccupancyMap::mark_free(const Eigen::AlignedBox3d& box, Inside&& inside) {
+  mark(box, inside, CellState::kFree);
+}
+
+template <typename Inside>
+void OccupancyMap::mark_occupied(const Eigen::AlignedBox3d& box, Inside&& inside) {
+  mark(box, inside, CellState::kOccupied);
 }
 
 template <typename Visit>

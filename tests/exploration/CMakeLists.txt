@@ -1,0 +1,8 @@
+sfnn_test(exploration_test
+  SOURCES objectives_test.cc step_test.cc strategies_test.cc
+  DEPS sfnn::exploration)
+
+# Trials in the simulator, through the experiment module (scenarios, the simulated world).
+sfnn_test(exploration_trial_test
+  SOURCES trial_test.cc
+  DEPS sfnn::experiment)

@@ -1,0 +1,227 @@
+// Algorithm 1's candidates, the visited database and every rejection reason, on maps built by
+// hand around the climber standing at the world origin.
+
+#include <gtest/gtest.h>
+
+#include "core/random.h"
+#include "exploration/step.h"
+#include "robot/ellipsoids.h"
+#include "robot/kinematics.h"
+#include "support/test_support.h"
+
+namespace sfnn::exploration {
+namespace {
+
+robot::RobotModel climber() {
+  return robot::load_robot(test::source_path("robots/climber.urdf"));
+}
+
+mapping::MapParams coarse() {
+  mapping::MapParams p;
+  p.resolution = 0.05;
+  p.margin = 0.0;
+  return p;
+}
+
+const Eigen::AlignedBox3d kBounds(Vec3(-2, -2, -0.5), Vec3(2, 2, 2));
+
+// Everything known free.
+std::unique_ptr<mapping::OccupancyMap> free_map() {
+  auto map = std::make_unique<mapping::OccupancyMap>(kBounds, coarse());
+  map->mark_free(kBounds, [](const Vec3&) { return true; });
+  return map;
+}
+
+// The pieces a Step refers to, kept alive together.
+struct Harness {
+  robot::RobotModel model = climber();
+  std::unique_ptr<mapping::OccupancyMap> map = free_map();
+  ExplorationParams params;
+  std::vector<robot::JointVector> path;
+  std::vector<perception::Plane> planes;
+  VisitedSet visited;
+  SafetyCheck safety{model, Pose::Identity(), params.safety, 0.05};
+  TunnelObjective objective;
+  InformationGain gain{sensor::Intrinsics::structure_sensor(), 16};
+  Rng rng{1};
+
+  explicit Harness(const robot::JointVector& q) : path{q} { visited.add("base", q); }
+  Step step() {
+    return Step(Knowledge{model, Pose::Identity(), "base", path, planes, std::nullopt, *map,
+                          visited, params, safety, objective, gain, rng});
+  }
+};
+
+robot::JointVector deg(std::vector<double> d) { return robot::q_from_degrees(d); }
+
+TEST(Step, FourteenNeighboursInJointOrderPlusBeforeMinus) {
+  Harness h(deg({0, 0, 0, 45, 50, 0, 0}));
+  Step step = h.step();
+  const std::vector<int> n = step.neighbours(0);
+  ASSERT_EQ(n.size(), 14u);
+  for (int j = 0; j < 7; ++j) {
+    for (const int k : {0, 1}) {
+      const Candidate& c = step.candidate(n[static_cast<std::size_t>(2 * j + k)]);
+      EXPECT_EQ(c.joint, j);
+      EXPECT_EQ(c.sign, k == 0 ? 1 : -1);
+      const robot::JointVector expected =
+          h.path[0] + robot::JointVector::Unit(7, j) * deg_to_rad(k == 0 ? 10.0 : -10.0);
+      EXPECT_TRUE(c.q.isApprox(expected, 1e-12));
+      EXPECT_EQ(c.verdict, Verdict::kSafe) << j << " " << to_string(c.verdict);
+    }
+  }
+}
+
+TEST(Step, CandidatesPastTheJointLimitsAreRejected) {
+  // j2 at its +100 degree limit less 5: +10 passes the limit, -10 does not.
+  Harness h(deg({0, 95, 0, 0, 0, 0, 0}));
+  Step step = h.step();
+  const std::vector<int> n = step.neighbours(0);
+  EXPECT_EQ(step.candidate(n[2]).verdict, Verdict::kJointLimit);
+  EXPECT_NE(step.candidate(n[3]).verdict, Verdict::kJointLimit);
+  // Exactly at the limit is within it.
+  Harness at(deg({0, 90, 0, 0, 0, 0, 0}));
+  Step at_step = at.step();
+  EXPECT_NE(at_step.candidate(at_step.neighbours(0)[2]).verdict, Verdict::kJointLimit);
+}
+
+TEST(Visited, PosesAreRoundedToWholeDegreesPerBase) {
+  VisitedSet v;
+  v.add("floor", deg({10.4, 0, 0, 0, 0, 0, 0}));
+  EXPECT_TRUE(v.contains("floor", deg({9.6, 0, 0, 0, 0, 0, 0})));  // both round to 10
+  EXPECT_FALSE(v.contains("floor", deg({10.6, 0, 0, 0, 0, 0, 0})));  // 11
+  EXPECT_FALSE(v.contains("wall", deg({10.4, 0, 0, 0, 0, 0, 0})));   // another base
+  EXPECT_EQ(VisitedSet::key_of(deg({-0.4, -0.6, 0, 0, 0, 0, 179.5})),
+            (VisitedSet::Key{0, -1, 0, 0, 0, 0, 180}));
+  EXPECT_EQ(v.size("floor"), 1u);
+}
+
+TEST(Step, AVisitedNeighbourIsRejected) {
+  Harness h(deg({0, 0, 0, 45, 50, 0, 0}));
+  h.visited.add("base", deg({0, 0, 0, 45, 50, 10.3, 0}));  // j6 +10, rounded
+  Step step = h.step();
+  const std::vector<int> n = step.neighbours(0);
+  EXPECT_EQ(step.candidate(n[10]).verdict, Verdict::kVisited);
+  EXPECT_EQ(step.candidate(n[11]).verdict, Verdict::kSafe);
+}
+
+// Where the hand ellipsoid is at a candidate pose, an occupied cell makes it an obstacle, an
+// unknown cell unknown, and the same cell just outside it nothing.
+TEST(Step, Eq13RejectsOccupiedAndUnknownCellsInsideAnEllipsoid) {
+  const robot::JointVector q = deg({0, 0, 0, 45, 50, 0, 0});
+  const robot::JointVector target = q + robot::JointVector::Unit(7, 0) * deg_to_rad(10.0);
+  const robot::RobotModel model = climber();
+  const Pose X_WH = robot::link_poses(model, Pose::Identity(), target)[7];
+  const Vec3 hand = X_WH * model.ellipsoids()[7].centre;
+  // The cells whose centres lie within 0.05 m of the hand ellipsoid's centre.
+  const auto near_hand = [&hand](const Vec3& p) { return (p - hand).norm() < 0.05; };
+  const Eigen::AlignedBox3d around(hand - Vec3::Constant(0.06), hand + Vec3::Constant(0.06));
+  for (const mapping::CellState state :
+       {mapping::CellState::kOccupied, mapping::CellState::kUnknown}) {
+    Harness h(q);
+    if (state == mapping::CellState::kOccupied) {
+      h.map->mark_occupied(around, near_hand);
+    } else {
+      h.map = std::make_unique<mapping::OccupancyMap>(kBounds, coarse());
+      h.map->mark_free(kBounds, [&](const Vec3& p) { return !near_hand(p); });
+    }
+    Step step = h.step();
+    const std::vector<int> n = step.neighbours(0);
+    EXPECT_EQ(step.candidate(n[0]).verdict,
+              state == mapping::CellState::kOccupied ? Verdict::kObstacle : Verdict::kUnknown);
+  }
+  // An occupied cell 0.3 m above the hand's ellipsoid (semi-axes at most 0.16 + the margin).
+  Harness clear(q);
+  clear.map->mark_occupied(Eigen::AlignedBox3d(hand + Vec3(0, 0, 0.29), hand + Vec3(0, 0, 0.31)),
+                           [](const Vec3&) { return true; });
+  Step step = clear.step();
+  EXPECT_EQ(step.candidate(step.neighbours(0)[0]).verdict, Verdict::kSafe);
+}
+
+TEST(Step, AnOccupiedCellOutweighsAnUnknownOne) {
+  const robot::JointVector q = deg({0, 0, 0, 45, 50, 0, 0});
+  const robot::RobotModel model = climber();
+  const auto X_WL = robot::link_poses(model, Pose::Identity(), q + robot::JointVector::Unit(7, 0) *
+                                                                          deg_to_rad(10.0));
+  const Vec3 hand = X_WL[7] * model.ellipsoids()[7].centre;
+  const Vec3 shank = X_WL[2] * model.ellipsoids()[2].centre;
+  Harness h(q);
+  h.map = std::make_unique<mapping::OccupancyMap>(kBounds, coarse());
+  h.map->mark_free(kBounds, [&](const Vec3& p) { return (p - shank).norm() > 0.05; });
+  h.map->mark_occupied(Eigen::AlignedBox3d(hand - Vec3::Constant(0.06), hand + Vec3::Constant(0.06)),
+                       [&](const Vec3& p) { return (p - hand).norm() < 0.05; });
+  Step step = h.step();
+  EXPECT_EQ(step.candidate(step.neighbours(0)[0]).verdict, Verdict::kObstacle);
+}
+
+TEST(Step, TheRobotsOwnLinksRejectAFoldedPose) {
+  // Folded: knees and middle fully bent bring the hand down onto the base.
+  const robot::RobotModel model = climber();
+  const robot::SelfCollisionCheck self(model, 0.01);
+  Rng rng(2);
+  robot::JointVector folded;
+  for (int draw = 0; draw < 1000 && folded.size() == 0; ++draw) {
+    robot::JointVector q(7);
+    for (int j = 0; j < 7; ++j) q[j] = rng.uniform(model.lower_limits()[j], model.upper_limits()[j]);
+    // Its -10 degree neighbour on j1 collides as well: yaw does not unfold the robot.
+    if (self.first_overlap(robot::link_poses(model, Pose::Identity(), q))) folded = q;
+  }
+  ASSERT_EQ(folded.size(), 7);
+  Harness h(folded - robot::JointVector::Unit(7, 0) * deg_to_rad(10.0));
+  Step step = h.step();
+  const Candidate& c = step.candidate(step.neighbours(0)[0]);  // j1 +10: back to `folded`
+  EXPECT_EQ(c.verdict, Verdict::kSelfCollision);
+}
+
+// The hand sweeps past a post by a 60 degree turn of j1 (a candidate of delta_q = 60): the post
+// stands where the hand passes at 30 degrees, clear of both end poses.
+TEST(Step, TheSweptCheckCatchesAnObstacleBothEndPosesMiss) {
+  const robot::JointVector q = deg({-30, 0, 0, 45, 50, 0, 0});
+  const robot::RobotModel model = climber();
+  const Vec3 hand_mid =
+      robot::link_poses(model, Pose::Identity(), deg({0, 0, 0, 45, 50, 0, 0}))[7] *
+      model.ellipsoids()[7].centre;
+  Harness h(q);
+  h.params.delta_q_deg = 60;
+  h.map->mark_occupied(Eigen::AlignedBox3d(hand_mid - Vec3(0.02, 0.02, 0.02),
+                                           hand_mid + Vec3(0.02, 0.02, 0.02)),
+                       [](const Vec3&) { return true; });
+  Step step = h.step();
+  const std::vector<int> n = step.neighbours(0);
+  const int turn = n[0];  // j1 +60: from -30 to +30
+  ASSERT_EQ(step.candidate(turn).verdict, Verdict::kSafe);
+  EXPECT_FALSE(step.motion_safe(turn));
+  EXPECT_EQ(step.candidate(turn).verdict, Verdict::kSweptMotion);
+  EXPECT_TRUE(step.candidate(turn).motion_checked);
+  // The motion the other way is clear.
+  EXPECT_TRUE(step.motion_safe(n[1]));
+  // The motion is checked at poses no more than half a cell apart at any robot point.
+  const double travel = robot::reach_per_joint(model)[0] * deg_to_rad(60.0);
+  EXPECT_EQ(h.safety.motion_samples(q, step.candidate(turn).q),
+            static_cast<int>(std::ceil(travel / 0.025)));
+}
+
+TEST(Step, NnGainCountsUnknownCellsToTheFirstOccupiedOne) {
+  // A one-ray camera (1 x 1 pixels) along +x from the middle of a row of 0.1 m cells: cells 0-4
+  // free, 5-11 unknown, 12 occupied, then unknown again.
+  mapping::MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  mapping::OccupancyMap map(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(2, 0.1, 0.1)), params);
+  map.mark_free(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(0.49, 0.1, 0.1)),
+                [](const Vec3&) { return true; });
+  map.mark_occupied(Eigen::AlignedBox3d(Vec3(1.21, 0, 0), Vec3(1.29, 0.1, 0.1)),
+                    [](const Vec3&) { return true; });
+  const sensor::Intrinsics one = sensor::Intrinsics::from_horizontal_fov(1, 1, 0.01, 0.4, 3.0);
+  const InformationGain gain(one, 1);
+  ASSERT_EQ(gain.rays(), 1u);
+  const Pose X_WC = look_at(Vec3(0.05, 0.05, 0.05), Vec3(1, 0.05, 0.05));
+  EXPECT_EQ(gain.gain(map, X_WC), 7.0);
+  // Looking back along -x: cell 0 is free, then the grid ends.
+  EXPECT_EQ(gain.gain(map, look_at(Vec3(0.45, 0.05, 0.05), Vec3(-1, 0.05, 0.05))), 0.0);
+  // A scan into wholly unknown space crosses max_range / cell cells per ray.
+  EXPECT_DOUBLE_EQ(gain.full_gain(0.1), 30.0);
+}
+
+}  // namespace
+}  // namespace sfnn::exploration

@@ -1,0 +1,197 @@
+// The strategies on hand-built maps: SFNN and NN take the best safe neighbour, RAND draws, NNB
+// backtracks out of a dead end; and every registered strategy keeps the interface's contract.
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <map>
+#include <set>
+
+#include "core/error.h"
+#include "exploration/strategy.h"
+#include "robot/kinematics.h"
+#include "support/test_support.h"
+
+namespace sfnn::exploration {
+namespace {
+
+const Eigen::AlignedBox3d kBounds(Vec3(-2, -2, -0.5), Vec3(3, 2, 2));
+
+mapping::MapParams coarse() {
+  mapping::MapParams p;
+  p.resolution = 0.05;
+  p.margin = 0.0;
+  return p;
+}
+
+robot::JointVector deg(std::vector<double> d) { return robot::q_from_degrees(d); }
+robot::JointVector yawed(double degrees) { return deg({degrees, 0, 0, 45, 50, 0, 0}); }
+
+robot::RobotModel climber() { return robot::load_robot(test::source_path("robots/climber.urdf")); }
+
+// A narrow camera for the gain (8 x 6 rays over 5 degrees), so that only a view pointing at a
+// region sees it.
+sensor::Intrinsics narrow() {
+  return sensor::Intrinsics::from_horizontal_fov(8, 6, deg_to_rad(5), 0.4, 3.5);
+}
+
+// A ball of unknown cells `distance` ahead of the camera at pose q.
+std::function<bool(const Vec3&)> unknown_ball_ahead_of(const robot::JointVector& q,
+                                                       double distance, double radius) {
+  const robot::RobotModel model = climber();
+  const Pose X_WC = robot::camera_pose(model, Pose::Identity(), q);
+  const Vec3 centre = X_WC.translation() + distance * X_WC.linear().col(2);
+  return [centre, radius](const Vec3& p) { return (p - centre).norm() < radius; };
+}
+
+struct World {
+  robot::RobotModel model = climber();
+  mapping::OccupancyMap map{kBounds, coarse()};
+  ExplorationParams params;
+  std::vector<robot::JointVector> path;
+  std::vector<perception::Plane> planes;
+  VisitedSet visited;
+  SafetyCheck safety{model, Pose::Identity(), params.safety, 0.05};
+  TunnelObjective objective;
+  InformationGain gain{narrow(), 1};
+  Rng rng;
+
+  // Everything free but where `unknown` says.
+  explicit World(const std::function<bool(const Vec3&)>& unknown = {}, std::uint64_t seed = 1)
+      : rng(seed) {
+    map.mark_free(kBounds, [&](const Vec3& p) { return !(unknown && unknown(p)); });
+  }
+  void walk(const std::vector<robot::JointVector>& poses) {
+    path = poses;
+    for (const auto& q : poses) visited.add("base", q);
+  }
+  Step step() {
+    return Step(Knowledge{model, Pose::Identity(), "base", path, planes, std::nullopt, map,
+                          visited, params, safety, objective, gain, rng});
+  }
+};
+
+perception::Plane plane(const Vec3& point, const Vec3& normal, double area) {
+  perception::Plane p;
+  p.point = point;
+  p.normal = normal.normalized();
+  p.offset = p.normal.dot(point);
+  p.area = area;
+  return p;
+}
+
+TEST(Strategies, SfnnTakesTheSafeNeighbourWithTheHighestObjective) {
+  World w;
+  w.walk({yawed(0)});
+  // A floor and a side wall: g_t is highest for the neighbour that looks along them most.
+  w.planes = {plane(Vec3(2, 0, 0), Vec3::UnitZ(), 2.0), plane(Vec3(2, 0.9, 0.7), -Vec3::UnitY(), 2.0)};
+  Step step = w.step();
+  const auto d = make_strategy("sfnn", w.params)->choose(step);
+  ASSERT_TRUE(d.has_value());
+  double best = 0.0;
+  int best_index = -1;
+  for (std::size_t i = 0; i < step.candidates().size(); ++i) {
+    const Candidate& c = step.candidates()[i];
+    if (c.verdict != Verdict::kSafe) continue;
+    const double s = w.objective.score(
+        robot::camera_ray(robot::camera_pose(w.model, Pose::Identity(), c.q)), {w.planes, {}});
+    if (s > best) {
+      best = s;
+      best_index = static_cast<int>(i);
+    }
+  }
+  EXPECT_EQ(d->candidate, best_index);
+  EXPECT_DOUBLE_EQ(d->score, best);
+  // Algorithm 1 takes nothing when no candidate scores above 0: no planes, no choice.
+  World blind;
+  blind.walk({yawed(0)});
+  Step blind_step = blind.step();
+  EXPECT_FALSE(make_strategy("sfnn", blind.params)->choose(blind_step).has_value());
+}
+
+TEST(Strategies, NnTakesTheNeighbourThatSeesTheMostUnknownCells) {
+  // The unknown ball lies ahead of the j1 -10 neighbour only.
+  World w(unknown_ball_ahead_of(yawed(-10), 1.5, 0.2));
+  w.walk({yawed(0)});
+  Step step = w.step();
+  const auto d = make_strategy("nn", w.params)->choose(step);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(step.candidate(d->candidate).joint, 0);
+  EXPECT_EQ(step.candidate(d->candidate).sign, -1);
+  EXPECT_GT(d->score, 0.0);
+}
+
+TEST(Strategies, RandDrawsUniformlyAmongTheSafeNeighbours) {
+  std::map<int, int> counts;
+  World w;
+  w.walk({yawed(0)});
+  for (std::uint64_t seed = 1; seed <= 1400; ++seed) {
+    w.rng = Rng(seed);
+    Step step = w.step();
+    const auto d = make_strategy("rand", w.params)->choose(step);
+    ASSERT_TRUE(d.has_value());
+    ++counts[d->candidate];
+  }
+  // 14 safe neighbours, 100 draws each expected: all within a generous 5 sigma.
+  EXPECT_EQ(counts.size(), 14u);
+  for (const auto& [candidate, n] : counts) {
+    EXPECT_NEAR(n, 100, 50) << candidate;
+  }
+}
+
+// The robot walked j1 0 -> +10 -> +20 degrees. Nothing unknown is in view from any neighbour
+// of +20 or +10; from 0, its unvisited -10 neighbour looks at an unknown ball. NNB backtracks
+// to the start and goes there; NN has nothing to go to.
+TEST(Strategies, NnbBacktracksOutOfADeadEnd) {
+  World w(unknown_ball_ahead_of(yawed(-10), 1.5, 0.2));
+  w.walk({yawed(0), yawed(10), yawed(20)});
+  Step step = w.step();
+  const auto d = make_strategy("nnb", w.params)->choose(step);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->backtrack_to, 0);
+  const Candidate& c = step.candidate(d->candidate);
+  EXPECT_EQ(c.around, 0);
+  EXPECT_TRUE(c.q.isApprox(yawed(-10), 1e-12));
+  EXPECT_GE(d->score, step.min_useful_gain());
+  World again(unknown_ball_ahead_of(yawed(-10), 1.5, 0.2));
+  again.walk({yawed(0), yawed(10), yawed(20)});
+  Step nn_step = again.step();
+  EXPECT_FALSE(make_strategy("nn", again.params)->choose(nn_step).has_value());
+}
+
+// Every registered strategy: it builds by its name, and what it returns is a candidate that is
+// within the limits, unvisited, safe at its end and along its motion, and chosen the same way
+// for the same seed.
+TEST(Strategies, EveryRegisteredStrategyKeepsTheContract) {
+  ASSERT_GE(strategies().size(), 5u);
+  for (const StrategyInfo& info : strategies()) {
+    std::vector<int> picks;
+    for (int run = 0; run < 2; ++run) {
+      // Unknown: a ball ahead of the -10 neighbour, and everything 2.5 m out along +x, which
+      // many of sampled_nbv's poses look at.
+      const auto ball = unknown_ball_ahead_of(yawed(-10), 1.5, 0.2);
+      World w([&ball](const Vec3& p) { return ball(p) || p.x() > 2.5; }, 7);
+      w.walk({yawed(10), yawed(0)});
+      w.planes = {plane(Vec3(2, 0, 0), Vec3::UnitZ(), 2.0)};
+      const auto strategy = info.make(w.params);
+      EXPECT_EQ(strategy->name(), info.name);
+      Step step = w.step();
+      const auto d = strategy->choose(step);
+      ASSERT_TRUE(d.has_value()) << info.name;
+      const Candidate& c = step.candidate(d->candidate);
+      EXPECT_EQ(c.verdict, Verdict::kSafe) << info.name;
+      EXPECT_TRUE(c.motion_checked) << info.name;
+      EXPECT_TRUE(w.model.within_limits(c.q)) << info.name;
+      EXPECT_FALSE(w.visited.contains("base", c.q)) << info.name;
+      EXPECT_EQ(w.safety.pose(w.map, c.q), Verdict::kSafe) << info.name;
+      const robot::JointVector& from = w.path[static_cast<std::size_t>(c.around)];
+      EXPECT_EQ(w.safety.motion(w.map, from, c.q), Verdict::kSafe) << info.name;
+      picks.push_back(d->candidate);
+    }
+    EXPECT_EQ(picks[0], picks[1]) << info.name;
+  }
+  EXPECT_THROW(make_strategy("greedy", {}), Error);
+}
+
+}  // namespace
+}  // namespace sfnn::exploration

@@ -1,0 +1,123 @@
+// Whole trials in the simulator: every strategy ends on every scene, keeps to the limits and the
+// visited database, never touches the steel, and gives the same bytes for the same seed and any
+// thread count.
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "experiment/scenario.h"
+#include "experiment/trial_run.h"
+#include "exploration/strategy.h"
+#include "exploration/visited.h"
+#include "support/error_matchers.h"
+#include "support/test_support.h"
+
+namespace sfnn::experiment {
+namespace {
+
+LoadedScenario loaded(const std::string& name, int c_max) {
+  Scenario s = load_scenario(test::source_path("configs/scenarios/" + name + ".yaml"));
+  s.c_max = c_max;
+  return load_all(s);
+}
+
+TEST(Trial, EveryStrategyEndsOnEveryScene) {
+  for (const char* scene : {"tunnel_a", "girder_b", "lab_c", "replica_d"}) {
+    const LoadedScenario l = loaded(scene, 4);
+    const robot::JointVector start = start_pose(l, 0);
+    for (const auto& info : exploration::strategies()) {
+      TrialRunOptions options;
+      options.threads = 2;
+      const TrialRun run = run_trial(l, info.name, 0, start, 1, options);
+      const std::string where = std::string(scene) + " " + info.name;
+      ASSERT_GE(run.result.scans, 1) << where;
+      EXPECT_LE(run.result.scans, 4) << where;
+      EXPECT_EQ(static_cast<int>(run.result.steps.size()), run.result.scans) << where;
+      EXPECT_EQ(run.result.end == exploration::TrialEnd::kFound, !run.result.found.empty()) << where;
+      if (run.result.end == exploration::TrialEnd::kMaxScans) EXPECT_EQ(run.result.scans, 4) << where;
+      // Every pose taken is within the limits and new (rounded to whole degrees).
+      std::set<exploration::VisitedSet::Key> seen;
+      for (const exploration::StepRecord& s : run.result.steps) {
+        EXPECT_TRUE(l.model.within_limits(s.q)) << where;
+        EXPECT_TRUE(seen.insert(exploration::VisitedSet::key_of(s.q)).second) << where;
+        if (s.scan > 0) EXPECT_EQ(s.verdicts[static_cast<std::size_t>(exploration::Verdict::kChosen)], 1);
+      }
+      // The ground truth agrees the robot never touched the steel or itself.
+      EXPECT_FALSE(run.start_audit.in_contact()) << where;
+      EXPECT_EQ(run.collisions(), 0) << where;
+      EXPECT_EQ(static_cast<int>(run.truths.size()), run.result.scans) << where;
+    }
+  }
+}
+
+TEST(Trial, TheSameSeedGivesTheSameBytesForAnyThreadCount) {
+  const LoadedScenario l = loaded("replica_d", 5);  // noise and encoder error: every stream used
+  const robot::JointVector start = start_pose(l, 1);
+  for (const char* strategy : {"sfnn", "rand"}) {
+    TrialRunOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const TrialRun a = run_trial(l, strategy, 1, start, 3, one);
+    const TrialRun b = run_trial(l, strategy, 1, start, 3, two);
+    EXPECT_EQ(steps_csv(a), steps_csv(b)) << strategy;
+    EXPECT_EQ(candidates_csv(a), candidates_csv(b)) << strategy;
+    EXPECT_EQ(trial_yaml(a, l), trial_yaml(b, l)) << strategy;
+    EXPECT_GT(a.result.scans, 1) << strategy;
+  }
+  // Another seed: another noise and encoder stream, so (almost surely) other bytes.
+  TrialRunOptions options;
+  EXPECT_NE(steps_csv(run_trial(l, "rand", 1, start, 3, options)),
+            steps_csv(run_trial(l, "rand", 1, start, 4, options)));
+}
+
+TEST(Trial, StartPosesAreFreeWithTheCameraInsideAndNothingFound) {
+  const LoadedScenario l = loaded("girder_b", 20);
+  robot::CollisionWorld audit(l.model, l.scene.mesh, l.scene.truth);
+  for (int k = 0; k < 3; ++k) {
+    const robot::JointVector q = start_pose(l, k);
+    EXPECT_TRUE(q.isApprox(start_pose(l, k)));  // rebuilt alone, the same
+    EXPECT_GE(audit.check(l.X_WB, q).min_distance, l.scenario.sampler->clearance);
+    for (Eigen::Index j = 0; j < q.size(); ++j) {
+      EXPECT_NEAR(rad_to_deg(q[j]), std::round(rad_to_deg(q[j])), 1e-9);  // whole degrees
+    }
+  }
+  EXPECT_EQ(test::error_of([&] { start_pose(l, 20); }),
+            "start 20: scenario 'girder_b' has starts 0 to 19");
+}
+
+TEST(Scenario, FilesAreReadStrictly) {
+  const std::string dir = test::fresh_temp_dir();
+  const std::string scene = test::source_path("scenes/lab_c.yaml");
+  const std::string robot = test::source_path("robots/climber.urdf");
+  const auto error = [&](const std::string& body) {
+    test::write_file(dir + "/s.yaml", "scenario:\n  name: x\n  scene: " + scene + "\n  robot: " +
+                                          robot + "\n" + body);
+    return test::error_of([&] { load_scenario(dir + "/s.yaml"); });
+  };
+  EXPECT_EQ(error("  start_poses: [[0, 0, 0, 45, 50, 0, 0]]\n"), "");
+  EXPECT_NE(error("").find("missing required key 'scenario.start_poses' (expected a list of start "
+                          "poses (degrees) or a start_sampler)"),
+            std::string::npos);
+  EXPECT_NE(error("  start_poses: [[0]]\n  stop_on: [door]\n").find("key 'scenario.stop_on[0]'"),
+            std::string::npos);
+  EXPECT_NE(error("  start_poses: [[0]]\n  exploration:\n    objective: fast\n")
+                .find("key 'scenario.exploration.objective': expected one of tunnel, manhole, weighted"),
+            std::string::npos);
+  EXPECT_NE(error("  start_poses: [[0]]\n  sensor:\n    noise: loud\n").find("key 'scenario.sensor.noise'"),
+            std::string::npos);
+  EXPECT_NE(error("  start_poses: [[0]]\n  map:\n    resolution: 0\n").find("key 'scenario.map.resolution'"),
+            std::string::npos);
+  EXPECT_NE(error("  start_poses: [[0]]\n  prior_free:\n    boxes: [{min: [0, 0, 0], max: [1, 0, 1]}]\n")
+                .find("a corner above 'min' on every axis"),
+            std::string::npos);
+  EXPECT_NE(error("  start_poses: [[0]]\n  speed: 3\n").find("speed"), std::string::npos);
+  // A listed start pose must fit the robot.
+  test::write_file(dir + "/s.yaml", "scenario:\n  name: x\n  scene: " + scene + "\n  robot: " +
+                                        robot + "\n  start_poses: [[0, 0, 0]]\n");
+  EXPECT_NE(test::error_of([&] { load_all(load_scenario(dir + "/s.yaml")); }).find("start_poses[0]"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace sfnn::experiment
