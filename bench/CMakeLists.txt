@@ -1,5 +1,5 @@
 # One folder per benchmark program; each builds build/bin/bench/<name>.
-foreach(program depth_camera robot perception)
+foreach(program depth_camera robot perception exploration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${program}/CMakeLists.txt)
     add_subdirectory(${program})
   endif()

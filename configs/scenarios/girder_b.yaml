@@ -25,6 +25,8 @@ scenario:
       - {min: [0.0, -0.25, 0.06], max: [3.3, 0.25, 1.0]}   # the walk in
   exploration:
     delta_q_deg: 10
-    objective: weighted     # girder_b has a tunnel and a manhole: both of the paper's cases
+    # g_t, and g_m once the manhole detector reports a candidate: the paper's two cases as its
+    # Section II-C describes them (girder_b has both features)
+    objective: tunnel_then_manhole
   start_sampler:            # uniform in the joint limits, free, camera inside, nothing found yet
     count: 20

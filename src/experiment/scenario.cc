@@ -218,6 +218,20 @@ exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::str
   t.map_bounds = loaded.scene.mesh.bounds();
   t.start_margin = s.start_margin;
   if (s.swept_from_default) t.swept_from = loaded.model.default_q();
+  // The prior is the scenario's statement; the simulator keeps it true: no prior free cell holds
+  // steel or lies beyond a wall (those are left unknown, as they would be to a robot that swept
+  // the rest of the region without touching anything).
+  auto cells = std::make_shared<std::unique_ptr<world::MeshCells>>();
+  auto walls = std::make_shared<world::TunnelWalls>(loaded.scene.truth);
+  const world::TriangleMesh* mesh = &loaded.scene.mesh;
+  t.prior_is_free = [cells, walls, mesh](const mapping::OccupancyMap& map,
+                                         const mapping::CellIndex& c) {
+    if (!*cells) {
+      *cells = std::make_unique<world::MeshCells>(*mesh, map.origin(), map.resolution(), map.dims());
+    }
+    if ((*cells)->touched(c)) return false;
+    return walls->empty() || walls->at(map.centre_of(c)).depth > 0.0;
+  };
   t.free_boxes = s.free_boxes;
   t.c_max = s.c_max;
   t.stop_on = s.stop_on;

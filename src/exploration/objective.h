@@ -85,6 +85,23 @@ class ManholeObjective final : public Objective {
   ObjectiveParams::Manhole params_;
 };
 
+// The paper's two cases as it describes them: the tunnel alignment case, and "in the case where
+// the RGB-D image is analysed to find a particular ellipsoidal feature which appears to be a
+// manhole plate", the manhole case: g_t until the manhole detector has reported a candidate
+// (p_mc), g_m from then on.
+class TunnelThenManholeObjective final : public Objective {
+ public:
+  explicit TunnelThenManholeObjective(const ObjectiveParams& params) : manhole_(params.manhole) {}
+  std::string name() const override { return "tunnel_then_manhole"; }
+  double score(const robot::CameraRay& camera, const ObjectiveInput& input) const override {
+    return input.manhole_centre ? manhole_.score(camera, input) : tunnel_.score(camera, input);
+  }
+
+ private:
+  TunnelObjective tunnel_;
+  ManholeObjective manhole_;
+};
+
 // Sum of weight * g over named objectives.
 class WeightedObjective final : public Objective {
  public:

@@ -21,6 +21,10 @@ const std::vector<ObjectiveInfo>& objectives() {
        [](const ObjectiveParams& p) -> std::unique_ptr<Objective> {
          return std::make_unique<ManholeObjective>(p.manhole);
        }},
+      {"tunnel_then_manhole", "g_t until a manhole candidate is seen, then g_m (the paper's cases)",
+       [](const ObjectiveParams& p) -> std::unique_ptr<Objective> {
+         return std::make_unique<TunnelThenManholeObjective>(p);
+       }},
       {"weighted", "weighted sum of named objectives",
        [](const ObjectiveParams& p) -> std::unique_ptr<Objective> {
          return std::make_unique<WeightedObjective>(p);

@@ -1,7 +1,7 @@
 // A global next-best-view baseline in the style of NBVP (Bircher et al. 2016), beyond the paper's
-// table: sample poses uniformly over the whole joint space, keep the unvisited safe ones, and go
-// to the one with the best information gain per joint-space distance (radians), reached by a
-// straight joint-space motion checked like any other.
+// table: draw poses uniformly over the whole joint space until `samples` of them are unvisited and
+// safe (or 50 times as many draws), and go to the one with the best information gain per
+// joint-space distance (radians), reached by a straight joint-space motion checked like any other.
 
 #include "exploration/strategy.h"
 
@@ -17,10 +17,18 @@ class SampledNbv final : public Strategy {
     const robot::JointVector lower = model.lower_limits();
     const robot::JointVector upper = model.upper_limits();
     std::vector<int> drawn;
-    for (int s = 0; s < samples_; ++s) {
+    int safe = 0;
+    for (int draw = 0; draw < 50 * samples_ && safe < samples_; ++draw) {
       robot::JointVector q(model.dof());
       for (int j = 0; j < model.dof(); ++j) q[j] = step.rng().uniform(lower[j], upper[j]);
-      drawn.push_back(step.consider(q, step.here()));
+      const int i = step.consider(q, step.here());
+      // Only the safe ones are kept in the step's record: the rest are the sampler's misses.
+      if (step.candidate(i).verdict == Verdict::kSafe) {
+        drawn.push_back(i);
+        ++safe;
+      } else {
+        step.forget_last();
+      }
     }
     const auto utility = [&step](int i) {
       const double distance = (step.candidate(i).q - step.q()).norm();

@@ -64,6 +64,8 @@ class Step {
   std::vector<int> neighbours(int around);
   // A pose from elsewhere (a sampled one) through the same checks.
   int consider(const robot::JointVector& q, int around);
+  // Drops the last candidate considered (a sampler's rejected draw) from the record.
+  void forget_last() { candidates_.pop_back(); }
   // The motion from path()[around] to candidate i, checked once; a failure marks it kSweptMotion.
   bool motion_safe(int i);
   // The motion between two path poses (a backtrack).

@@ -21,10 +21,12 @@ std::array<int, kVerdicts> count_verdicts(const std::vector<Candidate>& candidat
   return counts;
 }
 
+using PriorFilter = std::function<bool(const mapping::OccupancyMap&, const mapping::CellIndex&)>;
+
 // The cells inside the moving links' ellipsoids at `q`, grown by `margin`, become free: the
 // robot's body is there (the base footpad is left out: it stands in its surface).
 void free_body(mapping::OccupancyMap& map, const robot::RobotModel& model, const Pose& X_WB,
-               const robot::JointVector& q, double margin) {
+               const robot::JointVector& q, double margin, const PriorFilter& keep) {
   const std::vector<Pose> X_WL = robot::link_poses(model, X_WB, q);
   for (const robot::Ellipsoid& e : model.ellipsoids()) {
     if (e.link == 0) continue;
@@ -33,12 +35,34 @@ void free_body(mapping::OccupancyMap& map, const robot::RobotModel& model, const
     const Mat3 A = grown.cwiseInverse().asDiagonal() * X.linear().transpose();
     const Vec3 centre = X * e.centre;
     const Vec3 half = (X.linear() * grown.asDiagonal()).rowwise().norm();
-    map.mark_free(Eigen::AlignedBox3d(centre - half, centre + half),
-                  [&](const Vec3& p) { return (A * (p - centre)).squaredNorm() < 1.0; });
+    map.mark_free(Eigen::AlignedBox3d(centre - half, centre + half), [&](const Vec3& p) {
+      return (A * (p - centre)).squaredNorm() < 1.0 && (!keep || keep(map, map.cell_of(p)));
+    });
   }
 }
 
 }  // namespace
+
+std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
+  const robot::RobotModel& model = *setup.model;
+  auto map = std::make_unique<mapping::OccupancyMap>(setup.map_bounds, setup.map);
+  const PriorFilter& keep = setup.prior_is_free;
+  free_body(*map, model, setup.X_WB, setup.start, setup.start_margin, keep);
+  if (setup.swept_from) {
+    // Poses half a cell apart, as the safety check's motions are sampled.
+    const robot::JointVector& from = *setup.swept_from;
+    const double travel = robot::reach_per_joint(model).dot((setup.start - from).cwiseAbs());
+    const int n = std::max(1, static_cast<int>(std::ceil(travel / (0.5 * map->resolution()))));
+    for (int k = 0; k < n; ++k) {
+      free_body(*map, model, setup.X_WB, from + (static_cast<double>(k) / n) * (setup.start - from),
+                setup.start_margin, keep);
+    }
+  }
+  for (const Eigen::AlignedBox3d& box : setup.free_boxes) {
+    map->mark_free(box, [&](const Vec3& p) { return !keep || keep(*map, map->cell_of(p)); });
+  }
+  return map;
+}
 
 const char* to_string(TrialEnd end) {
   switch (end) {
@@ -62,21 +86,7 @@ TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
   const std::string limits = model.check_q(setup.start);
   if (!limits.empty()) throw std::invalid_argument("run_trial: start pose: " + limits);
 
-  auto map = std::make_unique<mapping::OccupancyMap>(setup.map_bounds, setup.map);
-  free_body(*map, model, setup.X_WB, setup.start, setup.start_margin);
-  if (setup.swept_from) {
-    // Poses half a cell apart, as the safety check's motions are sampled.
-    const robot::JointVector& from = *setup.swept_from;
-    const double travel = robot::reach_per_joint(model).dot((setup.start - from).cwiseAbs());
-    const int n = std::max(1, static_cast<int>(std::ceil(travel / (0.5 * map->resolution()))));
-    for (int k = 0; k < n; ++k) {
-      free_body(*map, model, setup.X_WB, from + (static_cast<double>(k) / n) * (setup.start - from),
-                setup.start_margin);
-    }
-  }
-  for (const Eigen::AlignedBox3d& box : setup.free_boxes) {
-    map->mark_free(box, [](const Vec3&) { return true; });
-  }
+  std::unique_ptr<mapping::OccupancyMap> map = initial_map(setup);
 
   perception::Perception perception(setup.perception, setup.threads);
   perception::PerceptionParams::PlaneSetParams plane_set_params = setup.perception.plane_set;

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -67,6 +68,9 @@ struct TrialSetup {
   double start_margin = 0.0;
   std::optional<robot::JointVector> swept_from;
   std::vector<Eigen::AlignedBox3d> free_boxes;
+  // The simulator keeps that prior true: a cell of the prior region is marked free only when this
+  // says the cell holds no steel and lies in the tunnel's free space (none: every cell).
+  std::function<bool(const mapping::OccupancyMap&, const mapping::CellIndex&)> prior_is_free;
   int c_max = 20;
   StopOn stop_on;
   std::uint64_t strategy_seed = 1;  // RAND's and the sampler's draws
@@ -114,6 +118,9 @@ struct TrialResult {
   std::array<int, kVerdicts> last_verdicts{};
   std::array<std::size_t, 3> map_counts{};  // unknown, free, occupied cells at the end
 };
+
+// The robot's map before its first scan: the setup's bounds and cells, with the prior free space.
+std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup);
 
 // Runs the trial; `map_out`, when given, receives the final map.
 TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,

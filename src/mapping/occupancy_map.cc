@@ -13,48 +13,6 @@ namespace {
 
 float log_odds_of(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 
-// The cells a segment from `a` to `b` (grid coordinates: cell units from the grid's origin)
-// crosses, in order, by Amanatides and Woo's traversal: visit(cell) for each cell before the one
-// holding `b`; a visit that returns false stops the walk. Returns true when the walk reached the
-// cell holding `b`, which is then in `*end`.
-template <typename Visit>
-bool traverse(const Vec3& a, const Vec3& b, Visit&& visit, CellIndex* end) {
-  CellIndex c(static_cast<int>(std::floor(a.x())), static_cast<int>(std::floor(a.y())),
-              static_cast<int>(std::floor(a.z())));
-  *end = CellIndex(static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y())),
-                   static_cast<int>(std::floor(b.z())));
-  const Vec3 d = b - a;
-  int step[3];
-  double t_max[3];
-  double t_delta[3];
-  for (int k = 0; k < 3; ++k) {
-    if (d[k] > 0) {
-      step[k] = 1;
-      t_delta[k] = 1.0 / d[k];
-      t_max[k] = (c[k] + 1 - a[k]) * t_delta[k];
-    } else if (d[k] < 0) {
-      step[k] = -1;
-      t_delta[k] = -1.0 / d[k];
-      t_max[k] = (a[k] - c[k]) * t_delta[k];
-    } else {
-      step[k] = 0;
-      t_delta[k] = std::numeric_limits<double>::infinity();
-      t_max[k] = std::numeric_limits<double>::infinity();
-    }
-  }
-  // Each step crosses one cell face, so the walk takes exactly this many steps.
-  const int steps =
-      std::abs(end->x() - c.x()) + std::abs(end->y() - c.y()) + std::abs(end->z() - c.z());
-  for (int n = 0; n < steps; ++n) {
-    if (!visit(c)) return false;
-    const int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2)
-                                      : (t_max[1] < t_max[2] ? 1 : 2);
-    c[k] += step[k];
-    t_max[k] += t_delta[k];
-  }
-  return true;
-}
-
 }  // namespace
 
 const char* to_string(CellState state) {
@@ -224,14 +182,11 @@ void OccupancyMap::integrate(const sensor::DepthImage& image, int threads) {
       const float depth = image.depth[static_cast<std::size_t>(v) * k.width + u];
       if (!(depth > 0.0f) || depth > k.max_range) continue;  // no reading: no evidence
       const Vec3 hit = eye + R * (k.ray(u, v) * static_cast<double>(depth));
-      const Vec3 hit_grid = (hit - origin_) / r;
-      CellIndex last;
-      const bool reached = traverse(eye_grid, hit_grid, [&](const CellIndex& c) {
-        if (!in_grid(c)) return false;
-        free_mark_[linear(c)].store(1, std::memory_order_relaxed);
+      // The last cell holds the hit when it lies inside the grid; else the ray left the grid.
+      walk(eye_grid, (hit - origin_) / r, [this](std::size_t i, bool last) {
+        (last ? hit_mark_ : free_mark_)[i].store(1, std::memory_order_relaxed);
         return true;
-      }, &last);
-      if (reached && in_grid(last)) hit_mark_[linear(last)].store(1, std::memory_order_relaxed);
+      });
     }
   }
   apply_marks(lo, hi, team);
@@ -268,15 +223,13 @@ int OccupancyMap::unknown_crossings(const Vec3& origin, const Vec3& direction,
   const Vec3 a = (origin - origin_) / r;
   const Vec3 b = (origin + direction * max_range - origin_) / r;
   int unknown = 0;
-  CellIndex last;
-  const bool reached = traverse(a, b, [&](const CellIndex& c) {
-    if (!in_grid(c)) return false;
-    const CellState s = state_[linear(c)];
+  if (!in_grid(cell_of(origin))) return 0;
+  walk(a, b, [&](std::size_t i, bool /*last*/) {
+    const CellState s = state_[i];
     if (s == CellState::kOccupied) return false;
     unknown += s == CellState::kUnknown;
     return true;
-  }, &last);
-  if (reached && in_grid(last) && state_[linear(last)] == CellState::kUnknown) ++unknown;
+  });
   return unknown;
 }
 

@@ -14,8 +14,11 @@
 //   carving it to the far range would punch holes in the walls the camera sees at grazing
 //   incidence.
 
+#include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -125,6 +128,12 @@ class OccupancyMap {
            c.x() / kBlock;
   }
   void set_state(std::size_t index, const CellIndex& c, CellState next);
+  // Amanatides and Woo's traversal of the cells from `a` (grid coordinates, cell units from the
+  // origin; inside the grid) towards `b`, clipped to the grid: visit(index, last) for each cell
+  // in order, `last` for the final one; a visit returning false stops the walk. Returns true
+  // when `b` lies inside the grid, so that the last cell holds it.
+  template <typename Visit>
+  bool walk(const Vec3& a, const Vec3& b, Visit&& visit) const;
   template <typename Inside>
   void mark(const Eigen::AlignedBox3d& box, Inside&& inside, CellState state);
   void apply_marks(const CellIndex& lo, const CellIndex& hi, int threads);
@@ -169,6 +178,62 @@ void OccupancyMap::mark_free(const Eigen::AlignedBox3d& box, Inside&& inside) {
 template <typename Inside>
 void OccupancyMap::mark_occupied(const Eigen::AlignedBox3d& box, Inside&& inside) {
   mark(box, inside, CellState::kOccupied);
+}
+
+template <typename Visit>
+bool OccupancyMap::walk(const Vec3& a, const Vec3& b, Visit&& visit) const {
+  const Vec3 d = b - a;
+  const Vec3 size = dims_.cast<double>();
+  // The part of the segment inside the grid: it starts inside, so only its end may be cut.
+  double t_end = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] > 0 && b[k] >= size[k]) t_end = std::min(t_end, (size[k] - a[k]) / d[k]);
+    if (d[k] < 0 && b[k] < 0) t_end = std::min(t_end, -a[k] / d[k]);
+  }
+  const bool inside = t_end >= 1.0;
+  CellIndex c;
+  CellIndex end;
+  for (int k = 0; k < 3; ++k) {
+    c[k] = std::clamp(static_cast<int>(std::floor(a[k])), 0, dims_[k] - 1);
+    end[k] = std::clamp(static_cast<int>(std::floor(a[k] + t_end * d[k])), 0, dims_[k] - 1);
+  }
+  const long stride[3] = {1, dims_.x(), static_cast<long>(dims_.x()) * dims_.y()};
+  long index = static_cast<long>(linear(c));
+  // Per axis: crossings left, the index step, the ray parameter of the next crossing and between
+  // crossings. Scalars, not arrays, so that the loop keeps them in registers.
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  int left[3];
+  long delta[3];
+  double next[3];
+  double gap[3];
+  for (int k = 0; k < 3; ++k) {
+    left[k] = std::abs(end[k] - c[k]);
+    const int step = end[k] > c[k] ? 1 : -1;
+    delta[k] = step * stride[k];
+    gap[k] = d[k] != 0 ? 1.0 / std::abs(d[k]) : kNever;
+    const double face = step > 0 ? c[k] + 1 - a[k] : a[k] - c[k];
+    // An axis with no crossing left never wins, so the walk cannot leave [c, end].
+    next[k] = left[k] > 0 ? face * gap[k] : kNever;
+  }
+  int lx = left[0], ly = left[1], lz = left[2];
+  const long dx = delta[0], dy = delta[1], dz = delta[2];
+  double nx = next[0], ny = next[1], nz = next[2];
+  const double gx = gap[0], gy = gap[1], gz = gap[2];
+  for (int n = lx + ly + lz; n > 0; --n) {
+    if (!visit(static_cast<std::size_t>(index), false)) return inside;
+    if (nx < ny && nx < nz) {
+      index += dx;
+      nx = --lx > 0 ? nx + gx : kNever;
+    } else if (ny < nz) {
+      index += dy;
+      ny = --ly > 0 ? ny + gy : kNever;
+    } else {
+      index += dz;
+      nz = --lz > 0 ? nz + gz : kNever;
+    }
+  }
+  visit(static_cast<std::size_t>(index), inside);
+  return inside;
 }
 
 template <typename Visit>

@@ -102,4 +102,45 @@ SurfaceDepth TunnelWalls::at(const Vec3& point) const {
   return best;
 }
 
+MeshCells::MeshCells(const TriangleMesh& mesh, const Vec3& origin, double cell,
+                     const Eigen::Vector3i& dims)
+    : origin_(origin), cell_(cell), dims_(dims) {
+  touched_.assign(static_cast<std::size_t>(dims.x()) * dims.y() * dims.z(), false);
+  const double reach = 0.5 * std::sqrt(3.0) * cell;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Vec3 a = mesh.vertices[tri[0]].cast<double>();
+    const Vec3 b = mesh.vertices[tri[1]].cast<double>();
+    const Vec3 c = mesh.vertices[tri[2]].cast<double>();
+    const Vec3 n = mesh.triangle_normal(t);
+    Eigen::Vector3i lo, hi;
+    for (int k = 0; k < 3; ++k) {
+      // Grown by a micrometre: a surface on a cell face (as float vertices put it) touches both.
+      const double mn = std::min({a[k], b[k], c[k]}) - 1e-6;
+      const double mx = std::max({a[k], b[k], c[k]}) + 1e-6;
+      lo[k] = std::max(0, static_cast<int>(std::floor((mn - origin[k]) / cell)));
+      hi[k] = std::min(dims[k] - 1, static_cast<int>(std::floor((mx - origin[k]) / cell)));
+    }
+    for (int z = lo.z(); z <= hi.z(); ++z) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          const Vec3 centre = origin + (Vec3(x, y, z) + Vec3::Constant(0.5)) * cell;
+          // A degenerate triangle (no normal) marks its whole box.
+          if (n.squaredNorm() > 0.0 && std::abs(n.dot(centre - a)) > reach) continue;
+          touched_[(static_cast<std::size_t>(z) * dims.y() + y) * dims.x() + x] = true;
+        }
+      }
+    }
+  }
+}
+
+bool MeshCells::touched(const Eigen::Vector3i& c) const {
+  if ((c.array() < 0).any() || (c.array() >= dims_.array()).any()) return false;
+  return touched_[(static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x()];
+}
+
+std::size_t MeshCells::count() const {
+  return static_cast<std::size_t>(std::count(touched_.begin(), touched_.end(), true));
+}
+
 }  // namespace sfnn::world

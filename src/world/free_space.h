@@ -19,6 +19,7 @@
 
 #include "core/types.h"
 #include "world/ground_truth.h"
+#include "world/mesh.h"
 
 namespace sfnn::world {
 
@@ -69,6 +70,23 @@ class TunnelWalls {
   Vec3 axis_ = Vec3::UnitX();
   Vec3 origin_ = Vec3::Zero();  // a point on the axis
   std::vector<Plate> plates_;
+};
+
+// The cells of a grid (cubes of edge `cell` from `origin`) that the mesh's surfaces pass
+// through, conservatively: a cell is marked when it overlaps a triangle's bounding box and the
+// triangle's plane passes within half its diagonal of the cell's centre.
+class MeshCells {
+ public:
+  MeshCells(const TriangleMesh& mesh, const Vec3& origin, double cell, const Eigen::Vector3i& dims);
+
+  bool touched(const Eigen::Vector3i& c) const;
+  std::size_t count() const;
+
+ private:
+  Vec3 origin_;
+  double cell_;
+  Eigen::Vector3i dims_;
+  std::vector<bool> touched_;
 };
 
 }  // namespace sfnn::world

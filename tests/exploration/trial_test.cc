@@ -10,6 +10,7 @@
 #include "experiment/trial_run.h"
 #include "exploration/strategy.h"
 #include "exploration/visited.h"
+#include "world/free_space.h"
 #include "support/error_matchers.h"
 #include "support/test_support.h"
 
@@ -35,13 +36,17 @@ TEST(Trial, EveryStrategyEndsOnEveryScene) {
       EXPECT_LE(run.result.scans, 4) << where;
       EXPECT_EQ(static_cast<int>(run.result.steps.size()), run.result.scans) << where;
       EXPECT_EQ(run.result.end == exploration::TrialEnd::kFound, !run.result.found.empty()) << where;
-      if (run.result.end == exploration::TrialEnd::kMaxScans) EXPECT_EQ(run.result.scans, 4) << where;
+      if (run.result.end == exploration::TrialEnd::kMaxScans) {
+        EXPECT_EQ(run.result.scans, 4) << where;
+      }
       // Every pose taken is within the limits and new (rounded to whole degrees).
       std::set<exploration::VisitedSet::Key> seen;
       for (const exploration::StepRecord& s : run.result.steps) {
         EXPECT_TRUE(l.model.within_limits(s.q)) << where;
         EXPECT_TRUE(seen.insert(exploration::VisitedSet::key_of(s.q)).second) << where;
-        if (s.scan > 0) EXPECT_EQ(s.verdicts[static_cast<std::size_t>(exploration::Verdict::kChosen)], 1);
+        if (s.scan > 0) {
+          EXPECT_EQ(s.verdicts[static_cast<std::size_t>(exploration::Verdict::kChosen)], 1);
+        }
       }
       // The ground truth agrees the robot never touched the steel or itself.
       EXPECT_FALSE(run.start_audit.in_contact()) << where;
@@ -86,6 +91,36 @@ TEST(Trial, StartPosesAreFreeWithTheCameraInsideAndNothingFound) {
             "start 20: scenario 'girder_b' has starts 0 to 19");
 }
 
+// What the robot is told is free before its first scan (its body grown by the margin, its sweep
+// from the default pose, the walk-in box) is free: no prior free cell holds steel or lies beyond
+// a wall, though the stated region reaches into the floor.
+TEST(Trial, ThePriorFreeSpaceIsTrue) {
+  const LoadedScenario l = loaded("girder_b", 20);
+  const robot::JointVector q = start_pose(l, 0);
+  const exploration::TrialSetup setup = trial_setup(l, "sfnn", 0, q, 1, 1);
+  const std::unique_ptr<mapping::OccupancyMap> map = exploration::initial_map(setup);
+  const world::MeshCells steel(l.scene.mesh, map->origin(), map->resolution(), map->dims());
+  const world::TunnelWalls walls(l.scene.truth);
+  std::size_t free = 0, wrong = 0;
+  for (int z = 0; z < map->dims().z(); ++z) {
+    for (int y = 0; y < map->dims().y(); ++y) {
+      for (int x = 0; x < map->dims().x(); ++x) {
+        const mapping::CellIndex c(x, y, z);
+        if (map->state(c) != mapping::CellState::kFree) continue;
+        ++free;
+        wrong += steel.touched(c) || walls.at(map->centre_of(c)).depth <= 0.0;
+      }
+    }
+  }
+  EXPECT_GT(free, 100000u);
+  EXPECT_EQ(wrong, 0u);
+  // Without the simulator's check, the stated region would reach into the steel.
+  exploration::TrialSetup unchecked = setup;
+  unchecked.prior_is_free = nullptr;
+  const std::unique_ptr<mapping::OccupancyMap> naive = exploration::initial_map(unchecked);
+  EXPECT_GT(naive->counts()[1], free);
+}
+
 TEST(Scenario, FilesAreReadStrictly) {
   const std::string dir = test::fresh_temp_dir();
   const std::string scene = test::source_path("scenes/lab_c.yaml");
@@ -102,7 +137,7 @@ TEST(Scenario, FilesAreReadStrictly) {
   EXPECT_NE(error("  start_poses: [[0]]\n  stop_on: [door]\n").find("key 'scenario.stop_on[0]'"),
             std::string::npos);
   EXPECT_NE(error("  start_poses: [[0]]\n  exploration:\n    objective: fast\n")
-                .find("key 'scenario.exploration.objective': expected one of tunnel, manhole, weighted"),
+                .find("key 'scenario.exploration.objective': expected one of tunnel, manhole, tunnel_then_manhole, weighted"),
             std::string::npos);
   EXPECT_NE(error("  start_poses: [[0]]\n  sensor:\n    noise: loud\n").find("key 'scenario.sensor.noise'"),
             std::string::npos);

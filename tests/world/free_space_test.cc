@@ -135,5 +135,26 @@ TEST(FreeSpace, ABodyOverThePlatesEndIsMeasuredWithinTheStretch) {
   }
 }
 
+TEST(FreeSpace, MeshCellsAreTheCellsASurfacePassesThrough) {
+  TriangleMesh mesh;
+  MeshBuilder build(mesh);
+  // A 1 m square at z = 0.23 over a 0.1 m grid from the origin: it passes through layer 2 (0.2
+  // to 0.3) and lies within half a diagonal (0.087 m) of layer 2's centres only.
+  build.add_quad(Vec3(0, 0, 0.23), Vec3(1, 0, 0.23), Vec3(1, 1, 0.23), Vec3(0, 1, 0.23), 1);
+  const MeshCells cells(mesh, Vec3::Zero(), 0.1, Eigen::Vector3i(10, 10, 5));
+  EXPECT_EQ(cells.count(), 100u);
+  EXPECT_TRUE(cells.touched(Eigen::Vector3i(3, 7, 2)));
+  EXPECT_FALSE(cells.touched(Eigen::Vector3i(3, 7, 1)));
+  EXPECT_FALSE(cells.touched(Eigen::Vector3i(3, 7, 3)));
+  EXPECT_FALSE(cells.touched(Eigen::Vector3i(-1, 7, 2)));  // outside the grid
+  // On a cell boundary (z = 0.3) both layers count.
+  TriangleMesh on_face;
+  MeshBuilder face(on_face);
+  face.add_quad(Vec3(0, 0, 0.3), Vec3(1, 0, 0.3), Vec3(1, 1, 0.3), Vec3(0, 1, 0.3), 1);
+  const MeshCells both(on_face, Vec3::Zero(), 0.1, Eigen::Vector3i(10, 10, 5));
+  EXPECT_TRUE(both.touched(Eigen::Vector3i(0, 0, 2)));
+  EXPECT_TRUE(both.touched(Eigen::Vector3i(0, 0, 3)));
+}
+
 }  // namespace
 }  // namespace sfnn::world

@@ -107,7 +107,7 @@ TEST(Scene, BaseForwardFollowsHeading) {
 TEST(Scene, UnknownBaseListsTheKnownOnes) {
   const Scene scene = load_scene(test::source_path("scenes/lab_c.yaml"));
   EXPECT_EQ(error_of([&] { scene.base("roof"); }),
-            "scene 'lab_c' has no base 'roof' (known: floor_centre)");
+            "scene 'lab_c' has no base 'roof' (known: floor_centre, right_wall)");
 }
 
 TEST(Scene, MissingSceneFile) {

@@ -1,0 +1,138 @@
+// The costs of one exploration step on girder_b: integrating one 640 x 480 depth image into the
+// 0.02 m map (beside OctoMap's insertPointCloud of the same points at the same resolution), one
+// SFNN step (the 14 neighbours: kinematics, eq. 13 and the objective, the swept check of the one
+// taken) and one NN step (the same with the information gain instead of the objective).
+// Targets on the 2-core machine: integration at most 10 ms and at least 5x faster than OctoMap,
+// an SFNN step at most 2 ms (the paper: 400-600 ms), an NN step at most 20 ms.
+//
+//   build/bin/bench/exploration --benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
+
+#include <benchmark/benchmark.h>
+#include <octomap/OcTree.h>
+
+#include <memory>
+
+#include "experiment/scenario.h"
+#include "exploration/step.h"
+#include "exploration/strategy.h"
+#include "exploration/trial.h"
+#include "mapping/occupancy_map.h"
+#include "perception/perception.h"
+#include "robot/kinematics.h"
+#include "sensor/ray_caster.h"
+
+namespace {
+
+using namespace sfnn;
+
+struct Fixture {
+  experiment::LoadedScenario loaded;
+  sensor::Scan scan;                        // from the robot's camera at the step's pose
+  std::unique_ptr<mapping::OccupancyMap> map;  // after the prior and a few scans
+  std::vector<perception::Plane> planes;
+  robot::JointVector q;
+
+  static Fixture& get() {
+    static Fixture f;
+    return f;
+  }
+
+ private:
+  Fixture()
+      : loaded(experiment::load_all(
+            experiment::load_scenario(SFNN_SOURCE_DIR "/configs/scenarios/girder_b.yaml"))) {
+    q = loaded.model.default_q();
+    const sensor::RayCaster caster(loaded.scene.mesh);
+    const Pose X_WC = robot::camera_pose(loaded.model, loaded.X_WB, q);
+    scan = caster.render(loaded.intrinsics, X_WC);
+    const exploration::TrialSetup setup = experiment::trial_setup(loaded, "sfnn", 0, q, 1, 0);
+    map = exploration::initial_map(setup);
+    // Scans from the pose and its j1 neighbours: what a few steps would have mapped.
+    for (const double yaw : {-20.0, 0.0, 20.0}) {
+      robot::JointVector turned = q;
+      turned[0] += deg_to_rad(yaw);
+      map->integrate(caster.render(loaded.intrinsics,
+                                   robot::camera_pose(loaded.model, loaded.X_WB, turned)).image);
+    }
+    perception::Perception perception(loaded.perception);
+    planes = perception.process(scan.image).planes;
+  }
+};
+
+void BM_IntegrateScan(benchmark::State& state) {
+  Fixture& f = Fixture::get();
+  mapping::MapParams params = f.loaded.scenario.map;
+  params.ray_stride = static_cast<int>(state.range(1));
+  mapping::OccupancyMap map(f.loaded.scene.mesh.bounds(), params);
+  for (auto _ : state) {
+    map.integrate(f.scan.image, static_cast<int>(state.range(0)));
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel("threads " + std::to_string(state.range(0)) + ", ray stride " +
+                 std::to_string(state.range(1)));
+}
+BENCHMARK(BM_IntegrateScan)->Args({1, 2})->Args({2, 2})->Args({1, 1})->Args({2, 1})
+    ->Unit(benchmark::kMillisecond);
+
+// OctoMap (single-threaded) on the same points as the project's map at that stride.
+void BM_OctoMapInsertPointCloud(benchmark::State& state) {
+  Fixture& f = Fixture::get();
+  const int stride = static_cast<int>(state.range(0));
+  const auto& image = f.scan.image;
+  const auto& k = image.intrinsics;
+  octomap::Pointcloud cloud;
+  for (int v = 0; v < k.height; v += stride) {
+    for (int u = 0; u < k.width; u += stride) {
+      const float d = image.at(u, v);
+      if (!(d > 0)) continue;
+      const Vec3 p = image.X_WC * (k.ray(u, v) * static_cast<double>(d));
+      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+    }
+  }
+  const Vec3 eye = image.X_WC.translation();
+  const octomap::point3d origin(static_cast<float>(eye.x()), static_cast<float>(eye.y()),
+                                static_cast<float>(eye.z()));
+  for (auto _ : state) {
+    octomap::OcTree tree(f.loaded.scenario.map.resolution);
+    tree.insertPointCloud(cloud, origin, k.max_range);
+    benchmark::DoNotOptimize(tree.size());
+  }
+  state.SetLabel(std::to_string(cloud.size()) + " points, ray stride " + std::to_string(stride));
+}
+BENCHMARK(BM_OctoMapInsertPointCloud)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void step_with(benchmark::State& state, const char* strategy_name) {
+  Fixture& f = Fixture::get();
+  const auto& e = f.loaded.scenario.exploration;
+  const std::vector<robot::JointVector> path{f.q};
+  exploration::VisitedSet visited;
+  visited.add("base", f.q);
+  exploration::SafetyCheck safety(f.loaded.model, f.loaded.X_WB, e.safety, f.map->resolution());
+  const auto objective = exploration::make_objective(e.objective, e.objectives);
+  const exploration::InformationGain gain(f.loaded.intrinsics, e.gain.ray_stride);
+  const auto strategy = exploration::make_strategy(strategy_name, e);
+  Rng rng(1);
+  int safe = 0;
+  for (auto _ : state) {
+    exploration::Step step(exploration::Knowledge{f.loaded.model, f.loaded.X_WB, "base", path,
+                                                  f.planes, std::nullopt, *f.map, visited, e,
+                                                  safety, *objective, gain, rng});
+    const auto decision = strategy->choose(step);
+    benchmark::DoNotOptimize(decision);
+    safe = static_cast<int>(step.safe([&] {
+             std::vector<int> all(step.candidates().size());
+             for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+             return all;
+           }()).size());
+  }
+  state.SetLabel(std::to_string(safe) + " of 14 candidates safe");
+}
+
+void BM_SfnnStep(benchmark::State& state) { step_with(state, "sfnn"); }
+BENCHMARK(BM_SfnnStep)->Unit(benchmark::kMillisecond);
+void BM_NnStep(benchmark::State& state) { step_with(state, "nn"); }
+BENCHMARK(BM_NnStep)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
