@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Sets up (scripts/setup.sh), then runs the main job into results/latest/.
 #
-# Until the exploration strategies and the Table II trial runner exist, the main job is the
-# pipeline they will drive, stage by stage, on every scene:
+# Until the Table II trial runner exists, the main job is the pipeline it will drive, stage by
+# stage, on every scene, and one trial of every strategy from each scenario's start 0:
 #   <scene>/scan/           depth scan from the scene's default view (ideal, Experiment 1)
 #   <scene>/detect/         planes and tunnel/manhole detections from the same view
 #   <scene>/robot_detect/   the same from the climber's depth camera at its default pose
 #   <scene>/noisy_detect/   structured-light noise (Experiment 2's sensor), lab maps c and d
 #   girder_b/sweep/         detection precision and recall over 200 random views
+#   <scene>/explore/<strategy>/  one exploration trial from start 0 (steps.csv, trial.yaml, ...)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -27,4 +28,10 @@ for scene in lab_c replica_d; do
     --out "$out/$scene/noisy_detect"
 done
 "$cli" detect-sweep --scene scenes/girder_b.yaml --views 200 --seed 1 --out "$out/girder_b/sweep"
+for scene in tunnel_a girder_b lab_c replica_d; do
+  for strategy in sfnn rand nn nnb sampled_nbv; do
+    "$cli" explore --scenario "configs/scenarios/$scene.yaml" --strategy "$strategy" --start 0 \
+      --out "$out/$scene/explore/$strategy"
+  done
+done
 echo "run: results in $out/"

@@ -12,8 +12,8 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libembree-dev libbullet-dev libpcl-dev liburdfdom-dev libassimp-dev
   libopencv-dev libosmesa6-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib python3-numpy
+  libgtest-dev libgmock-dev libbenchmark-dev liboctomap-dev
+  python3-matplotlib python3-numpy python3-open3d
 )
 
 missing=()
