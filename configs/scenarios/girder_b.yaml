@@ -17,9 +17,12 @@ scenario:
   # What the robot knows is free before its first scan, the same for every strategy. It walked
   # along the floor's centre line from the open start to its base (an inchworm step arches the
   # body in the walking plane up to about 1 m; its ellipsoids are 0.14-0.32 m wide), stood in
-  # its default pose and moved from there to the start pose.
+  # its default pose and moved from there to the start pose. The simulator leaves unknown any
+  # cell of this region that holds steel or lies beyond a wall, so what the robot is told is true.
   prior_free:
-    start_margin: 0.1               # m around the body at the start (see below)
+    # m around the body at the start: about what one 10 degree step moves the middle links
+    # (0.02 m at the base turret, 0.2 m at the hand); it got there by such moves
+    start_margin: 0.1
     swept_from_default_pose: true   # the body's sweep from the default pose to the start
     boxes:
       - {min: [0.0, -0.25, 0.06], max: [3.3, 0.25, 1.0]}   # the walk in

@@ -16,7 +16,9 @@ scenario:
   # The robot walked along the floor's centre line from the open start to its base, stood in its
   # default pose and moved from there to the start pose (see girder_b.yaml).
   prior_free:
-    start_margin: 0.1               # m around the body at the start (see below)
+    # m around the body at the start: about what one 10 degree step moves the middle links
+    # (0.02 m at the base turret, 0.2 m at the hand); it got there by such moves
+    start_margin: 0.1
     swept_from_default_pose: true
     boxes:
       - {min: [0.0, -0.25, 0.06], max: [5.3, 0.25, 1.0]}

@@ -9,6 +9,7 @@
 #include "core/log.h"
 #include "core/yaml_writer.h"
 #include "detection/detection_params.h"
+#include "experiment/scenario.h"
 #include "perception/perception_params.h"
 #include "robot/robot_model.h"
 #include "sensor/camera.h"
@@ -63,6 +64,15 @@ const std::vector<ConfigKind>& config_kinds() {
                 format_double(p.tunnel.height.min) + "-" + format_double(p.tunnel.height.max) +
                 " m";
        }},
+      {"scenario",
+       [](const std::string& path) {
+         const experiment::Scenario s = experiment::load_scenario(path);
+         const experiment::LoadedScenario loaded = experiment::load_all(s);
+         return "scenario '" + s.name + "': scene '" + loaded.scene.name + "', base '" +
+                loaded.scenario.base + "', " + std::to_string(s.start_count()) + " starts (" +
+                (s.sampler ? "sampled" : "listed") + "), c_max " + std::to_string(s.c_max) +
+                ", noise " + s.noise->name() + ", SFNN objective " + s.exploration.objective;
+       }},
       {"ground_truth",
        [](const std::string& path) {
          const auto truth = world::read_ground_truth(ConfigNode::parse_file(path));
@@ -90,7 +100,8 @@ std::string validate_file(const std::string& path) {
 void add_validate_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* command = app.add_subcommand(
-      "validate", "Check config files (scene, camera, noise, robot, perception, detection, ground truth) strictly");
+      "validate", "Check config files (scene, camera, noise, robot, perception, detection, scenario, ground "
+      "truth) strictly");
   command->add_option("files", *files, "YAML files")->required();
   command->callback([files] {
     for (const auto& file : *files) log_info(file + ": ok, " + validate_file(file));

@@ -1,0 +1,94 @@
+// End-to-end tests of `sfnn-bench explore`: the files, their bytes across thread counts, the exit
+// codes and messages.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "support/test_support.h"
+
+namespace sfnn {
+namespace {
+
+using test::read_file;
+using test::run_cli;
+using test::source_path;
+
+const std::string kLab = " --scenario " + source_path("configs/scenarios/lab_c.yaml");
+
+TEST(ExploreCli, WritesTheTrialsFilesTheSameForAnyThreadCount) {
+  const std::string dir = test::fresh_temp_dir();
+  const auto a = run_cli("explore" + kLab + " --strategy sfnn --start 1 --threads 1 --out " + dir + "/a");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  EXPECT_NE(a.output.find("lab_c sfnn from start 1: "), std::string::npos) << a.output;
+  ASSERT_EQ(run_cli("explore" + kLab + " --strategy sfnn --start 1 --threads 2 --out " + dir + "/b")
+                .exit_code,
+            0);
+  for (const char* name : {"steps.csv", "candidates.csv", "trial.yaml"}) {
+    EXPECT_EQ(read_file(dir + "/a/" + name), read_file(dir + "/b/" + name)) << name;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir + "/a/timing.csv"));
+  const std::string steps = read_file(dir + "/a/steps.csv");
+  EXPECT_EQ(steps.rfind("scan,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,q7_deg,camera_x,", 0), 0u);
+  const std::string yaml = read_file(dir + "/a/trial.yaml");
+  for (const char* key : {"strategy: sfnn", "start: 1", "scans: ", "end: ", "collisions: 0",
+                          "first_correct_detection: "}) {
+    EXPECT_NE(yaml.find(key), std::string::npos) << key << "\n" << yaml;
+  }
+  // The same start pose given in degrees gives the same trial.
+  const std::string q = yaml.substr(yaml.find("q_start_deg: [") + 14);
+  std::string degrees = q.substr(0, q.find(']'));
+  degrees.erase(std::remove(degrees.begin(), degrees.end(), ' '), degrees.end());
+  const auto c = run_cli("explore" + kLab + " --strategy sfnn --q " + degrees + " --out " + dir + "/c");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(read_file(dir + "/a/steps.csv"), read_file(dir + "/c/steps.csv"));
+}
+
+TEST(ExploreCli, KeepsScansAndSavesTheMap) {
+  const std::string dir = test::fresh_temp_dir();
+  const auto r = run_cli("explore" + kLab + " --strategy nn --start 0 --keep-scans --save-map --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"scan_00_depth.png", "scan_00_depth_preview.png", "scan_00_planes.png",
+                           "map.ply"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + name)) << name;
+  }
+  EXPECT_EQ(read_file(dir + "/map.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+}
+
+TEST(ExploreCli, ErrorsGiveTheirExitCodeAndMessage) {
+  const std::string dir = test::fresh_temp_dir();
+  auto r = run_cli("explore" + kLab + " --strategy sfnn --out " + dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("give one of --start K and --q DEG,..."), std::string::npos) << r.output;
+  r = run_cli("explore" + kLab + " --strategy fastest --start 0 --out " + dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown strategy 'fastest' (known: sfnn, rand, nn, nnb, sampled_nbv)"),
+            std::string::npos)
+      << r.output;
+  r = run_cli("explore" + kLab + " --strategy sfnn --start 10 --out " + dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("start 10: scenario 'lab_c' has starts 0 to 9"), std::string::npos)
+      << r.output;
+  r = run_cli("explore" + kLab + " --strategy sfnn --q 0,0,0 --out " + dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  test::write_file(dir + "/bad.yaml", "scenario:\n  name: bad\n  scene: " +
+                                          source_path("scenes/lab_c.yaml") + "\n  robot: " +
+                                          source_path("robots/climber.urdf") +
+                                          "\n  c_max: many\n  start_poses: [[0, 0, 0, 45, 50, 0, 0]]\n");
+  r = run_cli("explore --scenario " + dir + "/bad.yaml --strategy sfnn --start 0 --out " + dir);
+  EXPECT_EQ(r.exit_code, 65) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:5:10: key 'scenario.c_max': expected"), std::string::npos)
+      << r.output;
+  r = run_cli("explore --scenario " + dir + "/none.yaml --strategy sfnn --start 0 --out " + dir);
+  EXPECT_EQ(r.exit_code, 66) << r.output;
+  r = run_cli("validate " + source_path("configs/scenarios/girder_b.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("scenario 'girder_b': scene 'girder_b', base 'floor_before_manhole', 20 "
+                          "starts (sampled), c_max 20"),
+            std::string::npos)
+      << r.output;
+}
+
+}  // namespace
+}  // namespace sfnn
