@@ -73,7 +73,7 @@ TEST(RobotCli, BadJointAnglesAreUsageErrors) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(contains(r.output,
                        "sfnn-bench: error: scene 'girder_b' has no base 'roof' (known: "
-                       "floor_centre)"))
+                       "floor_centre, floor_before_manhole)"))
       << r.output;
   r = run_cli("robot --urdf robots/climber.urdf --base floor_centre");
   EXPECT_EQ(r.exit_code, 2);
