@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -49,6 +50,13 @@ Eigen::AlignedBox3d read_box(const ConfigNode& node) {
 }
 
 }  // namespace
+
+struct PriorTruth {
+  std::once_flag once;
+  mapping::GridGeometry grid;
+  std::unique_ptr<world::MeshCells> steel;
+  std::unique_ptr<world::TunnelWalls> walls;
+};
 
 Scenario read_scenario(const ConfigNode& root) {
   const ConfigNode section = read_section(root, "scenario");
@@ -157,7 +165,8 @@ LoadedScenario load_all(const Scenario& scenario) {
                         scenario.detection_file.empty()
                             ? detection::DetectionParams{}
                             : detection::load_detection_params(scenario.detection_file),
-                        X_WB};
+                        X_WB,
+                        std::make_shared<PriorTruth>()};
   loaded.scenario.base = site.name;
   return loaded;
 }
@@ -218,21 +227,27 @@ exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::str
   t.map_bounds = loaded.scene.mesh.bounds();
   t.start_margin = s.start_margin;
   if (s.swept_from_default) t.swept_from = loaded.model.default_q();
+  t.free_boxes = s.free_boxes;
   // The prior is the scenario's statement; the simulator keeps it true: no prior free cell holds
   // steel or lies beyond a wall (those are left unknown, as they would be to a robot that swept
   // the rest of the region without touching anything).
-  auto cells = std::make_shared<std::unique_ptr<world::MeshCells>>();
-  auto walls = std::make_shared<world::TunnelWalls>(loaded.scene.truth);
-  const world::TriangleMesh* mesh = &loaded.scene.mesh;
-  t.prior_is_free = [cells, walls, mesh](const mapping::OccupancyMap& map,
+  std::shared_ptr<PriorTruth> truth = loaded.prior_truth;
+  const LoadedScenario* scene = &loaded;
+  const mapping::GridGeometry grid = mapping::grid_geometry(t.map_bounds, t.map);
+  t.prior_is_free = [truth, scene, grid](const mapping::OccupancyMap& map,
                                          const mapping::CellIndex& c) {
-    if (!*cells) {
-      *cells = std::make_unique<world::MeshCells>(*mesh, map.origin(), map.resolution(), map.dims());
+    std::call_once(truth->once, [&] {
+      truth->grid = grid;
+      truth->steel = std::make_unique<world::MeshCells>(scene->scene.mesh, grid.origin, grid.cell,
+                                                        grid.dims);
+      truth->walls = std::make_unique<world::TunnelWalls>(scene->scene.truth);
+    });
+    if (truth->grid.cell != map.resolution() || truth->grid.dims != map.dims()) {
+      throw std::logic_error("prior truth built for another grid: give each map a LoadedScenario");
     }
-    if ((*cells)->touched(c)) return false;
-    return walls->empty() || walls->at(map.centre_of(c)).depth > 0.0;
+    if (truth->steel->touched(c)) return false;
+    return truth->walls->empty() || truth->walls->at(map.centre_of(c)).depth > 0.0;
   };
-  t.free_boxes = s.free_boxes;
   t.c_max = s.c_max;
   t.stop_on = s.stop_on;
   t.strategy_seed = stream_seed(

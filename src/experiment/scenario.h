@@ -67,7 +67,11 @@ struct Scenario {
 Scenario load_scenario(const std::string& path);
 Scenario read_scenario(const ConfigNode& root);
 
-// Everything a scenario names, loaded.
+// What keeps a scenario's prior free space true (the cells of the map's grid that hold steel, and
+// the tunnel's walls), built once on first use and shared by every trial, from any thread.
+struct PriorTruth;
+
+// Everything a scenario names, loaded. Copies share the prior's truth.
 struct LoadedScenario {
   Scenario scenario;
   world::Scene scene;
@@ -76,6 +80,7 @@ struct LoadedScenario {
   perception::PerceptionParams perception;
   detection::DetectionParams detection;
   Pose X_WB = Pose::Identity();
+  std::shared_ptr<PriorTruth> prior_truth;
 };
 LoadedScenario load_all(const Scenario& scenario);
 
@@ -84,7 +89,8 @@ LoadedScenario load_all(const Scenario& scenario);
 // out of range, DataError when the sampler gives up.
 robot::JointVector start_pose(const LoadedScenario& loaded, int index);
 
-// A trial's setup from the scenario for `strategy` from start `start_index` at `q_start`.
+// A trial's setup from the scenario for `strategy` from start `start_index` at `q_start`. The
+// setup refers to `loaded`, which must outlive it.
 exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::string& strategy,
                                     int start_index, const robot::JointVector& q_start,
                                     std::uint64_t run_seed, int threads);

@@ -7,11 +7,12 @@
 namespace sfnn::experiment {
 
 SimulatedWorld::SimulatedWorld(const LoadedScenario& loaded, const sensor::RayCaster& caster,
-                               const robot::JointVector& start, const std::string& strategy,
-                               int start_index, std::uint64_t run_seed, int threads)
+                               robot::CollisionWorld& audit, const robot::JointVector& start,
+                               const std::string& strategy, int start_index,
+                               std::uint64_t run_seed, int threads)
     : loaded_(loaded),
       caster_(caster),
-      audit_(loaded.model, loaded.scene.mesh, loaded.scene.truth),
+      audit_(audit),
       minimum_(wall_minimum(loaded.perception, loaded.detection)),
       strategy_(strategy),
       start_index_(start_index),

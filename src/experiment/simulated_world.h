@@ -37,10 +37,11 @@ struct ScanTruth {
 
 class SimulatedWorld final : public exploration::RobotWorld {
  public:
-  // `loaded` must outlive this world. The noise and encoder streams are keyed by the trial.
+  // `loaded`, `caster` and `audit` (a CollisionWorld of the scene, reused across trials of one
+  // thread) must outlive this world. The noise and encoder streams are keyed by the trial.
   SimulatedWorld(const LoadedScenario& loaded, const sensor::RayCaster& caster,
-                 const robot::JointVector& start, const std::string& strategy, int start_index,
-                 std::uint64_t run_seed, int threads);
+                 robot::CollisionWorld& audit, const robot::JointVector& start,
+                 const std::string& strategy, int start_index, std::uint64_t run_seed, int threads);
 
   void move(const robot::JointVector& from, const robot::JointVector& to) override;
   sensor::DepthImage scan(const robot::JointVector& q, int scan) override;
@@ -67,7 +68,7 @@ class SimulatedWorld final : public exploration::RobotWorld {
 
   const LoadedScenario& loaded_;
   const sensor::RayCaster& caster_;
-  robot::CollisionWorld audit_;
+  robot::CollisionWorld& audit_;
   detection::WallMinimum minimum_;
   std::string strategy_;
   int start_index_;

@@ -46,11 +46,24 @@ int TrialRun::false_detections() const {
   return n;
 }
 
+TrialWorkspace::TrialWorkspace(const LoadedScenario& loaded, int threads_)
+    : caster(loaded.scene.mesh),
+      audit(loaded.model, loaded.scene.mesh, loaded.scene.truth),
+      perception(loaded.perception, threads_),
+      threads(threads_) {}
+
 TrialRun run_trial(const LoadedScenario& loaded, const std::string& strategy, int start,
                    const robot::JointVector& q_start, std::uint64_t run_seed,
                    const TrialRunOptions& options) {
-  const sensor::RayCaster caster(loaded.scene.mesh);
-  SimulatedWorld world(loaded, caster, q_start, strategy, start, run_seed, options.threads);
+  TrialWorkspace workspace(loaded, options.threads);
+  return run_trial(loaded, workspace, strategy, start, q_start, run_seed, options);
+}
+
+TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
+                   const std::string& strategy, int start, const robot::JointVector& q_start,
+                   std::uint64_t run_seed, const TrialRunOptions& options) {
+  SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, strategy, start,
+                       run_seed, options.threads);
   if (options.keep_scans) {
     ensure_directory(options.out_dir);
     world.on_scan = [&options](int scan, const sensor::Scan& /*ideal*/,
@@ -66,6 +79,7 @@ TrialRun run_trial(const LoadedScenario& loaded, const std::string& strategy, in
   }
   exploration::TrialSetup setup =
       trial_setup(loaded, strategy, start, q_start, run_seed, options.threads);
+  if (workspace.threads == options.threads) setup.reuse_perception = &workspace.perception;
   std::unique_ptr<mapping::OccupancyMap> map;
   TrialRun run;
   run.result = exploration::run_trial(setup, world, options.save_map ? &map : nullptr);

@@ -12,6 +12,9 @@
 #include "experiment/scenario.h"
 #include "experiment/simulated_world.h"
 #include "mapping/occupancy_map.h"
+#include "perception/perception.h"
+#include "robot/collision/collision_world.h"
+#include "sensor/ray_caster.h"
 
 namespace sfnn::experiment {
 
@@ -38,10 +41,24 @@ struct TrialRun {
   int false_detections() const;  // scans with a detection the truth calls wrong
 };
 
+// What one thread keeps across the trials of one scenario: the scene's ray caster (it could be
+// shared), the audit's Bullet world and the perception (they must not be).
+struct TrialWorkspace {
+  TrialWorkspace(const LoadedScenario& loaded, int threads);
+  sensor::RayCaster caster;
+  robot::CollisionWorld audit;
+  perception::Perception perception;
+  int threads;
+};
+
 // Runs the trial of `strategy` from start `start` (or from `q_start` when start < 0).
 TrialRun run_trial(const LoadedScenario& loaded, const std::string& strategy, int start,
                    const robot::JointVector& q_start, std::uint64_t run_seed,
                    const TrialRunOptions& options);
+// The same in a workspace built for `loaded` with options.threads.
+TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
+                   const std::string& strategy, int start, const robot::JointVector& q_start,
+                   std::uint64_t run_seed, const TrialRunOptions& options);
 
 // The trial's files: steps.csv, candidates.csv, timing.csv and trial.yaml (written last).
 std::string steps_csv(const TrialRun& run);

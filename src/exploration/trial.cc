@@ -88,7 +88,12 @@ TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
 
   std::unique_ptr<mapping::OccupancyMap> map = initial_map(setup);
 
-  perception::Perception perception(setup.perception, setup.threads);
+  std::unique_ptr<perception::Perception> own_perception;
+  if (!setup.reuse_perception) {
+    own_perception = std::make_unique<perception::Perception>(setup.perception, setup.threads);
+  }
+  perception::Perception& perception =
+      setup.reuse_perception ? *setup.reuse_perception : *own_perception;
   perception::PerceptionParams::PlaneSetParams plane_set_params = setup.perception.plane_set;
   plane_set_params.merge = setup.exploration.merge_planes;
   perception::PlaneSet plane_set(plane_set_params);

@@ -21,6 +21,7 @@
 #include "exploration/step.h"
 #include "exploration/strategy.h"
 #include "mapping/occupancy_map.h"
+#include "perception/perception.h"
 #include "perception/perception_params.h"
 #include "perception/plane.h"
 #include "robot/robot_model.h"
@@ -75,6 +76,9 @@ struct TrialSetup {
   StopOn stop_on;
   std::uint64_t strategy_seed = 1;  // RAND's and the sampler's draws
   int threads = 0;                  // for perception and map integration
+  // A Perception built with `perception` and `threads` to reuse (its PCL estimators take some
+  // 60 ms to build); none: the trial builds its own. Its output depends on the image only.
+  perception::Perception* reuse_perception = nullptr;
 };
 
 enum class TrialEnd {

@@ -72,23 +72,32 @@ MapParams read_map_params(const ConfigNode& node) {
   return p;
 }
 
-OccupancyMap::OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& params)
-    : params_(params) {
+GridGeometry grid_geometry(const Eigen::AlignedBox3d& bounds, const MapParams& params) {
   const std::string problem = params.check();
   if (!problem.empty()) throw std::invalid_argument("MapParams: " + problem);
   if (bounds.isEmpty()) throw std::invalid_argument("OccupancyMap: empty bounds");
-  const double r = params.resolution;
-  origin_ = bounds.min() - Vec3::Constant(params.margin);
+  GridGeometry g;
+  g.cell = params.resolution;
+  g.origin = bounds.min() - Vec3::Constant(params.margin);
   const Vec3 span = bounds.sizes() + Vec3::Constant(2 * params.margin);
   double cells = 1.0;
   for (int k = 0; k < 3; ++k) {
-    dims_[k] = std::max(1, static_cast<int>(std::ceil(span[k] / r - 1e-9)));
-    cells *= dims_[k];
+    g.dims[k] = std::max(1, static_cast<int>(std::ceil(span[k] / g.cell - 1e-9)));
+    cells *= g.dims[k];
   }
   if (cells > 2147483647.0) {
     throw std::invalid_argument("OccupancyMap: " + std::to_string(cells) +
                                 " cells is more than 2^31; use coarser cells");
   }
+  return g;
+}
+
+OccupancyMap::OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& params)
+    : params_(params) {
+  const GridGeometry g = grid_geometry(bounds, params);
+  origin_ = g.origin;
+  dims_ = g.dims;
+  const double cells = static_cast<double>(dims_.x()) * dims_.y() * dims_.z();
   for (int k = 0; k < 3; ++k) blocks_[k] = (dims_[k] + kBlock - 1) / kBlock;
   const auto n = static_cast<std::size_t>(cells);
   l_hit_ = log_odds_of(params.p_hit);
@@ -98,10 +107,17 @@ OccupancyMap::OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& p
   l_occupied_ = log_odds_of(params.p_occupied);
   log_odds_.assign(n, 0.0f);
   state_.assign(n, CellState::kUnknown);
+  // Every cell starts unknown: a block's count is its number of cells (edge blocks are partial).
   block_non_free_.assign(static_cast<std::size_t>(blocks_.prod()), 0);
-  for (int z = 0; z < dims_.z(); ++z) {
-    for (int y = 0; y < dims_.y(); ++y) {
-      for (int x = 0; x < dims_.x(); ++x) ++block_non_free_[block_of(CellIndex(x, y, z))];
+  const auto extent = [this](int axis, int block) {
+    return std::min(kBlock, dims_[axis] - block * kBlock);
+  };
+  for (int bz = 0; bz < blocks_.z(); ++bz) {
+    for (int by = 0; by < blocks_.y(); ++by) {
+      for (int bx = 0; bx < blocks_.x(); ++bx) {
+        block_non_free_[(static_cast<std::size_t>(bz) * blocks_.y() + by) * blocks_.x() + bx] =
+            static_cast<std::uint16_t>(extent(0, bx) * extent(1, by) * extent(2, bz));
+      }
     }
   }
   free_mark_.reset(new std::atomic<std::uint8_t>[n]);

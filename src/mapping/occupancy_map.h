@@ -64,6 +64,16 @@ MapParams read_map_params(const ConfigNode& node);
 // Integer cell coordinates.
 using CellIndex = Eigen::Vector3i;
 
+// Where a map's cells lie: cell (0, 0, 0)'s corner, the cell edge and the cells per axis.
+struct GridGeometry {
+  Vec3 origin = Vec3::Zero();
+  double cell = 0.0;
+  CellIndex dims = CellIndex::Zero();
+};
+// The grid over `bounds` grown by params.margin, as OccupancyMap lays it out. Throws
+// std::invalid_argument for bad params, empty bounds or more than 2^31 cells.
+GridGeometry grid_geometry(const Eigen::AlignedBox3d& bounds, const MapParams& params);
+
 class OccupancyMap {
  public:
   // A grid over `bounds` grown by params.margin. Throws std::invalid_argument for bad params or
@@ -74,6 +84,7 @@ class OccupancyMap {
   OccupancyMap& operator=(const OccupancyMap&) = delete;
 
   const MapParams& params() const { return params_; }
+  GridGeometry geometry() const { return {origin_, params_.resolution, dims_}; }
   double resolution() const { return params_.resolution; }
   const Vec3& origin() const { return origin_; }  // corner of cell (0, 0, 0)
   const CellIndex& dims() const { return dims_; }
