@@ -9,6 +9,7 @@ set(SFNN_APP_SOURCES
   options.cc
   robot_command.cc
   robot_options.cc
+  run_command.cc
   scan_command.cc
   scan_output.cc
   scene_command.cc

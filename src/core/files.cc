@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <system_error>
 
 #include "core/error.h"
@@ -43,6 +44,14 @@ void require_readable_file(const std::string& path, const std::string& what) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MissingInputError(what + " '" + path + "' cannot be opened: " + std::strerror(errno));
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  require_readable_file(path, what);
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw MissingInputError(what + " '" + path + "' cannot be read");
+  return text;
 }
 
 std::string resolve_relative_to(const std::string& base_file, const std::string& relative) {

@@ -9,6 +9,8 @@ void ensure_directory(const std::string& dir);
 // Writes `content` to `path` through a temporary file and a rename, so a reader never sees a
 // half-written file; throws IoError naming the file.
 void write_text_file(const std::string& path, const std::string& content);
+// The whole file; throws MissingInputError naming it when it cannot be read.
+std::string read_text_file(const std::string& path, const std::string& what);
 // Throws MissingInputError "<what> '<path>' does not exist" unless `path` is a readable file.
 void require_readable_file(const std::string& path, const std::string& what);
 // `relative` resolved against the folder that holds `base_file` (absolute paths unchanged).

@@ -4,6 +4,8 @@
 sfnn_library(experiment
   SOURCES
     pipeline_files.cc
+    run_config.cc
+    runner.cc
     scenario.cc
     seeds.cc
     simulated_world.cc

@@ -209,6 +209,12 @@ robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
                   " in " + std::to_string(sampler.max_draws) + " draws");
 }
 
+std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label,
+                            int start_index, std::uint64_t run_seed) {
+  return stream_seed(run_seed, Stream::kStrategy,
+                     StreamKey(loaded.scene.name).trial(loaded.scenario.base, start_index, label));
+}
+
 exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::string& strategy,
                                     int start_index, const robot::JointVector& q_start,
                                     std::uint64_t run_seed, int threads) {
@@ -250,8 +256,7 @@ exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::str
   };
   t.c_max = s.c_max;
   t.stop_on = s.stop_on;
-  t.strategy_seed = stream_seed(
-      run_seed, Stream::kStrategy, StreamKey(loaded.scene.name).trial(s.base, start_index, strategy));
+  t.strategy_seed = strategy_seed(loaded, strategy, start_index, run_seed);
   t.threads = threads;
   return t;
 }

@@ -89,6 +89,11 @@ LoadedScenario load_all(const Scenario& scenario);
 // out of range, DataError when the sampler gives up.
 robot::JointVector start_pose(const LoadedScenario& loaded, int index);
 
+// The seed of a trial's strategy draws (RAND's choices, the sampler's poses); `label` is the
+// strategy's or variant's name.
+std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label,
+                            int start_index, std::uint64_t run_seed);
+
 // A trial's setup from the scenario for `strategy` from start `start_index` at `q_start`. The
 // setup refers to `loaded`, which must outlive it.
 exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::string& strategy,

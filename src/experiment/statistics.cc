@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace sfnn::experiment {
 
@@ -36,6 +37,51 @@ Summary summarise(std::vector<double> values) {
   s.p95 = quantile_of_sorted(values, 0.95);
   s.max = values.back();
   return s;
+}
+
+SignedRankTest wilcoxon_signed_rank(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size()) throw std::invalid_argument("wilcoxon_signed_rank: unequal lengths");
+  std::vector<double> d;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] != y[i]) d.push_back(x[i] - y[i]);
+  }
+  SignedRankTest t;
+  t.n = static_cast<int>(d.size());
+  if (d.empty()) return t;
+  std::vector<std::size_t> order(d.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&d](std::size_t a, std::size_t b) { return std::abs(d[a]) < std::abs(d[b]); });
+  // Doubled mid-ranks are integers: a tie group over positions i..j (1-based) has rank (i + j) / 2.
+  std::vector<int> rank2(d.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && std::abs(d[order[j + 1]]) == std::abs(d[order[i]])) ++j;
+    for (std::size_t k = i; k <= j; ++k) rank2[order[k]] = static_cast<int>(i + 1 + j + 1);
+    i = j + 1;
+  }
+  int total = 0, w2 = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    total += rank2[i];
+    if (d[i] > 0) w2 += rank2[i];
+  }
+  t.w_plus = 0.5 * w2;
+  // ways[s]: sign assignments whose doubled W+ is s.
+  std::vector<double> ways(static_cast<std::size_t>(total) + 1, 0.0);
+  ways[0] = 1.0;
+  int reach = 0;
+  for (const int r : rank2) {
+    for (int s = reach; s >= 0; --s) ways[static_cast<std::size_t>(s + r)] += ways[static_cast<std::size_t>(s)];
+    reach += r;
+  }
+  const double all = std::pow(2.0, static_cast<double>(d.size()));
+  const double distance = std::abs(2.0 * w2 - total);  // doubled, so both sides are integers
+  double tail = 0.0;
+  for (int s = 0; s <= total; ++s) {
+    if (std::abs(2.0 * s - total) >= distance - 1e-9) tail += ways[static_cast<std::size_t>(s)];
+  }
+  t.p = std::min(1.0, tail / all);
+  return t;
 }
 
 }  // namespace sfnn::experiment

@@ -34,6 +34,18 @@ const char* tunnel_status(const detection::FrameDetection& found) {
 
 }  // namespace
 
+const char* to_string(Snapshots snapshots) {
+  switch (snapshots) {
+    case Snapshots::kNone:
+      return "none";
+    case Snapshots::kLast:
+      return "last";
+    case Snapshots::kAll:
+      return "all";
+  }
+  return "?";
+}
+
 int TrialRun::collisions() const {
   int n = 0;
   for (const MoveAudit& m : moves) n += m.collision;
@@ -62,7 +74,8 @@ TrialRun run_trial(const LoadedScenario& loaded, const std::string& strategy, in
 TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
                    const std::string& strategy, int start, const robot::JointVector& q_start,
                    std::uint64_t run_seed, const TrialRunOptions& options) {
-  SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, strategy, start,
+  const std::string label = options.variant.empty() ? strategy : options.variant;
+  SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, label, start,
                        run_seed, options.threads);
   if (options.keep_scans) {
     ensure_directory(options.out_dir);
@@ -79,6 +92,7 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
   }
   exploration::TrialSetup setup =
       trial_setup(loaded, strategy, start, q_start, run_seed, options.threads);
+  setup.strategy_seed = strategy_seed(loaded, label, start, run_seed);
   if (workspace.threads == options.threads) setup.reuse_perception = &workspace.perception;
   std::unique_ptr<mapping::OccupancyMap> map;
   TrialRun run;
@@ -86,6 +100,7 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
   run.scenario = loaded.scenario.name;
   run.scene = loaded.scene.name;
   run.strategy = strategy;
+  run.variant = label;
   run.start = start;
   run.q_start = q_start;
   run.seed = run_seed;

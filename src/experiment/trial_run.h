@@ -18,9 +18,17 @@
 
 namespace sfnn::experiment {
 
+// Which steps of a trial get a snapshot (a third-person picture) and the trial a filmstrip.
+enum class Snapshots { kNone, kLast, kAll };
+const char* to_string(Snapshots snapshots);
+
 struct TrialRunOptions {
+  // The name the trial runs under (a variant of the strategy), which keys its random streams
+  // and its records; "" for the strategy's own name.
+  std::string variant;
   bool keep_scans = false;  // each scan's depth, preview and planes pictures
   bool save_map = false;    // the final map as PLY (occupied cells and the unknown frontier)
+  Snapshots snapshots = Snapshots::kNone;
   std::string out_dir;      // where the pictures and the map go
   int threads = 0;
 };
@@ -29,6 +37,7 @@ struct TrialRun {
   std::string scenario;
   std::string scene;
   std::string strategy;
+  std::string variant;  // the name it ran under
   int start = -1;  // index, -1 for a pose given directly
   robot::JointVector q_start;
   std::uint64_t seed = 1;

@@ -1,3 +1,4 @@
 sfnn_test(experiment_test
-  SOURCES seeds_test.cc statistics_test.cc view_scoring_test.cc view_sweep_test.cc
+  SOURCES runner_test.cc seeds_test.cc statistics_test.cc view_scoring_test.cc
+          view_sweep_test.cc
   DEPS sfnn::experiment)

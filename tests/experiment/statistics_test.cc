@@ -34,5 +34,27 @@ TEST(Statistics, EmptyAndSingleValues) {
   EXPECT_TRUE(std::isnan(one.sd));
 }
 
+TEST(Statistics, WilcoxonSignedRankExactPValues) {
+  // Five positive differences: W+ = 15, the most extreme of 32 assignments on either side.
+  const SignedRankTest all = wilcoxon_signed_rank({2, 4, 6, 8, 10}, {1, 2, 3, 4, 5});
+  EXPECT_EQ(all.n, 5);
+  EXPECT_DOUBLE_EQ(all.w_plus, 15.0);
+  EXPECT_DOUBLE_EQ(all.p, 2.0 / 32.0);
+  // Differences +1, -2, +3, +4: W+ = 8 of 10, |8 - 5| = 3; sums at least that far from 5:
+  // 0, 1, 2, 8, 9, 10 -> (1 + 1 + 1 + 1 + 1 + 1) of 16 assignments.
+  const SignedRankTest mixed = wilcoxon_signed_rank({1, 0, 3, 4}, {0, 2, 0, 0});
+  EXPECT_DOUBLE_EQ(mixed.w_plus, 8.0);
+  EXPECT_DOUBLE_EQ(mixed.p, 6.0 / 16.0);
+  // Zeros are dropped; ties share their mid-rank: |d| = 1, 1, 2 -> ranks 1.5, 1.5, 3.
+  const SignedRankTest tied = wilcoxon_signed_rank({5, 1, 2, 7}, {5, 0, 3, 5});
+  EXPECT_EQ(tied.n, 3);
+  EXPECT_DOUBLE_EQ(tied.w_plus, 1.5 + 3.0);
+  // Assignments of {1.5, 1.5, 3}: W+ in {0, 1.5, 1.5, 3, 3, 4.5, 4.5, 6}, mean 3; |4.5 - 3| = 1.5
+  // is reached by 0, 1.5, 1.5, 4.5, 4.5, 6: 6 of 8.
+  EXPECT_DOUBLE_EQ(tied.p, 6.0 / 8.0);
+  EXPECT_DOUBLE_EQ(wilcoxon_signed_rank({1, 2}, {1, 2}).p, 1.0);
+  EXPECT_THROW(wilcoxon_signed_rank({1}, {1, 2}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sfnn::experiment

@@ -1,0 +1,92 @@
+#include "experiment/run_config.h"
+
+#include <set>
+
+#include "core/files.h"
+#include "exploration/objective.h"
+#include "exploration/strategy.h"
+
+namespace sfnn::experiment {
+
+RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
+  const ConfigNode section = read_section(root, "experiment");
+  const MapReader map(section);
+  RunConfig c;
+  c.source = root.file();
+  c.text = text;
+  c.name = map.string("name");
+  c.seed = static_cast<std::uint64_t>(
+      map.integer_or("seed", NumberRule::non_negative_integer("a seed"), 1));
+  for (const ConfigNode& node : map.get("maps", "a list of {scenario, paper, starts}").elements()) {
+    const MapReader m(node);
+    MapEntry e;
+    e.scenario_file = resolve_relative_to(c.source, m.string("scenario"));
+    e.paper_map = m.string_or("paper", "");
+    e.starts = static_cast<int>(m.integer_or("starts", NumberRule::non_negative_integer("starts"), 0));
+    m.finish();
+    c.maps.push_back(e);
+  }
+  if (c.maps.empty()) map.get("maps").fail_expected("at least one map");
+  std::set<std::string> names;
+  if (const auto strategies = map.find("strategies")) {
+    for (const ConfigNode& node : strategies->elements()) {
+      Variant v;
+      v.strategy = node.to_choice(exploration::strategy_names());
+      v.name = v.strategy;
+      if (!names.insert(v.name).second) node.fail("strategy '" + v.name + "' is listed twice");
+      c.variants.push_back(v);
+    }
+  }
+  if (const auto variants = map.find("variants")) {
+    for (const ConfigNode& node : variants->elements()) {
+      const MapReader m(node);
+      Variant v;
+      v.name = m.string("name");
+      v.strategy = m.choice("strategy", exploration::strategy_names());
+      if (m.has("delta_q_deg")) {
+        v.delta_q_deg = m.number("delta_q_deg", NumberRule::between(0.1, 90, "degrees"));
+      }
+      if (m.has("objective")) v.objective = m.choice("objective", exploration::objective_names());
+      if (const auto weighted = m.find("weighted")) {
+        std::vector<exploration::ObjectiveParams::Term> terms;
+        for (const ConfigNode& term_node : weighted->elements()) {
+          const MapReader t(term_node);
+          exploration::ObjectiveParams::Term term;
+          term.objective = t.choice("objective", exploration::objective_names());
+          if (term.objective == "weighted") t.get("objective").fail("a weighted term cannot be weighted");
+          term.weight = t.number("weight", NumberRule::any());
+          t.finish();
+          terms.push_back(term);
+        }
+        v.weighted = terms;
+      }
+      if (m.has("map_resolution")) {
+        v.map_resolution = m.number("map_resolution", NumberRule::between(0.002, 1.0, "metres"));
+      }
+      m.finish();
+      if (!names.insert(v.name).second) node.fail("variant name '" + v.name + "' is used twice");
+      c.variants.push_back(v);
+    }
+  }
+  if (c.variants.empty()) section.fail("expected 'strategies' or 'variants' (at least one)");
+  if (const auto paper = map.find("paper_table")) {
+    c.paper_table = resolve_relative_to(c.source, paper->to_string());
+  }
+  c.baseline = map.string_or("baseline", c.variants.front().name);
+  if (!names.count(c.baseline)) {
+    map.get("baseline").fail_expected("the name of one of the run's strategies or variants");
+  }
+  const std::string snapshots = map.choice_or("snapshots", {"none", "last", "all"}, "none");
+  c.snapshots = snapshots == "all" ? Snapshots::kAll
+                : snapshots == "last" ? Snapshots::kLast
+                                      : Snapshots::kNone;
+  map.finish();
+  return c;
+}
+
+RunConfig load_run_config(const std::string& path) {
+  const std::string text = read_text_file(path, "experiment config");
+  return read_run_config(ConfigNode::parse_file(path), text);
+}
+
+}  // namespace sfnn::experiment

@@ -1,0 +1,162 @@
+// The batch runner: byte-identical trials.csv for any thread count and shard split, resume, the
+// folder rules, and the tables' arithmetic.
+
+#include "experiment/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support/error_matchers.h"
+#include "support/test_support.h"
+
+namespace sfnn::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Two starts of map c, two strategies: four short trials.
+std::string small_config(const std::string& dir) {
+  const std::string path = dir + "/small.yaml";
+  test::write_file(path, "experiment:\n  name: small\n  seed: 3\n  maps:\n    - {scenario: " +
+                             test::source_path("configs/scenarios/lab_c.yaml") +
+                             ", paper: c, starts: 2}\n  strategies: [sfnn, rand]\n  paper_table: " +
+                             test::source_path("results/paper_table2.csv") + "\n");
+  return path;
+}
+
+RunOptions options(const std::string& out, int threads) {
+  RunOptions o;
+  o.out_dir = out;
+  o.threads = threads;
+  o.quiet = true;
+  return o;
+}
+
+TEST(Runner, TrialsAreTheSameBytesForAnyThreadCountAndShardSplit) {
+  const std::string dir = test::fresh_temp_dir();
+  const RunConfig config = load_run_config(small_config(dir));
+  run_experiment(config, options(dir + "/one", 1));
+  run_experiment(config, options(dir + "/two", 2));
+  RunOptions first = options(dir + "/shard0", 2), second = options(dir + "/shard1", 1);
+  first.shards = second.shards = 2;
+  second.shard = 1;
+  run_experiment(config, first);
+  run_experiment(config, second);
+  merge_runs({dir + "/shard0", dir + "/shard1"}, dir + "/merged");
+  const std::string trials = test::read_file(dir + "/one/trials.csv");
+  EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 5);  // header and 4 trials
+  for (const char* run : {"two", "merged"}) {
+    for (const char* file : {"trials.csv", "steps.csv", "summary.csv", "table2.md"}) {
+      EXPECT_EQ(test::read_file(dir + "/one/" + file),
+                test::read_file(dir + "/" + std::string(run) + "/" + file))
+          << run << " " << file;
+    }
+  }
+  // Each shard holds half.
+  const std::string half = test::read_file(dir + "/shard1/trials.csv");
+  EXPECT_EQ(std::count(half.begin(), half.end(), '\n'), 3);
+  EXPECT_TRUE(fs::exists(dir + "/one/run.yaml"));
+  EXPECT_TRUE(fs::exists(dir + "/one/starts/lab_c.csv"));
+}
+
+TEST(Runner, AResumedRunRedoesNothingFinishedAndGivesTheSameFiles) {
+  const std::string dir = test::fresh_temp_dir();
+  const RunConfig config = load_run_config(small_config(dir));
+  run_experiment(config, options(dir + "/whole", 2));
+  // A run that stopped after some trials: copy the finished run, drop two trials and run.yaml.
+  fs::copy(dir + "/whole", dir + "/part", fs::copy_options::recursive);
+  fs::remove(dir + "/part/run.yaml");
+  fs::remove(dir + "/part/trials.csv");
+  fs::remove_all(dir + "/part/trials/lab_c/rand");
+  const auto kept = fs::last_write_time(dir + "/part/trials/lab_c/sfnn/start_0/record.csv");
+  RunOptions resume = options(dir + "/part", 2);
+  resume.resume = true;
+  run_experiment(config, resume);
+  EXPECT_EQ(fs::last_write_time(dir + "/part/trials/lab_c/sfnn/start_0/record.csv"), kept);
+  EXPECT_EQ(test::read_file(dir + "/whole/trials.csv"), test::read_file(dir + "/part/trials.csv"));
+  EXPECT_NE(test::read_file(dir + "/part/run.yaml").find("trials_run_now: 2"), std::string::npos);
+}
+
+TEST(Runner, AFolderHoldsOneRun) {
+  const std::string dir = test::fresh_temp_dir();
+  const RunConfig config = load_run_config(small_config(dir));
+  run_experiment(config, options(dir + "/run", 2));
+  EXPECT_EQ(test::error_of([&] { run_experiment(config, options(dir + "/run", 2)); }),
+            dir + "/run already holds this run; --resume finishes it, or give another --out");
+  test::write_file(dir + "/other.yaml", test::read_file(dir + "/small.yaml") + "# changed\n");
+  const RunConfig other = load_run_config(dir + "/other.yaml");
+  RunOptions resume = options(dir + "/run", 2);
+  resume.resume = true;
+  EXPECT_EQ(test::error_of([&] { run_experiment(other, resume); }),
+            dir + "/run holds a run of another config (its config.yaml differs); give another --out");
+  EXPECT_EQ(test::error_of([&] { merge_runs({dir + "/run"}, dir + "/run"); }), "");
+}
+
+TrialRecord record(const std::string& variant, int start, int scans_table2, const std::string& end) {
+  TrialRecord r;
+  r.map = "tunnel_a";
+  r.paper_map = "a";
+  r.variant = r.strategy = variant;
+  r.start = start;
+  r.c_max = 20;
+  r.scans = end == "found" ? scans_table2 : 5;
+  r.scans_table2 = scans_table2;
+  r.end = end;
+  r.found = end == "found" ? "tunnel" : "none";
+  r.q_start_deg = {1, 2, 3};
+  return r;
+}
+
+TEST(Runner, TablesFromKnownRecords) {
+  RunConfig config;
+  config.name = "known";
+  config.variants = {{"sfnn", "sfnn", {}, {}, {}, {}}, {"rand", "rand", {}, {}, {}, {}}};
+  config.baseline = "sfnn";
+  config.paper_table = test::source_path("results/paper_table2.csv");
+  // sfnn needs 2, 4, 6; rand 20 (c_max), 20 (no candidate, recorded as c_max), 7.
+  const std::vector<TrialRecord> records = {
+      record("sfnn", 0, 2, "found"),  record("rand", 0, 20, "c_max"),
+      record("sfnn", 1, 4, "found"),  record("rand", 1, 20, "no_candidate"),
+      record("sfnn", 2, 6, "found"),  record("rand", 2, 7, "found")};
+  const std::string summary = summary_csv(config, records);
+  EXPECT_NE(summary.find("tunnel_a,a,sfnn,3,4,2,4,3,5,2,3,1,0,0,0,0\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("tunnel_a,a,rand,3,15.6667,7.50555,20,13.5,20,6.5,1,0.333333,1,1,0,0\n"),
+            std::string::npos)
+      << summary;
+  const std::string md = table2_md(config, records);
+  EXPECT_NE(md.find("| sfnn | 4.0 (2.0), found 3/3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sfnn (paper) | 7.1 (7.1) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| rand (paper) | 9.8 (7.1) |"), std::string::npos) << md;
+  // Differences sfnn - rand: -18, -16, -1: all negative, the most extreme of 8: p = 2/8.
+  EXPECT_NE(md.find("| rand | p = 0.25 (n = 3), -11.7 |"), std::string::npos) << md;
+  // A record survives its CSV row.
+  const TrialRecord back = TrialRecord::from_csv_row(records[3].csv_row(), "test");
+  EXPECT_EQ(back.csv_row(), records[3].csv_row());
+  EXPECT_NE(test::error_of([] { TrialRecord::from_csv_row("a,b", "x.csv:2"); }).find("x.csv:2"),
+            std::string::npos);
+}
+
+TEST(Runner, ConfigsAreReadStrictly) {
+  const std::string dir = test::fresh_temp_dir();
+  const auto error = [&](const std::string& body) {
+    test::write_file(dir + "/c.yaml", "experiment:\n  name: x\n" + body);
+    return test::error_of([&] { load_run_config(dir + "/c.yaml"); });
+  };
+  const std::string maps = "  maps:\n    - {scenario: " +
+                           test::source_path("configs/scenarios/lab_c.yaml") + "}\n";
+  EXPECT_EQ(error(maps + "  strategies: [sfnn]\n"), "");
+  EXPECT_NE(error(maps + "  strategies: [best]\n").find("key 'experiment.strategies[0]'"),
+            std::string::npos);
+  EXPECT_NE(error(maps + "  strategies: [sfnn, sfnn]\n").find("listed twice"), std::string::npos);
+  EXPECT_NE(error(maps).find("expected 'strategies' or 'variants'"), std::string::npos);
+  EXPECT_NE(error(maps + "  variants: [{name: v, strategy: sfnn, delta_q_deg: 0}]\n")
+                .find("key 'experiment.variants[0].delta_q_deg'"),
+            std::string::npos);
+  EXPECT_NE(error(maps + "  strategies: [sfnn]\n  baseline: nn\n").find("key 'experiment.baseline'"),
+            std::string::npos);
+  EXPECT_NE(error("  strategies: [sfnn]\n").find("experiment.maps"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sfnn::experiment
