@@ -13,6 +13,7 @@ set(SFNN_APP_SOURCES
   scan_command.cc
   scan_output.cc
   scene_command.cc
+  snapshot_command.cc
   validate_command.cc
 )
 add_executable(sfnn-bench ${SFNN_APP_SOURCES})

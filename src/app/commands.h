@@ -12,6 +12,7 @@ void add_robot_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
 void add_scene_command(CLI::App& app);
+void add_snapshot_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 
 }  // namespace sfnn::app

@@ -24,6 +24,7 @@ struct ExploreArgs {
   std::uint64_t seed = 0;
   bool keep_scans = false;
   bool save_map = false;
+  std::string snapshots = "none";
   int threads = 0;
 };
 
@@ -40,6 +41,9 @@ void run_explore(const ExploreArgs& args, const CLI::App& command) {
   experiment::TrialRunOptions options;
   options.keep_scans = args.keep_scans;
   options.save_map = args.save_map;
+  options.snapshots = args.snapshots == "all"    ? experiment::Snapshots::kAll
+                      : args.snapshots == "last" ? experiment::Snapshots::kLast
+                                                 : experiment::Snapshots::kNone;
   options.out_dir = args.out_dir;
   options.threads = args.threads;
   const experiment::TrialRun run =
@@ -77,6 +81,9 @@ void add_explore_command(CLI::App& app) {
                     "Write each scan's depth PNG, preview and planes picture");
   command->add_flag("--save-map", args->save_map,
                     "Write the final occupancy map as map.ply (occupied cells, unknown frontier)");
+  command->add_option("--snapshots", args->snapshots,
+                      "Third-person snapshots of none, the last or all scans, and a filmstrip")
+      ->check(CLI::IsMember({"none", "last", "all"}));
   command->add_option("--threads", args->threads,
                       "Threads for rendering, perception and mapping (default: all cores)")
       ->check(CLI::NonNegativeNumber);

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   sfnn::app::add_run_command(app);
   sfnn::app::add_scan_command(app);
   sfnn::app::add_scene_command(app);
+  sfnn::app::add_snapshot_command(app);
   sfnn::app::add_validate_command(app);
 
   try {

@@ -3,6 +3,7 @@
 # is the simulator's and the scorer's side.
 sfnn_library(experiment
   SOURCES
+    pictures.cc
     pipeline_files.cc
     run_config.cc
     runner.cc

@@ -4,13 +4,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "core/files.h"
 #include "core/format.h"
 #include "core/yaml_writer.h"
+#include "experiment/pictures.h"
 #include "experiment/view_report.h"
 #include "render/image_io.h"
+#include "render/snapshot.h"
 #include "robot/kinematics.h"
 
 namespace sfnn::experiment {
@@ -77,19 +80,39 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
   const std::string label = options.variant.empty() ? strategy : options.variant;
   SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, label, start,
                        run_seed, options.threads);
-  if (options.keep_scans) {
-    ensure_directory(options.out_dir);
-    world.on_scan = [&options](int scan, const sensor::Scan& /*ideal*/,
-                               const sensor::Scan& measured, const perception::PlaneFrame& frame,
-                               const detection::FrameDetection& found) {
+  // Snapshots: every scan's (all) or the last one's (last, kept until the trial ends).
+  std::vector<render::FilmstripFrame> film;
+  std::optional<render::FilmstripFrame> last;
+  const sensor::Intrinsics snapshot_k = snapshot_intrinsics();
+  const auto snapshot = [&](int scan, const sensor::Scan& measured,
+                            const perception::PlaneFrame& frame,
+                            const detection::FrameDetection& found) {
+    render::FilmstripFrame f;
+    f.snapshot = render_trial_snapshot(loaded, workspace.caster, world.executed(), measured.image,
+                                       frame, found);
+    f.snapshot_width = snapshot_k.width;
+    f.snapshot_height = snapshot_k.height;
+    f.depth = measured.image;
+    f.caption = "scan " + std::to_string(scan + 1) + ": tunnel " +
+                (found.tunnel.found ? "found" : "none") + ", manhole " +
+                detection::to_string(found.manhole.status) + ", " +
+                std::to_string(frame.planes.size()) + " planes";
+    return f;
+  };
+  if (options.keep_scans || options.snapshots != Snapshots::kNone) ensure_directory(options.out_dir);
+  world.on_scan = [&](int scan, const sensor::Scan& /*ideal*/, const sensor::Scan& measured,
+                      const perception::PlaneFrame& frame, const detection::FrameDetection& found) {
+    if (options.keep_scans) {
       const std::string base = path_in(options.out_dir, scan_name(scan));
       const auto& k = measured.image.intrinsics;
       render::write_depth_png(measured.image, base + "_depth.png");
       render::write_depth_preview_png(measured.image, k.min_range, k.max_range,
                                       base + "_depth_preview.png");
       write_planes_png(measured.image, frame, found, base + "_planes.png");
-    };
-  }
+    }
+    if (options.snapshots == Snapshots::kAll) film.push_back(snapshot(scan, measured, frame, found));
+    if (options.snapshots == Snapshots::kLast) last = snapshot(scan, measured, frame, found);
+  };
   exploration::TrialSetup setup =
       trial_setup(loaded, strategy, start, q_start, run_seed, options.threads);
   setup.strategy_seed = strategy_seed(loaded, label, start, run_seed);
@@ -110,6 +133,19 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
   if (options.save_map && map) {
     ensure_directory(options.out_dir);
     write_text_file(path_in(options.out_dir, "map.ply"), map->ply(true));
+  }
+  if (last) film.push_back(std::move(*last));
+  for (std::size_t i = 0; i < film.size(); ++i) {
+    const int scan = options.snapshots == Snapshots::kLast ? run.result.scans - 1 : static_cast<int>(i);
+    render::write_rgb_png(film[i].snapshot, film[i].snapshot_width, film[i].snapshot_height,
+                          {run.scenario + " " + label + " start " + std::to_string(start),
+                           film[i].caption},
+                          path_in(options.out_dir, "snapshot_" + scan_name(scan).substr(5) + ".png"));
+  }
+  if (!film.empty()) {
+    const auto& k = loaded.intrinsics;
+    render::write_filmstrip_png(film, k.min_range, k.max_range, 320,
+                                path_in(options.out_dir, "filmstrip.png"));
   }
   return run;
 }

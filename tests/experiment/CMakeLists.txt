@@ -1,4 +1,4 @@
 sfnn_test(experiment_test
-  SOURCES runner_test.cc seeds_test.cc statistics_test.cc view_scoring_test.cc
+  SOURCES pictures_test.cc runner_test.cc seeds_test.cc statistics_test.cc view_scoring_test.cc
           view_sweep_test.cc
   DEPS sfnn::experiment)
