@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libembree-dev libbullet-dev libpcl-dev liburdfdom-dev libassimp-dev
   libopencv-dev libosmesa6-dev
-  libgtest-dev libgmock-dev libbenchmark-dev liboctomap-dev
+  libgtest-dev libgmock-dev libbenchmark-dev liboctomap-dev ompl-demos
   python3-matplotlib python3-numpy python3-open3d
 )
 

@@ -2,6 +2,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 # One file per subcommand; each adds itself in main.cc through commands.h.
 set(SFNN_APP_SOURCES
+  check_command.cc
   detect_command.cc
   detect_sweep_command.cc
   explore_command.cc

@@ -5,6 +5,7 @@
 namespace sfnn::app {
 
 // Each subcommand adds itself to the application; its callback throws sfnn::Error on failure.
+void add_check_command(CLI::App& app);
 void add_detect_command(CLI::App& app);
 void add_detect_sweep_command(CLI::App& app);
 void add_explore_command(CLI::App& app);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&quiet]() {
     if (quiet) sfnn::set_log_level(sfnn::LogLevel::kWarning);
   });
+  sfnn::app::add_check_command(app);
   sfnn::app::add_detect_command(app);
   sfnn::app::add_detect_sweep_command(app);
   sfnn::app::add_explore_command(app);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -9,7 +10,9 @@
 #include "core/log.h"
 #include "core/yaml_writer.h"
 #include "detection/detection_params.h"
+#include "experiment/run_config.h"
 #include "experiment/scenario.h"
+#include "experiment/thresholds.h"
 #include "perception/perception_params.h"
 #include "robot/robot_model.h"
 #include "sensor/camera.h"
@@ -73,6 +76,25 @@ const std::vector<ConfigKind>& config_kinds() {
                 (s.sampler ? "sampled" : "listed") + "), c_max " + std::to_string(s.c_max) +
                 ", noise " + s.noise->name() + ", SFNN objective " + s.exploration.objective;
        }},
+      {"experiment",
+       [](const std::string& path) {
+         const experiment::RunConfig c = experiment::load_run_config(path);
+         int trials = 0;
+         for (const experiment::MapEntry& map : c.maps) {
+           const experiment::Scenario s = experiment::load_scenario(map.scenario_file);
+           for (const experiment::Variant& v : c.variants) experiment::variant_scenario(c, map, s, v);
+           const int starts = map.starts > 0 ? std::min(map.starts, s.start_count()) : s.start_count();
+           trials += starts * static_cast<int>(c.variants.size());
+         }
+         return "experiment '" + c.name + "': " + std::to_string(c.maps.size()) + " maps, " +
+                std::to_string(c.variants.size()) + " strategies or variants, " +
+                std::to_string(trials) + " trials";
+       }},
+      {"thresholds",
+       [](const std::string& path) {
+         return "thresholds: " + std::to_string(experiment::load_thresholds(path).size()) +
+                " bounds";
+       }},
       {"ground_truth",
        [](const std::string& path) {
          const auto truth = world::read_ground_truth(ConfigNode::parse_file(path));
@@ -100,8 +122,8 @@ std::string validate_file(const std::string& path) {
 void add_validate_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* command = app.add_subcommand(
-      "validate", "Check config files (scene, camera, noise, robot, perception, detection, scenario, ground "
-      "truth) strictly");
+      "validate", "Check config files (scene, camera, noise, robot, perception, detection, scenario, "
+      "experiment, thresholds, ground truth) strictly");
   command->add_option("files", *files, "YAML files")->required();
   command->callback([files] {
     for (const auto& file : *files) log_info(file + ": ok, " + validate_file(file));

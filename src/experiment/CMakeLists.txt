@@ -3,6 +3,7 @@
 # is the simulator's and the scorer's side.
 sfnn_library(experiment
   SOURCES
+    ompl_export.cc
     pictures.cc
     pipeline_files.cc
     run_config.cc
@@ -11,6 +12,7 @@ sfnn_library(experiment
     seeds.cc
     simulated_world.cc
     statistics.cc
+    thresholds.cc
     trial_run.cc
     view_pipeline.cc
     view_report.cc

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "core/error.h"
 #include "core/files.h"
 #include "exploration/objective.h"
 #include "exploration/strategy.h"
@@ -87,6 +88,21 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
 RunConfig load_run_config(const std::string& path) {
   const std::string text = read_text_file(path, "experiment config");
   return read_run_config(ConfigNode::parse_file(path), text);
+}
+
+Scenario variant_scenario(const RunConfig& config, const MapEntry& map, const Scenario& base,
+                          const Variant& variant) {
+  Scenario s = base;
+  if (variant.delta_q_deg) s.exploration.delta_q_deg = *variant.delta_q_deg;
+  if (variant.objective) s.exploration.objective = *variant.objective;
+  if (variant.weighted) s.exploration.objectives.weighted = *variant.weighted;
+  if (variant.map_resolution) s.map.resolution = *variant.map_resolution;
+  if (s.exploration.objective == "weighted" && s.exploration.objectives.weighted.empty()) {
+    throw DataError(config.source + ": variant '" + variant.name +
+                    "' uses objective 'weighted' with no terms (expected weighted: "
+                    "[{objective: NAME, weight: W}, ...] in it or in " + map.scenario_file + ")");
+  }
+  return s;
 }
 
 }  // namespace sfnn::experiment

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "experiment/scenario.h"
 #include "experiment/trial_run.h"
 #include "exploration/exploration_params.h"
 
@@ -29,6 +30,10 @@ struct Variant {
   std::optional<std::string> objective;
   std::optional<std::vector<exploration::ObjectiveParams::Term>> weighted;
   std::optional<double> map_resolution;
+
+  bool overrides_anything() const {
+    return delta_q_deg || objective || weighted || map_resolution;
+  }
 };
 
 
@@ -47,5 +52,10 @@ struct RunConfig {
 // Throws MissingInputError or DataError naming the file, line and key.
 RunConfig load_run_config(const std::string& path);
 RunConfig read_run_config(const ConfigNode& root, const std::string& text);
+
+// The map's scenario as the variant runs it (its overrides applied). Throws DataError when the
+// two together are not runnable (a weighted objective with no terms in either).
+Scenario variant_scenario(const RunConfig& config, const MapEntry& map, const Scenario& base,
+                          const Variant& variant);
 
 }  // namespace sfnn::experiment

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -78,17 +79,11 @@ class Scenarios {
       for (std::size_t v = 0; v < config.variants.size(); ++v) {
         const Variant& variant = config.variants[v];
         const LoadedScenario& base = *base_[m];
-        const bool changes = variant.delta_q_deg || variant.objective || variant.weighted ||
-                             variant.map_resolution;
-        if (!changes) {
+        if (!variant.overrides_anything()) {
           arms_[{m, v}] = &base;
           continue;
         }
-        Scenario s = base.scenario;
-        if (variant.delta_q_deg) s.exploration.delta_q_deg = *variant.delta_q_deg;
-        if (variant.objective) s.exploration.objective = *variant.objective;
-        if (variant.weighted) s.exploration.objectives.weighted = *variant.weighted;
-        if (variant.map_resolution) s.map.resolution = *variant.map_resolution;
+        const Scenario s = variant_scenario(config, config.maps[m], base.scenario, variant);
         // A new prior truth when the grid changes; the same scene and robot otherwise.
         LoadedScenario copy = base;
         copy.scenario = s;
@@ -263,6 +258,13 @@ std::string git_commit(const std::string& config_file) {
   std::string commit = ok ? text : "?";
   while (!commit.empty() && (commit.back() == '\n' || commit.back() == '\r')) commit.pop_back();
   return commit.empty() ? "?" : commit;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
 }
 
 double peak_memory_mib() {
@@ -602,6 +604,7 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
     throw UsageError("--shard I/N needs 0 <= I < N");
   }
   const Stopwatch wall;
+  const std::string started = utc_now();
   const std::string dir = options.out_dir;
   claim_folder(config, dir, options.resume);
   const int threads = worker_count(options.threads);
@@ -666,6 +669,7 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
   out.key("commit").value(git_commit(config.source));
   out.key("host").value(host_name()).key("cpu").value(cpu_model());
   out.key("cores").value(static_cast<int>(std::thread::hardware_concurrency()));
+  out.key("started_utc").value(started);
   out.key("wall_time_s").value(wall.seconds());
   out.key("peak_memory_mib").value(peak_memory_mib());
   out.end_map().end_map();

@@ -81,6 +81,10 @@ ExplorationParams read_exploration_params(const ConfigNode& node) {
         "samples", NumberRule::between(1, 100000, "poses"), p.sampled_nbv.samples));
     s.finish();
   }
+  if (p.objective == "weighted" && p.objectives.weighted.empty()) {
+    map.get("objective").fail("objective 'weighted' needs objectives: weighted: terms: "
+                              "[{objective: NAME, weight: W}, ...]");
+  }
   map.finish();
   return p;
 }

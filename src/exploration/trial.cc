@@ -49,10 +49,12 @@ std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
   const PriorFilter& keep = setup.prior_is_free;
   free_body(*map, model, setup.X_WB, setup.start, setup.start_margin, keep);
   if (setup.swept_from) {
-    // Poses half a cell apart, as the safety check's motions are sampled.
+    // Poses no more than half the margin apart at any robot point (and at least half a cell):
+    // their grown bodies overlap, so the union covers the sweep grown by three quarters of it.
     const robot::JointVector& from = *setup.swept_from;
     const double travel = robot::reach_per_joint(model).dot((setup.start - from).cwiseAbs());
-    const int n = std::max(1, static_cast<int>(std::ceil(travel / (0.5 * map->resolution()))));
+    const double spacing = std::max(0.5 * map->resolution(), 0.5 * setup.start_margin);
+    const int n = std::max(1, static_cast<int>(std::ceil(travel / spacing)));
     for (int k = 0; k < n; ++k) {
       free_body(*map, model, setup.X_WB, from + (static_cast<double>(k) / n) * (setup.start - from),
                 setup.start_margin, keep);

@@ -63,9 +63,10 @@ struct TrialSetup {
   mapping::MapParams map;
   Eigen::AlignedBox3d map_bounds;  // the environment's extent, as drawings would give it
   // Prior free space: the cells inside the start pose's ellipsoids grown by start_margin (the
-  // robot is there); with swept_from, those its ellipsoids swept (grown the same) on the straight
-  // joint-space motion from that pose to the start (how it got there); and each box (e.g. where
-  // its body swept on the way to its base).
+  // robot is there); with swept_from, those inside its ellipsoids grown the same at poses along
+  // the straight joint-space motion from that pose to the start (how it got there), no point of
+  // the robot moving more than half the margin between them; and each box (e.g. where its body
+  // swept on the way to its base).
   double start_margin = 0.0;
   std::optional<robot::JointVector> swept_from;
   std::vector<Eigen::AlignedBox3d> free_boxes;

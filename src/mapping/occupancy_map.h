@@ -172,9 +172,12 @@ void OccupancyMap::mark(const Eigen::AlignedBox3d& box, Inside&& inside, CellSta
     for (int y = lo.y(); y <= hi.y(); ++y) {
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const CellIndex c(x, y, z);
-        if (!inside(centre_of(c))) continue;
         const std::size_t i = linear(c);
-        log_odds_[i] = state == CellState::kFree ? l_min_ : l_max_;
+        const float l = state == CellState::kFree ? l_min_ : l_max_;
+        // Already so marked (overlapping regions, as a body's sweep makes): nothing to test.
+        if (state_[i] == state && log_odds_[i] == l) continue;
+        if (!inside(centre_of(c))) continue;
+        log_odds_[i] = l;
         set_state(i, c, state);
       }
     }

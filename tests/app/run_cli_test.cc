@@ -60,5 +60,32 @@ TEST(RunCli, ShardsRunApartAndMerge) {
   EXPECT_NE(r.output.find("--shard half: expected I/N, e.g. 0/4"), std::string::npos) << r.output;
 }
 
+TEST(RunCli, CheckPrintsEveryThresholdAndFailsWithExitOne) {
+  const std::string dir = test::fresh_temp_dir();
+  const std::string config = small_config(dir);
+  ASSERT_EQ(test::run_cli("-q run " + config + " --out " + dir + "/run").exit_code, 0);
+  test::write_file(dir + "/pass.yaml",
+                   "thresholds:\n  - {name: no collisions, metric: collisions, max: 0}\n"
+                   "  - {name: scans, metric: mean_scans, strategy: sfnn, max: 20}\n");
+  auto r = test::run_cli("check " + dir + "/run --thresholds " + dir + "/pass.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("PASS no collisions: collisions 0 <= 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("PASS scans: mean_scans "), std::string::npos) << r.output;
+  // No trial needs fewer than one scan: this bound must fail.
+  test::write_file(dir + "/fail.yaml",
+                   "thresholds:\n  - {name: impossible, metric: mean_scans, max: 0.5}\n");
+  r = test::run_cli("check " + dir + "/run --thresholds " + dir + "/fail.yaml");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL impossible: mean_scans "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 of 1 thresholds failed"), std::string::npos) << r.output;
+  // A map the run does not hold is a data error, not a pass.
+  test::write_file(dir + "/typo.yaml",
+                   "thresholds:\n  - {name: typo, metric: collisions, map: lab_x, max: 0}\n");
+  r = test::run_cli("check " + dir + "/run --thresholds " + dir + "/typo.yaml");
+  EXPECT_EQ(r.exit_code, 65) << r.output;
+  EXPECT_NE(r.output.find("threshold 'typo': no trial of map 'lab_x'"), std::string::npos)
+      << r.output;
+}
+
 }  // namespace
 }  // namespace sfnn

@@ -21,6 +21,33 @@ TEST(ValidateCli, ShippedConfigsAreValid) {
             std::string::npos) << r.output;
 }
 
+TEST(ValidateCli, ShippedExperimentsAndThresholdsAreValid) {
+  std::string files;
+  for (const char* f : {"table2", "table2_ci", "ablation_dq", "ablation_objective", "thresholds"}) {
+    files += " " + source_path("configs/" + std::string(f) + ".yaml");
+  }
+  const auto r = run_cli("validate" + files);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("table2.yaml: ok, experiment 'Table II': 4 maps, 5 strategies or "
+                          "variants, 300 trials"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ablation_dq.yaml: ok, experiment 'SFNN joint step ablation': 4 maps, 3 "
+                          "strategies or variants, 180 trials"),
+            std::string::npos) << r.output;
+}
+
+TEST(ValidateCli, AWeightedVariantWithoutTermsNamesTheVariant) {
+  const std::string path = test::fresh_temp_dir() + "/weighted.yaml";
+  test::write_file(path, "experiment:\n  name: w\n  maps:\n    - {scenario: " +
+                             source_path("configs/scenarios/girder_b.yaml") +
+                             "}\n  variants:\n    - {name: sfnn_w, strategy: sfnn, objective: "
+                             "weighted, weighted: []}\n");
+  const auto r = run_cli("validate " + path);
+  EXPECT_EQ(r.exit_code, 65) << r.output;
+  EXPECT_NE(r.output.find(path + ": variant 'sfnn_w' uses objective 'weighted' with no terms"),
+            std::string::npos) << r.output;
+}
+
 TEST(ValidateCli, UnknownKeyIsExit65) {
   const std::string path = test::fresh_temp_dir() + "/camera.yaml";
   test::write_file(path, "camera:\n  width: 640\n  height: 480\n  horizontal_fov_deg: 58\n"

@@ -1,4 +1,16 @@
 sfnn_test(experiment_test
-  SOURCES pictures_test.cc runner_test.cc seeds_test.cc statistics_test.cc view_scoring_test.cc
-          view_sweep_test.cc
+  SOURCES pictures_test.cc runner_test.cc seeds_test.cc statistics_test.cc thresholds_test.cc
+          view_scoring_test.cc view_sweep_test.cc
   DEPS sfnn::experiment)
+
+# The OMPL export read by OMPL's own tool (Debian's ompl-demos).
+add_test(NAME experiment.ompl_export_reads_in_ompl_benchmark_statistics
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ompl_export_test.py $<TARGET_FILE:sfnn-bench>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(experiment.ompl_export_reads_in_ompl_benchmark_statistics PROPERTIES TIMEOUT 600)
+
+# The reduced Table II against the regression thresholds, as CI runs it.
+add_test(NAME experiment.table2_ci_meets_the_thresholds
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/ci_table2.sh ${CMAKE_BINARY_DIR}/ci_table2 $<TARGET_FILE:sfnn-bench>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(experiment.table2_ci_meets_the_thresholds PROPERTIES TIMEOUT 1200)
