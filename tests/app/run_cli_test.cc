@@ -2,8 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include "support/test_support.h"
 
@@ -24,10 +31,39 @@ TEST(RunCli, AKilledRunResumesToTheSameFiles) {
   const std::string dir = test::fresh_temp_dir();
   const std::string config = small_config(dir);
   ASSERT_EQ(test::run_cli("-q run " + config + " --out " + dir + "/clean").exit_code, 0);
-  // SIGKILL part way (after about one trial); then resume.
-  const std::string killed = "timeout -s KILL 5 " + std::string(SFNN_CLI_PATH) + " -q run " +
-                             config + " --out " + dir + "/killed > /dev/null 2>&1";
-  EXPECT_NE(std::system(killed.c_str()), 0);
+  // SIGKILL as soon as the first trial is recorded (one thread: the others not yet); then resume.
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    const std::string out = dir + "/killed";
+    execl(SFNN_CLI_PATH, SFNN_CLI_PATH, "-q", "run", config.c_str(), "--out", out.c_str(),
+          "--threads", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto recorded = [&] {
+    std::error_code ec;
+    if (!fs::exists(dir + "/killed/trials", ec)) return 0;
+    int n = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir + "/killed/trials", ec)) {
+      n += e.path().filename() == "record.csv";
+    }
+    return n;
+  };
+  for (int wait_ms = 0; recorded() == 0 && wait_ms < 120000; wait_ms += 5) usleep(5000);
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  const int finished_before = recorded();
+  EXPECT_LT(finished_before, 4) << "every trial finished before the kill";
+  // The finished trials are not run again: their files keep their times.
+  std::vector<std::pair<fs::path, fs::file_time_type>> finished;
+  for (const auto& e : fs::recursive_directory_iterator(dir + "/killed/trials")) {
+    if (e.path().filename() == "record.csv") finished.emplace_back(e.path(), e.last_write_time());
+  }
   EXPECT_FALSE(fs::exists(dir + "/killed/run.yaml"));
   const auto again = test::run_cli("run " + config + " --out " + dir + "/killed");
   EXPECT_EQ(again.exit_code, 2);
@@ -39,8 +75,10 @@ TEST(RunCli, AKilledRunResumesToTheSameFiles) {
     EXPECT_EQ(test::read_file(dir + "/clean/" + file), test::read_file(dir + "/killed/" + file))
         << file;
   }
-  // Plain progress lines when the output is not a terminal.
-  EXPECT_NE(resumed.output.find("trial 1/"), std::string::npos) << resumed.output;
+  for (const auto& [path, time] : finished) EXPECT_EQ(fs::last_write_time(path), time) << path;
+  // Plain progress lines when the output is not a terminal, one per trial run now.
+  EXPECT_NE(resumed.output.find("trial 1/" + std::to_string(4 - finished_before)),
+            std::string::npos) << resumed.output;
 }
 
 TEST(RunCli, ShardsRunApartAndMerge) {
