@@ -78,6 +78,12 @@ def plot_scans(trials, paper, out):
     plt.close(fig)
 
 
+def survival(trials, c_max):
+    """Fraction of the trials that found the feature within x scans, for x = 0..c_max."""
+    found = sorted(int(t["scans"]) for t in trials if t["end"] == "found")
+    return [sum(1 for f in found if f <= x) / len(trials) for x in range(c_max + 1)]
+
+
 def plot_survival(trials, out):
     maps = ordered(t["map"] for t in trials)
     strategies = ordered(t["strategy"] for t in trials)
@@ -89,9 +95,8 @@ def plot_survival(trials, out):
             mine = [t for t in rows if t["strategy"] == s]
             if not mine:
                 continue
-            found = sorted(int(t["scans"]) for t in mine if t["end"] == "found")
             xs = list(range(0, c_max + 1))
-            ys = [sum(1 for f in found if f <= x) / len(mine) for x in xs]
+            ys = survival(mine, c_max)
             line, = ax.step(xs, ys, where="post", label=s)
             # The censored tail: trials still without the feature at c_max.
             ax.plot([c_max], [ys[-1]], "o", color=line.get_color(), mfc="none")

@@ -1,37 +1,56 @@
 #!/usr/bin/env bash
-# Sets up (scripts/setup.sh), then runs the main job into results/latest/.
+# The main job: the paper's Table II (configs/table2.yaml) and the two SFNN ablations, with their
+# plots, per-trial evidence and a few filmstrips. Sets up first (scripts/setup.sh).
 #
-# Until the Table II trial runner exists, the main job is the pipeline it will drive, stage by
-# stage, on every scene, and one trial of every strategy from each scenario's start 0:
-#   <scene>/scan/           depth scan from the scene's default view (ideal, Experiment 1)
-#   <scene>/detect/         planes and tunnel/manhole detections from the same view
-#   <scene>/robot_detect/   the same from the climber's depth camera at its default pose
-#   <scene>/noisy_detect/   structured-light noise (Experiment 2's sensor), lab maps c and d
-#   girder_b/sweep/         detection precision and recall over 200 random views
-#   <scene>/explore/<strategy>/  one exploration trial from start 0 (steps.csv, trial.yaml, ...)
+#   results/latest/<run>/   every file of each run, per-trial folders too (git-ignored)
+#   results/<run>/          the reference copy kept in git: table2.md, summary.csv, trials.csv,
+#                           steps.csv, timing.csv, evidence.md, run.yaml, plots/, filmstrips/
+#
+# trials.csv, steps.csv, summary.csv, table2.md and evidence.md come out byte-identical on every
+# run (for any thread count); timing.csv, run.yaml and the timing plot are this machine's.
+# About 8 minutes on 2 cores after the build. scripts/run.sh --table2-only skips the ablations.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 
-out=results/latest
-rm -rf "$out"
-mkdir -p "$out"
 cli=build/bin/sfnn-bench
-for scene in tunnel_a girder_b lab_c replica_d; do
-  "$cli" scan --scene "scenes/$scene.yaml" --out "$out/$scene/scan"
-  "$cli" detect --scene "scenes/$scene.yaml" --out "$out/$scene/detect"
-  "$cli" detect --scene "scenes/$scene.yaml" --robot robots/climber.urdf \
-    --out "$out/$scene/robot_detect"
+python=/usr/bin/python3  # Debian's, with matplotlib (not a virtualenv's)
+threads=$(nproc)
+runs=(table2)
+[[ "${1:-}" == --table2-only ]] || runs+=(ablation_dq ablation_objective)
+
+# Trials replayed with snapshots (the run's own trial: same seed, start and strategy), chosen
+# to show each way a trial ends on map b: found by SFNN; SFNN stuck rolling the camera about its
+# axis (joint 7 alone in every move); no plane in the start scan, so no candidate; the sampled
+# NBV baseline finding it from a start where SFNN did not.
+filmstrips=("girder_b sfnn 2" "girder_b sfnn 9" "girder_b sfnn 1" "girder_b sampled_nbv 3")
+
+for run in "${runs[@]}"; do
+  work=results/latest/$run
+  keep=results/$run
+  rm -rf "$work"
+  mkdir -p results/latest
+  "$cli" run "configs/$run.yaml" --out "$work" --threads "$threads"
+  "$python" scripts/plot_results.py "$work"
+  "$python" scripts/trial_evidence.py "$work" --strategy "$(sed -n 's/^  baseline: *\([a-z0-9_]*\).*/\1/p' "configs/$run.yaml")"
+  "$cli" export --format ompl "$work" --out "$work/ompl/$run.log"
+
+  rm -rf "$keep"
+  mkdir -p "$keep/plots"
+  cp "$work"/{table2.md,summary.csv,trials.csv,steps.csv,timing.csv,evidence.md,run.yaml} "$keep"/
+  cp "$work"/plots/*.png "$keep/plots/"
 done
-for scene in lab_c replica_d; do
-  "$cli" detect --scene "scenes/$scene.yaml" --noise structured_light --seed 1 \
-    --out "$out/$scene/noisy_detect"
+
+mkdir -p results/table2/filmstrips
+seed=$(sed -n 's/^  seed: *\([0-9]*\).*/\1/p' configs/table2.yaml)
+for trial in "${filmstrips[@]}"; do
+  read -r map strategy start <<< "$trial"
+  dir=results/latest/table2/filmstrips/${map}_${strategy}_start${start}
+  "$cli" -q explore --scenario "configs/scenarios/$map.yaml" --strategy "$strategy" \
+    --start "$start" --seed "$seed" --snapshots all --out "$dir"
+  # The replay must be the run's trial, step for step.
+  cmp "$dir/steps.csv" "results/latest/table2/trials/$map/$strategy/start_$start/steps.csv"
+  cp "$dir/filmstrip.png" "results/table2/filmstrips/${map}_${strategy}_start${start}.png"
 done
-"$cli" detect-sweep --scene scenes/girder_b.yaml --views 200 --seed 1 --out "$out/girder_b/sweep"
-for scene in tunnel_a girder_b lab_c replica_d; do
-  for strategy in sfnn rand nn nnb sampled_nbv; do
-    "$cli" explore --scenario "configs/scenarios/$scene.yaml" --strategy "$strategy" --start 0 \
-      --out "$out/$scene/explore/$strategy"
-  done
-done
-echo "run: results in $out/"
+
+echo "run: Table II in results/table2/table2.md (every file in results/latest/)"

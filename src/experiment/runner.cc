@@ -522,8 +522,8 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
   md << "Mean (SD) of the scans per trial, as the paper's Table II counts them: the start scan is "
         "scan 1, and a trial that does not find the tunnel or manhole (in c_max scans, or "
         "ending early with no candidate left) is recorded as c_max. Ours over the starts of "
-        "each map (the same starts for every strategy); the paper's in the row below each, N/A "
-        "where it has none. Seed "
+        "each map (the same starts for every strategy); the paper's in the row below each strategy it "
+        "ran, N/A on the maps it did not run it on. Seed "
      << config.seed << ", " << records.size() << " trials.\n\n";
   md << "| strategy |";
   for (const std::string& m : maps) {
@@ -548,15 +548,22 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
       md << ' ' << (rows.empty() ? std::string("-") : mean_sd(s.mean, s.sd)) << ", found "
          << found << "/" << rows.size() << " |";
     }
-    md << "\n| " << v.name << " (paper) |";
+    // The paper's row, for the strategies it ran (N/A on the maps it did not run them on).
+    std::vector<std::string> cells;
+    bool any = false;
     for (const std::string& m : maps) {
       const auto rows = select(records, m, v.name);
       const std::string letter = rows.empty() ? "" : rows.front()->paper_map;
       const auto it = paper.find({v.name, letter});
-      md << ' ' << (it == paper.end() ? std::string("N/A") : mean_sd(it->second.mean, it->second.sd))
-         << " |";
+      any = any || it != paper.end();
+      cells.push_back(it == paper.end() ? "N/A" : mean_sd(it->second.mean, it->second.sd));
     }
     md << '\n';
+    if (any) {
+      md << "| " << v.name << " (paper) |";
+      for (const std::string& cell : cells) md << ' ' << cell << " |";
+      md << '\n';
+    }
   }
   md << "\nPaired two-sided Wilcoxon signed-rank test of " << config.baseline
      << " against each other strategy on the same starts (exact p; n: starts whose counts "

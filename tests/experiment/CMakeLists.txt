@@ -14,3 +14,16 @@ add_test(NAME experiment.table2_ci_meets_the_thresholds
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/ci_table2.sh ${CMAKE_BINARY_DIR}/ci_table2 $<TARGET_FILE:sfnn-bench>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(experiment.table2_ci_meets_the_thresholds PROPERTIES TIMEOUT 1200)
+
+# scripts/slurm/table2.sbatch run as two array tasks and its merge step (and GNU parallel).
+add_test(NAME experiment.slurm_shards_merge_to_the_one_process_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_shards_test.sh $<TARGET_FILE:sfnn-bench>)
+set_tests_properties(experiment.slurm_shards_merge_to_the_one_process_run PROPERTIES TIMEOUT 600)
+
+# scripts/trial_evidence.py on a hand-made run folder.
+add_test(NAME experiment.trial_evidence_figures_by_hand
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trial_evidence_test.py)
+
+# scripts/plot_results.py: survival curve and paper table by hand, plots of a hand-made run.
+add_test(NAME experiment.plot_results_by_hand
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_results_test.py)

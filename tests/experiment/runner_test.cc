@@ -111,14 +111,19 @@ TrialRecord record(const std::string& variant, int start, int scans_table2, cons
 TEST(Runner, TablesFromKnownRecords) {
   RunConfig config;
   config.name = "known";
-  config.variants = {{"sfnn", "sfnn", {}, {}, {}, {}}, {"rand", "rand", {}, {}, {}, {}}};
+  config.variants = {{"sfnn", "sfnn", {}, {}, {}, {}},
+                     {"rand", "rand", {}, {}, {}, {}},
+                     {"sfnn_dq5", "sfnn", 5.0, {}, {}, {}}};
   config.baseline = "sfnn";
   config.paper_table = test::source_path("results/paper_table2.csv");
   // sfnn needs 2, 4, 6; rand 20 (c_max), 20 (no candidate, recorded as c_max), 7.
   const std::vector<TrialRecord> records = {
       record("sfnn", 0, 2, "found"),  record("rand", 0, 20, "c_max"),
+      record("sfnn_dq5", 0, 3, "found"),
       record("sfnn", 1, 4, "found"),  record("rand", 1, 20, "no_candidate"),
-      record("sfnn", 2, 6, "found"),  record("rand", 2, 7, "found")};
+      record("sfnn_dq5", 1, 3, "found"),
+      record("sfnn", 2, 6, "found"),  record("rand", 2, 7, "found"),
+      record("sfnn_dq5", 2, 3, "found")};
   const std::string summary = summary_csv(config, records);
   EXPECT_NE(summary.find("tunnel_a,a,sfnn,3,4,2,4,3,5,2,3,1,0,0,0,0\n"), std::string::npos) << summary;
   EXPECT_NE(summary.find("tunnel_a,a,rand,3,15.6667,7.50555,20,13.5,20,6.5,1,0.333333,1,1,0,0\n"),
@@ -128,6 +133,9 @@ TEST(Runner, TablesFromKnownRecords) {
   EXPECT_NE(md.find("| sfnn | 4.0 (2.0), found 3/3 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| sfnn (paper) | 7.1 (7.1) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| rand (paper) | 9.8 (7.1) |"), std::string::npos) << md;
+  // A variant the paper did not run has no paper row.
+  EXPECT_NE(md.find("| sfnn_dq5 | 3.0 (0.0), found 3/3 |\n\nPaired"), std::string::npos) << md;
+  EXPECT_EQ(md.find("sfnn_dq5 (paper)"), std::string::npos) << md;
   // Differences sfnn - rand: -18, -16, -1: all negative, the most extreme of 8: p = 2/8.
   EXPECT_NE(md.find("| rand | p = 0.25 (n = 3), -11.7 |"), std::string::npos) << md;
   // A record survives its CSV row.
