@@ -113,6 +113,8 @@ std::vector<std::string> export_ompl(const std::string& run_dir, const std::stri
   if (maps.empty()) throw DataError(run_dir + ": no finished trial to export");
   std::string stem = out;
   if (stem.size() > 4 && stem.substr(stem.size() - 4) == ".log") stem.resize(stem.size() - 4);
+  const std::string folder = fs::path(stem).parent_path().string();
+  if (!folder.empty()) ensure_directory(folder);
   std::vector<std::string> files;
   for (const std::string& map : maps) {
     files.push_back(stem + "_" + map + ".log");

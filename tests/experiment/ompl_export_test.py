@@ -23,9 +23,10 @@ with tempfile.TemporaryDirectory() as tmp:
                 "  strategies: [sfnn, nn]\n")
     run = os.path.join(tmp, "run")
     subprocess.run([cli, "-q", "run", config, "--out", run], check=True)
-    subprocess.run([cli, "-q", "export", "--format", "ompl", run, "--out", os.path.join(tmp, "small.log")],
+    subprocess.run([cli, "-q", "export", "--format", "ompl", run, "--out", os.path.join(tmp, "ompl", "small.log")],
                    check=True)
-    logs = sorted(glob.glob(os.path.join(tmp, "small_*.log")))
+    # The folder of --out is made when missing.
+    logs = sorted(glob.glob(os.path.join(tmp, "ompl", "small_*.log")))
     assert [os.path.basename(p) for p in logs] == ["small_lab_c.log", "small_tunnel_a.log"], logs
     db = os.path.join(tmp, "small.db")
     subprocess.run(["ompl_benchmark_statistics", *logs, "-d", db], check=True, stdout=subprocess.DEVNULL)
