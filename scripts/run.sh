@@ -8,7 +8,7 @@
 #
 # trials.csv, steps.csv, summary.csv, table2.md and evidence.md come out byte-identical on every
 # run (for any thread count); timing.csv, run.yaml and the timing plot are this machine's.
-# About 8 minutes on 2 cores after the build. scripts/run.sh --table2-only skips the ablations.
+# About 6 minutes on 2 cores after the build. scripts/run.sh --table2-only skips the ablations.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh

@@ -27,3 +27,7 @@ add_test(NAME experiment.trial_evidence_figures_by_hand
 # scripts/plot_results.py: survival curve and paper table by hand, plots of a hand-made run.
 add_test(NAME experiment.plot_results_by_hand
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_results_test.py)
+
+# The README's Table II and ablation figures are the reference runs' (results/).
+add_test(NAME experiment.readme_table2_is_the_reference_run
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_table2_test.py)
