@@ -101,7 +101,9 @@ std::string ompl_benchmark_log(const RunConfig& config, const std::string& run_d
 }
 
 std::vector<std::string> export_ompl(const std::string& run_dir, const std::string& out) {
-  const std::string source = read_text_file(run_dir + "/config_file.txt", "run config path");
+  const std::string source = read_text_file(run_dir + "/config_file.txt",
+                                            "run folder file (is " + run_dir +
+                                                " a folder of sfnn-bench run?)");
   const RunConfig config = load_run_config(source);
   if (config.text != read_text_file(run_dir + "/config.yaml", "run config")) {
     throw UsageError(source + " has changed since the run in " + run_dir + " was made");

@@ -2,15 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/format.h"
 #include "core/random.h"
 #include "experiment/seeds.h"
 #include "experiment/view_pipeline.h"
 #include "robot/attachment.h"
 #include "robot/collision/collision_world.h"
+#include "robot/ellipsoids.h"
 #include "robot/kinematics.h"
 #include "world/free_space.h"
 
@@ -171,6 +174,15 @@ LoadedScenario load_all(const Scenario& scenario) {
   return loaded;
 }
 
+namespace {
+
+std::string part_name(const world::GroundTruth& truth, int id) {
+  const world::Part* part = truth.part(id);
+  return part ? part->name : "#" + std::to_string(id);
+}
+
+}  // namespace
+
 robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
   const Scenario& s = loaded.scenario;
   if (index < 0 || index >= s.start_count()) {
@@ -190,23 +202,60 @@ robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
   const sensor::NoNoise ideal;
   ViewPipeline view(loaded.scene, loaded.intrinsics, ideal, loaded.perception, loaded.detection, 1);
   const robot::JointVector lower = model.lower_limits(), upper = model.upper_limits();
+  // A stationary link (the base turret, round about its yaw axis) is as near the steel in every
+  // pose, where the base stands decides it: it must not touch, but the clearance is asked of the
+  // links a pose moves.
+  const std::vector<bool> stationary = robot::stationary_ellipsoids(model);
+  const robot::CollisionReport at_default = audit.check(loaded.X_WB, model.default_q());
+  for (const robot::Proximity& p : at_default.contacts) {
+    if (p.link_b == robot::Proximity::kScene && stationary[static_cast<std::size_t>(p.link_a)]) {
+      throw DataError(s.source + ": base '" + s.base + "': link '" +
+                      model.links()[static_cast<std::size_t>(p.link_a)].name +
+                      "' (which no joint moves) touches scene part '" +
+                      part_name(loaded.scene.truth, p.part) + "' in every pose (" +
+                      format_double(p.distance) + " m): move the base");
+    }
+  }
+  const auto moving_clearance = [&stationary](const robot::CollisionReport& r) {
+    for (const robot::Proximity& p : r.near) {  // nearest first
+      if (p.link_b == robot::Proximity::kScene && stationary[static_cast<std::size_t>(p.link_a)]) continue;
+      return p.distance;
+    }
+    return std::numeric_limits<double>::infinity();
+  };
+  // Why draws were refused, for the message when none is kept.
+  int refused_audit = 0, refused_outside = 0, refused_found = 0;
   for (int draw = 0; draw < sampler.max_draws; ++draw) {
     robot::JointVector q(model.dof());
     for (int j = 0; j < model.dof(); ++j) q[j] = rng.uniform(lower[j], upper[j]);
     // Whole degrees, as the visited database stores poses.
     for (int j = 0; j < model.dof(); ++j) q[j] = deg_to_rad(std::round(rad_to_deg(q[j])));
     if (!model.within_limits(q)) continue;
-    if (audit.check(loaded.X_WB, q).min_distance < sampler.clearance) continue;
+    const robot::CollisionReport report = audit.check(loaded.X_WB, q);
+    if (moving_clearance(report) < sampler.clearance) {
+      ++refused_audit;
+      continue;
+    }
     const Pose X_WC = robot::camera_pose(model, loaded.X_WB, q);
-    if (!walls.empty() && walls.at(X_WC.translation()).depth < sampler.camera_inside) continue;
+    if (!walls.empty() && walls.at(X_WC.translation()).depth < sampler.camera_inside) {
+      ++refused_outside;
+      continue;
+    }
     const ViewResult& r = view.run(X_WC, 0);
     const bool found = (s.stop_on.tunnel && r.found.tunnel.found) ||
                        (s.stop_on.manhole && r.found.manhole.found());
-    if (found) continue;
+    if (found) {
+      ++refused_found;
+      continue;
+    }
     return q;
   }
   throw DataError(s.source + ": start_sampler found no start pose " + std::to_string(index) +
-                  " in " + std::to_string(sampler.max_draws) + " draws");
+                  " in " + std::to_string(sampler.max_draws) + " draws (" +
+                  std::to_string(refused_audit) + " nearer the steel than clearance " +
+                  format_double(sampler.clearance) + " m, " + std::to_string(refused_outside) +
+                  " with the camera outside the tunnel, " + std::to_string(refused_found) +
+                  " with the feature already in view; the rest outside the joint limits)");
 }
 
 std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label,

@@ -91,6 +91,59 @@ TEST(Trial, StartPosesAreFreeWithTheCameraInsideAndNothingFound) {
             "start 20: scenario 'girder_b' has starts 0 to 19");
 }
 
+// A base on a riveted lap joint (girder_b widened to 2.4 x 2.0 m and shortened to 9 m, so its
+// plates are 3 m long and a joint lies under the floor_before_manhole base at x = 3 m): the base turret, which no joint moves, sits nearer the
+// rivet heads than the sampler's clearance in every pose. The clearance is asked of the links a
+// pose moves, so starts are still drawn; a sampler that can keep none says why.
+TEST(Trial, StartsOnARivetRowAreDrawnAndAnImpossibleSamplerSaysWhy) {
+  const std::string dir = test::fresh_temp_dir();
+  std::string scene = test::read_file(test::source_path("scenes/girder_b.yaml"));
+  const auto replace = [&scene](const std::string& from, const std::string& to) {
+    const std::size_t at = scene.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    scene.replace(at, from.size(), to);
+  };
+  replace("width: 1.8", "width: 2.4");
+  replace("height: 1.5", "height: 2.0");
+  replace("length: 12.0", "length: 9.0");
+  replace("- x: 4.5", "- x: 5.0");
+  test::write_file(dir + "/girder_short_plates.yaml", scene);
+  const std::string scenario = "scenario:\n  name: short_plates\n  scene: girder_short_plates.yaml\n"
+                               "  robot: " + test::source_path("robots/climber.urdf") +
+                               "\n  base: floor_before_manhole\n  c_max: 20\n"
+                               "  start_sampler: {count: 2, clearance: CLEARANCE, max_draws: 100}\n";
+  const auto with_clearance = [&](const std::string& clearance) {
+    std::string text = scenario;
+    text.replace(text.find("CLEARANCE"), 9, clearance);
+    test::write_file(dir + "/s.yaml", text);
+    return load_all(load_scenario(dir + "/s.yaml"));
+  };
+  const LoadedScenario l = with_clearance("0.02");
+  robot::CollisionWorld audit(l.model, l.scene.mesh, l.scene.truth);
+  const robot::CollisionReport at_default = audit.check(l.X_WB, l.model.default_q());
+  ASSERT_NE(at_default.closest(), nullptr);
+  EXPECT_EQ(l.model.links()[static_cast<std::size_t>(at_default.closest()->link_a)].name,
+            "base_turret");
+  EXPECT_LT(at_default.min_distance, 0.02);  // the case this test is about
+  EXPECT_GT(at_default.min_distance, 0.0);
+  for (int k = 0; k < 2; ++k) {
+    const robot::CollisionReport r = audit.check(l.X_WB, start_pose(l, k));
+    EXPECT_FALSE(r.in_contact()) << k;
+    for (const robot::Proximity& p : r.near) {
+      if (l.model.links()[static_cast<std::size_t>(p.link_a)].name == "base_turret" &&
+          p.link_b == robot::Proximity::kScene) {
+        continue;
+      }
+      EXPECT_GE(p.distance, 0.02) << k;  // every moving link keeps the clearance
+    }
+  }
+  const LoadedScenario impossible = with_clearance("0.5");
+  const std::string error = test::error_of([&] { start_pose(impossible, 0); });
+  EXPECT_NE(error.find("s.yaml: start_sampler found no start pose 0 in 100 draws ("),
+            std::string::npos) << error;
+  EXPECT_NE(error.find(" nearer the steel than clearance 0.5 m, "), std::string::npos) << error;
+}
+
 // What the robot is told is free before its first scan (its body grown by the margin, its sweep
 // from the default pose, the walk-in box) is free: no prior free cell holds steel or lies beyond
 // a wall, though the stated region reaches into the floor.
