@@ -17,12 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-STAGES = ["choose_ms", "move_ms", "scan_ms", "perception_ms", "detection_ms", "mapping_ms"]
-
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+from run_files import STAGES, ordered, read_csv  # noqa: E402  (beside this script)
 
 
 def read_paper(path):
@@ -35,14 +30,6 @@ def read_paper(path):
                 continue
             values[(row[0], row[1])] = float(row[2])
     return values
-
-
-def ordered(values):
-    seen = []
-    for v in values:
-        if v not in seen:
-            seen.append(v)
-    return seen
 
 
 def plot_scans(trials, paper, out):

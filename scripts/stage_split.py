@@ -8,11 +8,10 @@ Stage times are each step's wall-clock milliseconds summed over every trial: wit
 trials run T at a time, so they add up to at most T x the wall time; the rest is set-up outside
 the steps (the start poses' audit, each trial's prior map) and writing files.
 """
-import csv
 import os
 import sys
 
-STAGES = ["choose_ms", "move_ms", "scan_ms", "perception_ms", "detection_ms", "mapping_ms"]
+from run_files import STAGES, read_csv
 
 
 def run_yaml_value(text, key):
@@ -34,8 +33,7 @@ def main():
     wall = float(run_yaml_value(text, "wall_time_s"))
     threads = int(run_yaml_value(text, "threads"))
     memory = float(run_yaml_value(text, "peak_memory_mib"))
-    with open(os.path.join(run, "timing.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_csv(os.path.join(run, "timing.csv"))
     seconds = {s: sum(float(r[s] or 0) for r in rows) / 1000 for s in STAGES}
     budget = wall * threads
     outside = budget - sum(seconds.values())

@@ -16,22 +16,10 @@ which no strategy sees) and writes RUN_DIR/evidence.md:
 """
 import argparse
 import collections
-import csv
 import math
 import os
 
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def ordered(values):
-    seen = []
-    for v in values:
-        if v not in seen:
-            seen.append(v)
-    return seen
+from run_files import ordered, read_csv
 
 
 def vec(row, prefix):

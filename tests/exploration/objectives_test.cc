@@ -5,19 +5,13 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "planes_fixture.h"
 #include "exploration/objective.h"
 
 namespace sfnn::exploration {
 namespace {
 
-perception::Plane plane(const Vec3& point, const Vec3& normal, double area) {
-  perception::Plane p;
-  p.point = point;
-  p.normal = normal.normalized();
-  p.offset = p.normal.dot(point);
-  p.area = area;
-  return p;
-}
+using fixture::plane;
 
 robot::CameraRay camera(const Vec3& centre, const Vec3& direction) {
   return robot::CameraRay{centre, direction.normalized()};

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "planes_fixture.h"
 #include "exploration/strategy.h"
 #include "robot/kinematics.h"
 #include "support/test_support.h"
@@ -71,14 +72,7 @@ struct World {
   }
 };
 
-perception::Plane plane(const Vec3& point, const Vec3& normal, double area) {
-  perception::Plane p;
-  p.point = point;
-  p.normal = normal.normalized();
-  p.offset = p.normal.dot(point);
-  p.area = area;
-  return p;
-}
+using fixture::plane;
 
 TEST(Strategies, SfnnTakesTheSafeNeighbourWithTheHighestObjective) {
   World w;

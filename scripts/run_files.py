@@ -1,0 +1,19 @@
+"""Reading the files of a run folder of `sfnn-bench run`, for the scripts beside this one."""
+import csv
+
+# The stage columns of timing.csv, in the order a step runs them.
+STAGES = ["choose_ms", "move_ms", "scan_ms", "perception_ms", "detection_ms", "mapping_ms"]
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def ordered(values):
+    """The distinct values in the order they first appear (maps and strategies as run)."""
+    seen = []
+    for v in values:
+        if v not in seen:
+            seen.append(v)
+    return seen
