@@ -1,11 +1,13 @@
 #include "experiment/trial_run.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "core/files.h"
 #include "core/format.h"
@@ -232,7 +234,10 @@ std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
   out.key("scene").value(run.scene).key("base").value(s.base);
   out.key("strategy").value(run.strategy);
   out.key("start").value(run.start);
-  out.key("q_start_deg").numbers(robot::q_to_degrees(run.q_start));
+  // Degrees back from radians carry a last-bit residue (-52.00000000000001): round it off.
+  std::vector<double> q_start_deg = robot::q_to_degrees(run.q_start);
+  for (double& d : q_start_deg) d = std::round(d * 1e9) / 1e9;
+  out.key("q_start_deg").numbers(q_start_deg);
   out.key("seed").value(std::to_string(run.seed));
   out.key("c_max").value(s.c_max);
   out.key("scans").value(run.result.scans);
