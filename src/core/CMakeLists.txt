@@ -4,3 +4,4 @@ sfnn_library(core
   SOURCES config.cc files.cc format.cc log.cc random.cc types.cc yaml_writer.cc
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)
+target_compile_definitions(sfnn_core PRIVATE SFNN_YAML_CPP_VERSION="${yaml-cpp_VERSION}")

@@ -1,5 +1,6 @@
 #include "core/config.h"
 
+#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -441,6 +442,15 @@ Vec3 parse_vec3_argument(const std::string& option, const std::string& text) {
     start = comma + 1;
   }
   return result;
+}
+
+std::string yaml_cpp_version() {
+  return SFNN_YAML_CPP_VERSION;
+}
+
+std::string eigen_version() {
+  return std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+         std::to_string(EIGEN_MINOR_VERSION);
 }
 
 }  // namespace sfnn

@@ -135,4 +135,10 @@ std::vector<double> read_numbers(const ConfigNode& node, const NumberRule& rule,
 // Parses "X,Y,Z" as given on a command line (no YAML); throws UsageError naming `option`.
 Vec3 parse_vec3_argument(const std::string& option, const std::string& text);
 
+// The version of yaml-cpp, as CMake found it, for the provenance of results (run.yaml).
+std::string yaml_cpp_version();
+
+// The version of Eigen, from its headers, for the provenance of results (run.yaml).
+std::string eigen_version();
+
 }  // namespace sfnn

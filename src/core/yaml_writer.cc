@@ -48,6 +48,10 @@ YamlWriter& YamlWriter::value(const std::string& text) {
   impl_->out << text;
   return *this;
 }
+YamlWriter& YamlWriter::literal(const std::string& text) {
+  impl_->out << YAML::Literal << text;
+  return *this;
+}
 YamlWriter& YamlWriter::value(bool flag) {
   impl_->out << YAML::TrueFalseBool << flag;
   return *this;

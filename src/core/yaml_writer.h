@@ -30,6 +30,8 @@ class YamlWriter {
   YamlWriter& value(const std::string& text);
   YamlWriter& value(const char* text) { return value(std::string(text)); }
   YamlWriter& value(bool flag);
+  // A multi-line text as a literal block (|), kept byte for byte: a config file as it was read.
+  YamlWriter& literal(const std::string& text);
   // A list of numbers on one line: [1, 2, 3].
   YamlWriter& numbers(const std::vector<double>& values);
 

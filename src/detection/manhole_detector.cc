@@ -1,5 +1,6 @@
 #include "detection/manhole_detector.h"
 
+#include <opencv2/core/utility.hpp>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -276,6 +277,10 @@ ManholeDetection detect_manhole(const perception::PlaneFrame& frame,
     any = true;
   }
   return best;
+}
+
+std::string opencv_version() {
+  return cv::getVersionString();
 }
 
 }  // namespace sfnn::detection

@@ -54,4 +54,7 @@ ManholeDetection detect_manhole(const perception::PlaneFrame& frame,
                                 const std::optional<Vec3>& tunnel_axis,
                                 const ManholeParams& params);
 
+// The version of OpenCV, as the library reports it, for the provenance of results (run.yaml).
+std::string opencv_version();
+
 }  // namespace sfnn::detection

@@ -16,17 +16,27 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
 #include "core/log.h"
 #include "core/timer.h"
+#include "core/config.h"
 #include "core/yaml_writer.h"
+#include "detection/manhole_detector.h"
 #include "experiment/scenario.h"
 #include "experiment/statistics.h"
 #include "experiment/trial_run.h"
+#include "perception/normals.h"
+#include "render/snapshot.h"
+#include "robot/collision/collision_world.h"
 #include "robot/kinematics.h"
+#include "robot/robot_model.h"
+#include "sensor/ray_caster.h"
+#include "world/mesh_io.h"
 
 namespace sfnn::experiment {
 namespace fs = std::filesystem;
@@ -265,6 +275,15 @@ std::string utc_now() {
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   return text;
+}
+
+// Every library whose code computes a result, with its version (the module that wraps it says it).
+std::vector<std::pair<std::string, std::string>> library_versions() {
+  return {{"embree", sensor::embree_version()},        {"bullet", robot::bullet_version()},
+          {"pcl", perception::pcl_version()},          {"opencv", detection::opencv_version()},
+          {"urdfdom", robot::urdfdom_version()},       {"yaml-cpp", yaml_cpp_version()},
+          {"eigen", eigen_version()},                  {"assimp", world::assimp_version()},
+          {"osmesa", render::osmesa_version()}};
 }
 
 double peak_memory_mib() {
@@ -676,6 +695,16 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
   out.key("commit").value(git_commit(config.source));
   out.key("host").value(host_name()).key("cpu").value(cpu_model());
   out.key("cores").value(static_cast<int>(std::thread::hardware_concurrency()));
+  out.key("libraries").begin_map();
+  for (const auto& [name, version] : library_versions()) out.key(name).value(version);
+  out.end_map();
+  // The inputs as read, so the run can be read without the tree at its commit.
+  out.key("config_as_run").literal(config.text);
+  out.key("scenarios_as_run").begin_map();
+  for (const MapEntry& map : config.maps) {
+    out.key(map.scenario_file).literal(read_text_file(map.scenario_file, "scenario"));
+  }
+  out.end_map();
   out.key("started_utc").value(started);
   out.key("wall_time_s").value(wall.seconds());
   out.key("peak_memory_mib").value(peak_memory_mib());

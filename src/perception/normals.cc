@@ -1,5 +1,6 @@
 #include "perception/normals.h"
 
+#include <pcl/pcl_config.h>
 #include <omp.h>
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/point_cloud.h>
@@ -176,6 +177,10 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
       }
     }
   }
+}
+
+std::string pcl_version() {
+  return PCL_VERSION_PRETTY;
 }
 
 }  // namespace sfnn::perception

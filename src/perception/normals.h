@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -33,5 +34,8 @@ class NormalEstimator {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The version of PCL, from its headers, for the provenance of results (run.yaml).
+std::string pcl_version();
 
 }  // namespace sfnn::perception

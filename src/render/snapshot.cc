@@ -248,4 +248,8 @@ void write_filmstrip_png(const std::vector<FilmstripFrame>& frames, double near,
   write_png_or_throw(strip, path);
 }
 
+std::string osmesa_version() {
+  return std::to_string(OSMESA_MAJOR_VERSION) + "." + std::to_string(OSMESA_MINOR_VERSION);
+}
+
 }  // namespace sfnn::render

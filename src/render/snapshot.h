@@ -70,4 +70,7 @@ struct FilmstripFrame {
 void write_filmstrip_png(const std::vector<FilmstripFrame>& frames, double near, double far,
                          int tile_width, const std::string& path);
 
+// The version of OSMesa, from its header, for the provenance of results (run.yaml).
+std::string osmesa_version();
+
 }  // namespace sfnn::render

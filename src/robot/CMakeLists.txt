@@ -12,4 +12,14 @@ sfnn_library(robot
   PUBLIC_DEPS sfnn::core sfnn::world
   PRIVATE_DEPS urdfdom::urdfdom_model)
 
+# urdfdom's CMake package carries no version; its pkg-config file does (for run.yaml).
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(URDFDOM_PC QUIET urdfdom)
+endif()
+if(NOT URDFDOM_PC_VERSION)
+  set(URDFDOM_PC_VERSION "unknown")
+endif()
+target_compile_definitions(sfnn_robot PRIVATE SFNN_URDFDOM_VERSION="${URDFDOM_PC_VERSION}")
+
 add_subdirectory(collision)

@@ -135,4 +135,7 @@ class RobotModel {
 // The URDF at `urdf_path` with the robot YAML at `config_path` ("" for the one beside the URDF).
 RobotModel load_robot(const std::string& urdf_path, const std::string& config_path = "");
 
+// The version of urdfdom, as CMake found it, for the provenance of results (run.yaml).
+std::string urdfdom_version();
+
 }  // namespace sfnn::robot

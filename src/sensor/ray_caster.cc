@@ -240,4 +240,8 @@ std::optional<RayHit> RayCaster::cast(const Vec3& origin, const Vec3& direction,
   return hit;
 }
 
+std::string embree_version() {
+  return RTC_VERSION_STRING;
+}
+
 }  // namespace sfnn::sensor

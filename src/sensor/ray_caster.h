@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <memory>
 #include <optional>
 
@@ -44,5 +45,8 @@ class RayCaster {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The version of Embree, from its headers, for the provenance of results (run.yaml).
+std::string embree_version();
 
 }  // namespace sfnn::sensor

@@ -1,5 +1,6 @@
 #include "world/mesh_io.h"
 
+#include <assimp/version.h>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -98,6 +99,11 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   if (exporter.Export(&scene, format, path) != AI_SUCCESS) {
     throw IoError(path + ": cannot write mesh: " + exporter.GetErrorString());
   }
+}
+
+std::string assimp_version() {
+  return std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor()) + "." +
+         std::to_string(aiGetVersionPatch());
 }
 
 }  // namespace sfnn::world

@@ -14,4 +14,7 @@ TriangleMesh read_mesh_file(const std::string& path, double scale = 1.0);
 // Writes the mesh as PLY, OBJ or STL, chosen by the extension of `path`; throws IoError.
 void write_mesh_file(const TriangleMesh& mesh, const std::string& path);
 
+// The version of Assimp, as the library reports it, for the provenance of results (run.yaml).
+std::string assimp_version();
+
 }  // namespace sfnn::world

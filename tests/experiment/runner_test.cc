@@ -60,6 +60,25 @@ TEST(Runner, TrialsAreTheSameBytesForAnyThreadCountAndShardSplit) {
   EXPECT_TRUE(fs::exists(dir + "/one/starts/lab_c.csv"));
 }
 
+TEST(Runner, RunYamlRecordsTheLibrariesAndTheInputsAsRead) {
+  const std::string dir = test::fresh_temp_dir();
+  const std::string config_path = small_config(dir);
+  run_experiment(load_run_config(config_path), options(dir + "/run", 1));
+  const std::string run = test::read_file(dir + "/run/run.yaml");
+  for (const char* library : {"embree", "bullet", "pcl", "opencv", "urdfdom", "yaml-cpp", "eigen",
+                              "assimp", "osmesa"}) {
+    // Each is "name: <major>.<minor>...", never empty or unknown.
+    const std::size_t at = run.find(std::string("\n    ") + library + ": ");
+    ASSERT_NE(at, std::string::npos) << library;
+    const char first_digit = run[at + 5 + std::string(library).size() + 2];
+    EXPECT_TRUE(first_digit >= '0' && first_digit <= '9') << library << " in\n" << run;
+  }
+  // The config and the scenario it names are in run.yaml word for word (indented as a block).
+  EXPECT_NE(run.find("config_as_run: |"), std::string::npos);
+  EXPECT_NE(run.find("    name: small\n"), std::string::npos) << run;
+  EXPECT_NE(run.find(test::source_path("configs/scenarios/lab_c.yaml") + ": |"), std::string::npos);
+}
+
 TEST(Runner, AResumedRunRedoesNothingFinishedAndGivesTheSameFiles) {
   const std::string dir = test::fresh_temp_dir();
   const RunConfig config = load_run_config(small_config(dir));

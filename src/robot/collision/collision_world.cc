@@ -393,4 +393,9 @@ std::string describe(const Proximity& proximity, const RobotModel& model,
   return text + distance;
 }
 
+std::string bullet_version() {
+  const int v = btGetVersion();
+  return std::to_string(v / 100) + "." + std::to_string(v % 100);
+}
+
 }  // namespace sfnn::robot

@@ -129,4 +129,7 @@ class CollisionWorld {
 std::string describe(const Proximity& proximity, const RobotModel& model,
                      const std::string& part_name = "");
 
+// The version of Bullet, as the library reports it (e.g. "3.24"), for the provenance of results (run.yaml).
+std::string bullet_version();
+
 }  // namespace sfnn::robot
