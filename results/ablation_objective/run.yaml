@@ -7,10 +7,117 @@ run:
   trials_in_shard: 90
   trials_run_now: 90
   threads: 2
-  commit: 1ee8becc7d55994a2862c59e4fbf0264bfb25eb3
+  commit: 443566d113c490c51d2090a141b558e5ce273b88
   host: vm
   cpu: AMD EPYC
   cores: 2
-  started_utc: 2026-12-16T05:17:01Z
-  wall_time_s: 43.044425056
-  peak_memory_mib: 719.98046875
+  libraries:
+    embree: 3.13.5
+    bullet: 3.24
+    pcl: 1.13.0
+    opencv: 4.6.0
+    urdfdom: 3.0.0
+    yaml-cpp: 0.7.0
+    eigen: 3.4.0
+    assimp: 5.2.4
+    osmesa: 11.2
+  config_as_run: |
+    # Ablation of SFNN's objective on the maps with a manhole (b and d): the tunnel objective g_t
+    # (eq. 6) alone, the manhole objective g_m (eqs. 7-10) alone, and their weighted sum, the
+    # combination the paper leaves to future work. The weights put the two on one scale before any
+    # run: each gives 1 for a square metre of plane seen at its best. A plane's st (eq. 5) is at most
+    # a / d1, a / d* = a / 1.4 m when seen edge-on at the manhole objective's own distance, so
+    # w_t = 1.4 m; its sm (eq. 11) is at most 3a (three sub-scores of at most 1), so w_m = 1/3.
+    # The scenarios' own choice (girder_b: tunnel_then_manhole, replica_d: manhole) is
+    # Table II's; here every variant overrides it.
+    #
+    #   sfnn-bench run configs/ablation_objective.yaml --out results/ablation_objective
+    experiment:
+      name: SFNN objective ablation
+      seed: 1
+      maps:
+        - {scenario: scenarios/girder_b.yaml, paper: b}
+        - {scenario: scenarios/replica_d.yaml, paper: d}
+      variants:
+        - {name: sfnn_gt, strategy: sfnn, objective: tunnel}
+        - {name: sfnn_gm, strategy: sfnn, objective: manhole}
+        - name: sfnn_weighted
+          strategy: sfnn
+          objective: weighted
+          weighted:
+            - {objective: tunnel, weight: 1.4}
+            - {objective: manhole, weight: 0.3333}
+      baseline: sfnn_gt
+
+  scenarios_as_run:
+    configs/scenarios/girder_b.yaml: |
+      # Map (b) of the paper's Experiment 1: the field-like box girder (scenes/girder_b.yaml) with the
+      # robot attached to the floor 1.5 m before the manhole diaphragm, an ideal sensor, c_max = 20.
+      # Every strategy runs from the same start poses. Parameters the paper does not give are chosen
+      # on physical grounds, stated here and in src/exploration/exploration_params.h.
+      scenario:
+        name: girder_b
+        scene: ../../scenes/girder_b.yaml
+        robot: ../../robots/climber.urdf
+        base: floor_before_manhole
+        c_max: 20                 # the paper's
+        stop_on: [tunnel, manhole]
+        seed: 1
+        sensor:
+          noise: none             # Experiment 1: ray casting "without noise"
+        map:
+          resolution: 0.02        # m; see mapping/occupancy_map.h for the reason
+        # What the robot knows is free before its first scan, the same for every strategy. It walked
+        # along the floor's centre line from the open start to its base (an inchworm step arches the
+        # body in the walking plane up to about 1 m; its ellipsoids are 0.14-0.32 m wide), stood in
+        # its default pose and moved from there to the start pose. The simulator leaves unknown any
+        # cell of this region that holds steel or lies beyond a wall, so what the robot is told is true.
+        prior_free:
+          # m around the body at the start: about what one 10 degree step moves the middle links
+          # (0.02 m at the base turret, 0.2 m at the hand); it got there by such moves
+          start_margin: 0.1
+          swept_from_default_pose: true   # the body's sweep from the default pose to the start
+          boxes:
+            - {min: [0.0, -0.25, 0.06], max: [3.3, 0.25, 1.0]}   # the walk in
+        exploration:
+          delta_q_deg: 10
+          # g_t, and g_m once the manhole detector reports a candidate: the paper's two cases as its
+          # Section II-C describes them (girder_b has both features)
+          objective: tunnel_then_manhole
+        start_sampler:            # uniform in the joint limits, free, camera inside, nothing found yet
+          count: 20
+
+    configs/scenarios/replica_d.yaml: |
+      # Map (d) of the paper's Experiment 2, emulated: the replica tunnel with rivets and a manhole
+      # (scenes/replica_d.yaml), the robot on the floor 1 m before the manhole plate ("close enough to
+      # the manhole to detect the key features"), the structured-light sensor and joint-encoder error,
+      # 10 start poses, c_max = 20.
+      scenario:
+        name: replica_d
+        scene: ../../scenes/replica_d.yaml
+        robot: ../../robots/climber.urdf
+        base: floor_before_manhole
+        c_max: 20
+        stop_on: [tunnel, manhole]
+        seed: 1
+        sensor:
+          noise: ../noise/structured_light.yaml
+          encoder_error_deg: 0.5   # see lab_c.yaml
+        map:
+          resolution: 0.02
+        prior_free:
+          # m around the body at the start: about what one 10 degree step moves the middle links
+          # (0.02 m at the base turret, 0.2 m at the hand); it got there by such moves
+          start_margin: 0.1
+          swept_from_default_pose: true
+          boxes:
+            - {min: [0.0, -0.25, 0.06], max: [1.9, 0.25, 1.0]}
+        exploration:
+          delta_q_deg: 10
+          objective: manhole      # g_m: the manhole alignment case
+        start_sampler:
+          count: 10
+
+  started_utc: 2026-12-16T06:25:17Z
+  wall_time_s: 39.617652061
+  peak_memory_mib: 720.15625
