@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "app/robot_options.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -76,7 +77,7 @@ void add_explore_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--q", args->q_deg, "Start pose in degrees instead: DEG,DEG,...");
   command->add_option("--out", args->out_dir, "Output folder")->required();
-  command->add_option("--seed", args->seed, "Run seed (default: the scenario's)");
+  add_seed_option(*command, args->seed, "Run seed (default: the scenario's)");
   command->add_flag("--keep-scans", args->keep_scans,
                     "Write each scan's depth PNG, preview and planes picture");
   command->add_flag("--save-map", args->save_map,
@@ -84,9 +85,8 @@ void add_explore_command(CLI::App& app) {
   command->add_option("--snapshots", args->snapshots,
                       "Third-person snapshots of none, the last or all scans, and a filmstrip")
       ->check(CLI::IsMember({"none", "last", "all"}));
-  command->add_option("--threads", args->threads,
-                      "Threads for rendering, perception and mapping (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  add_threads_option(*command, args->threads,
+                     "Threads for rendering, perception and mapping (default: all cores)");
   command->callback([args, command] { run_explore(*args, *command); });
 }
 

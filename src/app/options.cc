@@ -1,10 +1,44 @@
 #include "app/options.h"
 
+#include <charconv>
+#include <utility>
+
 #include "core/config.h"
 #include "core/error.h"
+#include "core/threads.h"
 #include "experiment/seeds.h"
 
 namespace sfnn::app {
+
+CLI::Option* add_threads_option(CLI::App& command, int& threads, const std::string& help) {
+  return command.add_option("--threads", threads, help)
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            long long value = 0;
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+            if (error != std::errc() || end != text.data() + text.size()) {
+              return "expected a thread count from 0 (every core) to " +
+                     std::to_string(kMaxThreads) + ", got \"" + text + "\"";
+            }
+            return thread_count_problem(value);
+          },
+          "0.." + std::to_string(kMaxThreads)));
+}
+
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& help) {
+  return command.add_option("--seed", seed, help)
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            std::uint64_t value = 0;
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+            if (text.empty() || text[0] == '-' || text[0] == '+' || error != std::errc() ||
+                end != text.data() + text.size()) {
+              return "expected a seed from 0 to 18446744073709551615, got \"" + text + "\"";
+            }
+            return "";
+          },
+          "UINT64"));
+}
 
 void ViewOptions::add_to(CLI::App& command) {
   command.add_option("--eye", eye, "Camera position X,Y,Z in metres (world frame)");
@@ -22,6 +56,11 @@ world::View ViewOptions::resolve(const world::Scene& scene) const {
     if ((view.target - view.eye).norm() < 1e-6) {
       throw UsageError("--target must differ from --eye");
     }
+    for (const auto& [option, point] : {std::pair{"--eye", view.eye}, {"--target", view.target}}) {
+      if (const std::string problem = scene.reach_problem(point); !problem.empty()) {
+        throw UsageError(std::string(option) + ": " + problem);
+      }
+    }
   }
   return view;
 }
@@ -37,9 +76,8 @@ void SensorOptions::add_to(CLI::App& command) {
     return names;
   }());
   command.add_option("--noise-config", noise_config, "Noise model YAML with its parameters");
-  command.add_option("--seed", seed, "Seed of every random draw");
-  command.add_option("--threads", threads, "Threads for rendering (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  add_seed_option(command, seed, "Seed of every random draw");
+  add_threads_option(command, threads, "Threads for rendering (default: all cores)");
 }
 
 sensor::Intrinsics SensorOptions::intrinsics() const {

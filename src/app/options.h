@@ -15,6 +15,11 @@
 
 namespace sfnn::app {
 
+// `--threads`, checked by core's thread_count_problem (0 = every core).
+CLI::Option* add_threads_option(CLI::App& command, int& threads, const std::string& help);
+// `--seed`: a decimal integer from 0 to 2^64 - 1, nothing else (no sign, no wrap-around).
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& help);
+
 // Options shared by every command that renders from a camera pose.
 struct ViewOptions {
   std::string eye;

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "experiment/runner.h"
@@ -63,8 +64,7 @@ void add_run_command(CLI::App& app) {
              "every map; trials.csv, summary.csv, table2.md");
   command->add_option("config", args->config, "Experiment YAML")->required();
   command->add_option("--out", args->out_dir, "Run folder")->required();
-  command->add_option("--threads", args->threads, "Trials at once (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+  add_threads_option(*command, args->threads, "Trials at once (default: every core)");
   command->add_option("--shard", args->shard,
                       "Run only shard I of N (trials whose index modulo N is I), e.g. 0/4; "
                       "`merge` joins the shards");

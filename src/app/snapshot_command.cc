@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/options.h"
 #include "app/robot_options.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -66,8 +67,7 @@ void add_snapshot_command(CLI::App& app) {
   command->add_option("--start", args->start, "Or the scenario's start pose K")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--out", args->out, "PNG file")->required();
-  command->add_option("--threads", args->threads, "Threads for rendering the scan")
-      ->check(CLI::NonNegativeNumber);
+  add_threads_option(*command, args->threads, "Threads for rendering the scan");
   command->callback([args] { run_snapshot(*args); });
 }
 

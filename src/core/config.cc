@@ -9,8 +9,10 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
+#include "core/files.h"
 
 namespace sfnn {
 
@@ -135,7 +137,14 @@ NumberRule NumberRule::non_negative_integer(const std::string& what) {
 ConfigNode ConfigNode::parse_string(const std::string& text, const std::string& source_name) {
   auto file = std::make_shared<const std::string>(source_name);
   try {
-    return ConfigNode(make_impl(YAML::Load(text), file, ""));
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YAML::Mark mark = documents[1].Mark();
+      const std::string line = mark.is_null() ? "" : ":" + std::to_string(mark.line + 1);
+      throw DataError(source_name + line +
+                      ": a second YAML document; a config file holds one (no '---' after it)");
+    }
+    return ConfigNode(make_impl(documents.empty() ? YAML::Node() : documents.front(), file, ""));
   } catch (const YAML::ParserException& e) {
     throw DataError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
@@ -143,14 +152,7 @@ ConfigNode ConfigNode::parse_string(const std::string& text, const std::string& 
 }
 
 ConfigNode ConfigNode::parse_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw MissingInputError(path + ": cannot open config file: " + std::strerror(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw MissingInputError(path + ": cannot read config file");
-  return parse_string(text.str(), path);
+  return parse_string(read_text_file(path, "config file"), path);
 }
 
 ConfigNode::Kind ConfigNode::kind() const {

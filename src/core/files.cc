@@ -42,12 +42,22 @@ void require_readable_file(const std::string& path, const std::string& what) {
   if (fs::is_directory(path, ec)) {
     throw MissingInputError(what + " '" + path + "' is a folder, not a file");
   }
+  if (!fs::is_regular_file(path, ec)) {
+    throw MissingInputError(what + " '" + path + "' is not a regular file (a device, FIFO or socket)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MissingInputError(what + " '" + path + "' cannot be opened: " + std::strerror(errno));
 }
 
-std::string read_text_file(const std::string& path, const std::string& what) {
+std::string read_text_file(const std::string& path, const std::string& what,
+                           std::uint64_t max_bytes) {
   require_readable_file(path, what);
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw DataError(what + " '" + path + "' has " + std::to_string(size) +
+                    " bytes; the limit is " + std::to_string(max_bytes));
+  }
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw MissingInputError(what + " '" + path + "' cannot be read");

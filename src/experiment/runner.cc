@@ -23,6 +23,7 @@
 #include "core/files.h"
 #include "core/format.h"
 #include "core/log.h"
+#include "core/threads.h"
 #include "core/timer.h"
 #include "core/config.h"
 #include "core/yaml_writer.h"
@@ -149,9 +150,10 @@ void parallel_for(int n, int threads, Task&& task) {
 }
 
 int worker_count(int requested) {
-  if (requested > 0) return requested;
-  const unsigned cores = std::thread::hardware_concurrency();
-  return cores > 0 ? static_cast<int>(cores) : 1;
+  if (const std::string problem = thread_count_problem(requested); !problem.empty()) {
+    throw UsageError("--threads: " + problem);
+  }
+  return thread_team(requested);
 }
 
 // Start poses of every map: read from starts/<map>.csv when a resumed run wrote them, else drawn

@@ -8,6 +8,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/threads.h"
+
 namespace sfnn::mapping {
 namespace {
 
@@ -190,7 +192,7 @@ void OccupancyMap::integrate(const sensor::DepthImage& image, int threads) {
   }
   const CellIndex lo = cell_of(reach.min()).cwiseMax(CellIndex::Zero());
   const CellIndex hi = cell_of(reach.max()).cwiseMin(dims_ - CellIndex::Ones());
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const int team = thread_team(threads);
 #pragma omp parallel for num_threads(team) schedule(dynamic, 4)
   for (int row = 0; row < rows; ++row) {
     const int v = row * stride;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "core/threads.h"
+
 namespace sfnn::perception {
 
 std::size_t fill_dropouts(const sensor::DepthImage& image, int radius,
@@ -28,7 +30,7 @@ std::size_t fill_dropouts(const sensor::DepthImage& image, int radius,
     return false;
   };
   std::size_t count = 0;
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const int team = thread_team(threads);
 #pragma omp parallel for num_threads(team) schedule(static) reduction(+ : count)
   for (int v = radius; v < h - radius; ++v) {
     for (int u = radius; u + radius < w; ++u) {

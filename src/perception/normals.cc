@@ -11,6 +11,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/threads.h"
+
 namespace sfnn::perception {
 namespace {
 
@@ -124,7 +126,7 @@ void NormalEstimator::Impl::estimate(const OrganizedCloud& cloud, int threads,
   layout(cloud.width, cloud.height);
   normals->resize(cloud.points.size());  // every row is written by one band
   const int count = static_cast<int>(bands.size());
-  const int team = std::max(1, std::min(count, threads > 0 ? threads : omp_get_max_threads()));
+  const int team = std::max(1, std::min(count, thread_team(threads)));
 #pragma omp parallel for num_threads(team) schedule(static, 1)
   for (int b = 0; b < count; ++b) run(cloud, *bands[b], *normals);
 }

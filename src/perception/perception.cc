@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/threads.h"
 #include "core/timer.h"
 #include "perception/dropouts.h"
 #include "perception/normals.h"
@@ -25,7 +26,7 @@ void back_project(const sensor::DepthImage& image, int threads, OrganizedCloud* 
   cloud->height = k.height;
   cloud->points.resize(image.depth.size());
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const int team = thread_team(threads);
 #pragma omp parallel for num_threads(team) schedule(static)
   for (int v = 0; v < k.height; ++v) {
     for (int u = 0; u < k.width; ++u) {
@@ -109,7 +110,7 @@ PlaneFrame Perception::process(const sensor::DepthImage& image) {
   std::vector<PixelBox> boxes(kBlocks * count, PixelBox{w, h, -1, -1});
   std::vector<std::vector<std::uint32_t>> edges(kBlocks * count);
   frame.labels.resize(labels.size());
-  const int team = impl_->threads > 0 ? impl_->threads : omp_get_max_threads();
+  const int team = thread_team(impl_->threads);
 #pragma omp parallel for num_threads(team) schedule(static, 1)
   for (int block = 0; block < kBlocks; ++block) {
     // Block-local, so that threads do not share cache lines.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/threads.h"
 #include "perception/plane.h"
 
 namespace sfnn::perception {
@@ -16,7 +17,7 @@ std::vector<double> footprint_areas(const std::vector<std::int32_t>& labels,
   const std::size_t n = planes.size();
   std::vector<double> partial(kBlocks * n, 0.0);
   const double pixel = 1.0 / (k.fx * k.fy);
-  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const int team = thread_team(threads);
 #pragma omp parallel for num_threads(team) schedule(static, 1)
   for (int block = 0; block < kBlocks; ++block) {
     std::vector<double> areas(n, 0.0);  // block-local: no shared cache lines

@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 
+#include "core/threads.h"
 #include "perception/plane.h"
 
 namespace sfnn::perception {
@@ -81,7 +82,7 @@ std::vector<RegionFit> grow_planes(const OrganizedCloud& cloud, const std::vecto
   // 1: has a point, 2: and a normal; 0 at the image border so neighbour loops need no bounds.
   std::vector<std::uint8_t> state(n, 0);
   const auto measured = [filled](std::size_t i) { return !filled || !(*filled)[i]; };
-  const int team = std::max(1, threads > 0 ? threads : omp_get_max_threads());
+  const int team = thread_team(threads);
 #pragma omp parallel for num_threads(team) schedule(static)
   for (int v = 1; v < h - 1; ++v) {
     for (int u = 1; u + 1 < w; ++u) {

@@ -4,6 +4,9 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <mutex>
 #include <set>
 
@@ -42,13 +45,79 @@ struct XmlJoint {
   int line = 0;
 };
 
+// TinyXML parses recursively: a file nested 100,000 elements deep overflows the stack. So the
+// depth is measured first, by a scan that knows comments, CDATA, declarations and quoted
+// attribute values (where '>' may appear).
+void check_nesting(const std::string& xml, const std::string& source) {
+  int depth = 0, line = 1;
+  std::size_t i = 0;
+  auto skip_past = [&](const char* end) {
+    const std::size_t stop = xml.find(end, i);
+    const std::size_t next = stop == std::string::npos ? xml.size() : stop + std::strlen(end);
+    line += static_cast<int>(std::count(xml.begin() + i, xml.begin() + next, '\n'));
+    i = next;
+  };
+  while (i < xml.size()) {
+    const char c = xml[i];
+    if (c == '\n') ++line;
+    if (c != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) skip_past("-->");
+    else if (xml.compare(i, 9, "<![CDATA[") == 0) skip_past("]]>");
+    else if (xml.compare(i, 2, "<?") == 0) skip_past("?>");
+    else if (xml.compare(i, 2, "<!") == 0) skip_past(">");
+    else if (xml.compare(i, 2, "</") == 0) {
+      --depth;
+      skip_past(">");
+    } else {
+      char quote = 0;
+      std::size_t k = i + 1;
+      for (; k < xml.size(); ++k) {
+        if (xml[k] == '\n') ++line;
+        if (quote) {
+          if (xml[k] == quote) quote = 0;
+        } else if (xml[k] == '"' || xml[k] == '\'') {
+          quote = xml[k];
+        } else if (xml[k] == '>') {
+          break;
+        }
+      }
+      if (k >= xml.size() || xml[k - 1] != '/') ++depth;
+      i = k + 1;
+      if (depth > kMaxUrdfDepth) {
+        throw DataError(source + ":" + std::to_string(line) + ": elements nested more than " +
+                        std::to_string(kMaxUrdfDepth) + " deep; a URDF needs 5");
+      }
+    }
+  }
+}
+
 // Structural checks on the XML: the things urdfdom refuses only on stderr, or accepts wrongly.
 void check_xml(const std::string& xml, const std::string& source) {
+  check_nesting(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
+    if (doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY) {
+      throw DataError(source + ": not XML: expected a URDF, an XML file whose first element is "
+                               "<robot name=\"...\">");
+    }
     throw DataError(source + ":" + std::to_string(doc.ErrorRow()) + ":" +
                     std::to_string(doc.ErrorCol()) + ": malformed XML: " + doc.ErrorDesc());
+  }
+  // TinyXML stops at the end of the root element and keeps what follows as more nodes.
+  bool after_root = false;
+  for (const TiXmlNode* node = doc.FirstChild(); node; node = node->NextSibling()) {
+    const bool element = node->Type() == TiXmlNode::TINYXML_ELEMENT;
+    const bool content = element || node->Type() == TiXmlNode::TINYXML_TEXT ||
+                         node->Type() == TiXmlNode::TINYXML_UNKNOWN;
+    if (after_root && content) {
+      throw DataError(at_line(source, node->Row()) + "content after the <robot> element; a URDF "
+                                                     "holds one <robot> and nothing after it");
+    }
+    after_root = after_root || element;
   }
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || std::string(robot->Value()) != "robot") {
@@ -57,6 +126,13 @@ void check_xml(const std::string& xml, const std::string& source) {
   }
   if (robot->Attribute("name") == nullptr) {
     throw DataError(at_line(source, robot->Row()) + "<robot> has no 'name'");
+  }
+  int joint_count = 0;
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    if (++joint_count > kMaxUrdfJoints) {
+      throw DataError(at_line(source, e->Row()) + "more than " + std::to_string(kMaxUrdfJoints) +
+                      " joints (the limit; the climber has 7)");
+    }
   }
 
   std::map<std::string, int> link_lines;
@@ -199,6 +275,15 @@ UrdfJoint::Type to_type(int urdf_type) {
   }
 }
 
+// A pose urdfdom read: finite, and no farther than kMaxUrdfOffset (1e308 passed urdfdom and
+// made Embree abort later).
+void check_origin(const Pose& X, const std::string& what) {
+  if (!X.matrix().allFinite() || X.translation().norm() > kMaxUrdfOffset) {
+    throw DataError(what + ": expected finite xyz within " + std::to_string(int(kMaxUrdfOffset)) +
+                    " m and finite rpy");
+  }
+}
+
 // Element lines by name, for messages about what urdfdom parsed.
 std::map<std::string, int> element_lines(const std::string& xml, const char* element) {
   std::map<std::string, int> lines;
@@ -289,6 +374,12 @@ UrdfRobot parse_urdf(const std::string& xml, const std::string& source) {
         }
         default: out.has_mesh_collision = true; continue;
       }
+      const std::string where = at_line(source, out.line) + "link '" + name + "': collision ";
+      if (!(solid.size.minCoeff() > 0) || !solid.size.allFinite()) {
+        throw DataError(where + "geometry needs positive finite sizes (box size, cylinder radius "
+                                "and length, sphere radius)");
+      }
+      check_origin(solid.X_LS, where + "origin");
       out.collision.push_back(solid);
     }
     robot.links.emplace(name, std::move(out));
@@ -307,6 +398,17 @@ UrdfRobot parse_urdf(const std::string& xml, const std::string& source) {
       out.upper = joint->limits->upper;
     }
     out.line = joint_lines.count(name) ? joint_lines.at(name) : 0;
+    const std::string where = at_line(source, out.line) + "joint '" + name + "': ";
+    check_origin(out.origin, where + "origin");
+    const bool moves = out.type == UrdfJoint::Type::kRevolute ||
+                       out.type == UrdfJoint::Type::kContinuous ||
+                       out.type == UrdfJoint::Type::kPrismatic;
+    if (moves && !out.axis.allFinite()) {  // a zero axis is refused by the model, by name
+      throw DataError(where + "expected an axis of three finite numbers");
+    }
+    if (!std::isfinite(out.lower) || !std::isfinite(out.upper)) {
+      throw DataError(where + "<limit> lower and upper must be finite numbers of radians");
+    }
     robot.parent_joint[out.child] = name;
     robot.joints.emplace(name, std::move(out));
   }

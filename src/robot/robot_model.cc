@@ -273,15 +273,6 @@ std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const Robot
   return data;
 }
 
-std::string read_text(const std::string& path, const std::string& what) {
-  require_readable_file(path, what);
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw MissingInputError(what + " '" + path + "' cannot be read");
-  return text.str();
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -387,7 +378,7 @@ RobotModel RobotModel::from_urdf_string(const std::string& urdf_xml, const std::
 }
 
 RobotModel RobotModel::load(const std::string& urdf_path, const RobotConfig& config) {
-  return from_urdf_string(read_text(urdf_path, "URDF"), urdf_path, config);
+  return from_urdf_string(read_text_file(urdf_path, "URDF"), urdf_path, config);
 }
 
 const std::string& RobotModel::name() const { return data_->name; }

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/threads.h"
+
 namespace sfnn::sensor {
 namespace {
 
@@ -113,7 +115,7 @@ void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int th
   const float ox = origin.x(), oy = origin.y(), oz = origin.z();
   const float min_range = static_cast<float>(k.min_range);
   const float max_range = static_cast<float>(k.max_range);
-  const int thread_count = threads > 0 ? threads : omp_get_max_threads();
+  const int thread_count = thread_team(threads);
   // Camera-frame ray (x[u], y[v], 1) of every pixel, from per-column and per-row tables.
   std::vector<float> ray_x(static_cast<std::size_t>(tiles_x) * kTile), ray_y(static_cast<std::size_t>(tiles_y) * kTile);
   for (std::size_t u = 0; u < ray_x.size(); ++u) ray_x[u] = static_cast<float>((u - k.cx) / k.fx);

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "world/mesh_check.h"
 
 namespace sfnn::world {
 namespace {
@@ -32,12 +33,19 @@ TriangleMesh read_mesh_file(const std::string& path, double scale) {
   if (ext != ".ply" && ext != ".obj" && ext != ".stl") {
     throw DataError(path + ": expected a mesh file ending in .ply, .obj or .stl");
   }
+  const MeshFileLimits limits;
+  // Assimp parses exactly the bytes that were checked (read once, handed over from memory).
+  const std::string bytes = read_text_file(path, "mesh file", limits.max_bytes);
+  const std::string format = ext.substr(1);
+  check_mesh_file(path, bytes, format, limits);
   Assimp::Importer importer;
   // Keep only triangles; points and lines of a mixed file are dropped.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                aiProcess_PreTransformVertices);
+  const aiScene* scene = importer.ReadFileFromMemory(
+      bytes.data(), bytes.size(),
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+          aiProcess_PreTransformVertices,
+      format.c_str());
   if (scene == nullptr) {
     throw DataError(path + ": cannot read mesh: " + importer.GetErrorString());
   }
@@ -52,6 +60,15 @@ TriangleMesh read_mesh_file(const std::string& path, double scale) {
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];
       if (face.mNumIndices != 3) continue;
+      // Checked again after Assimp: an index it produced out of its part's range is its error,
+      // but it must not become ours.
+      for (unsigned k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= part->mNumVertices) {
+          throw DataError(path + ": cannot read mesh: face " + std::to_string(f) +
+                          " refers to vertex " + std::to_string(face.mIndices[k]) + " of " +
+                          std::to_string(part->mNumVertices));
+        }
+      }
       mesh.triangles.push_back(
           {first + face.mIndices[0], first + face.mIndices[1], first + face.mIndices[2]});
     }

@@ -1,10 +1,13 @@
 #include "world/scene.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/format.h"
 #include "core/yaml_writer.h"
 #include "world/box_girder.h"
 #include "world/mesh_io.h"
@@ -41,6 +44,23 @@ const BaseSite& Scene::base(const std::string& base_name) const {
                    (known.empty() ? "none" : known) + ")");
 }
 
+Eigen::AlignedBox3d Scene::reach_bounds() const {
+  Eigen::AlignedBox3d box = mesh.bounds();
+  box.min().array() -= kReachMargin;
+  box.max().array() += kReachMargin;
+  return box;
+}
+
+std::string Scene::reach_problem(const Vec3& point) const {
+  const Eigen::AlignedBox3d box = reach_bounds();
+  if (point.allFinite() && box.contains(point)) return "";
+  auto range = [&](int axis) {
+    return format_significant(box.min()[axis]) + " to " + format_significant(box.max()[axis]);
+  };
+  return "expected a point within " + format_significant(kReachMargin) + " m of scene '" + name +
+         "' (x " + range(0) + ", y " + range(1) + ", z " + range(2) + ")";
+}
+
 BaseSite read_base_site(const ConfigNode& node) {
   const MapReader map(node);
   BaseSite site;
@@ -59,6 +79,16 @@ Scene read_scene(const ConfigNode& root) {
   Scene scene;
   scene.source = root.file();
   scene.name = map.string("name");
+  // The name becomes file names (`scene` writes <name>.ply): one plain component, no path.
+  const bool plain = !scene.name.empty() && scene.name.front() != '.' &&
+                     scene.name.size() <= 100 &&
+                     std::all_of(scene.name.begin(), scene.name.end(), [](unsigned char c) {
+                       return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+                     });
+  if (!plain) {
+    map.get("name").fail_expected(
+        "a name of letters, digits, '_', '-' and '.' (not first), at most 100 characters");
+  }
   scene.description = map.string_or("description", "");
   scene.default_view = read_view(map.get("default_view", "a map with eye and target"));
   if (const auto bases = map.find("bases")) {
@@ -98,6 +128,21 @@ Scene read_scene(const ConfigNode& root) {
   }
   map.finish();
   validate_mesh(scene.mesh, scene.source);
+  // Points are checked against the mesh they refer to, so only once it is read.
+  const MapReader view(map.get("default_view"));
+  for (const char* key : {"eye", "target"}) {
+    const Vec3 point = key[0] == 'e' ? scene.default_view.eye : scene.default_view.target;
+    if (const std::string problem = scene.reach_problem(point); !problem.empty()) {
+      view.get(key).fail(problem);
+    }
+  }
+  if (const auto bases = map.find("bases")) {
+    for (std::size_t i = 0; i < scene.bases.size(); ++i) {
+      if (const std::string problem = scene.reach_problem(scene.bases[i].point); !problem.empty()) {
+        MapReader((*bases)[i]).get("point").fail(problem);
+      }
+    }
+  }
   return scene;
 }
 

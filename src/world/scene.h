@@ -43,7 +43,15 @@ struct Scene {
 
   // The base named `name`; throws UsageError listing the known names.
   const BaseSite& base(const std::string& name) const;
+  // Where a camera, base or target may be: the mesh's bounds grown by kReachMargin. Far outside
+  // the steel a view sees nothing, and Embree refuses rays from beyond about 1e18 m.
+  Eigen::AlignedBox3d reach_bounds() const;
+  // "" when `point` is finite and inside reach_bounds(); otherwise what was expected.
+  std::string reach_problem(const Vec3& point) const;
 };
+
+// Metres around a scene's mesh in which points are accepted (README "Limits").
+constexpr double kReachMargin = 5.0;
 
 // Reads a scene file: either a procedural `box_girder` or a user `mesh` (PLY, OBJ or STL) with
 // a ground-truth sidecar. Throws MissingInputError or DataError naming file, line and key.

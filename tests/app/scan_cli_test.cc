@@ -90,8 +90,7 @@ TEST(ScanCli, ShippedPlySceneScans) {
 TEST(ScanCli, MissingSceneIsExit66) {
   const auto r = run_cli("scan --scene /nonexistent.yaml --out " + test::fresh_temp_dir());
   EXPECT_EQ(r.exit_code, 66);
-  EXPECT_NE(r.output.find("sfnn-bench: error: /nonexistent.yaml: cannot open config file: No "
-                          "such file or directory"),
+  EXPECT_NE(r.output.find("sfnn-bench: error: config file '/nonexistent.yaml' does not exist"),
             std::string::npos)
       << r.output;
 }

@@ -115,7 +115,7 @@ TEST(Config, MissingFileIsMissingInput) {
     FAIL() << "expected an error";
   } catch (const MissingInputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "/nonexistent/scene.yaml: cannot open config file: No such file or directory");
+              "config file '/nonexistent/scene.yaml' does not exist");
     EXPECT_EQ(e.code(), ExitCode::kNoInput);
   }
 }

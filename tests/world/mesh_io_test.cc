@@ -51,8 +51,7 @@ TEST(MeshIo, WrongExtension) {
 TEST(MeshIo, EmptyFileIsNotAMesh) {
   const std::string path = test::fresh_temp_dir() + "/empty.ply";
   test::write_file(path, "");
-  const std::string message = error_of([&] { read_mesh_file(path); });
-  EXPECT_EQ(message.rfind(path + ": cannot read mesh: ", 0), 0u) << message;
+  EXPECT_EQ(error_of([&] { read_mesh_file(path); }), path + ":1: a PLY file starts with a line 'ply'");
 }
 
 TEST(MeshIo, MeshWithoutFacesIsEmpty) {
@@ -61,11 +60,8 @@ TEST(MeshIo, MeshWithoutFacesIsEmpty) {
                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                    "property float z\nelement face 0\nproperty list uchar int vertex_indices\n"
                    "end_header\n0 0 0\n1 0 0\n0 1 0\n");
-  const std::string message = error_of([&] { read_mesh_file(path); });
-  // assimp refuses a file without faces itself; either way the message names the file.
-  EXPECT_TRUE(message == path + ": mesh is empty: it has no triangles" ||
-              message.rfind(path + ": cannot read mesh: ", 0) == 0)
-      << message;
+  EXPECT_EQ(error_of([&] { read_mesh_file(path); }),
+            path + ":7: the mesh has no faces (expected 'element face <count>' with count >= 1)");
 }
 
 TEST(MeshIo, DegenerateMesh) {
