@@ -13,7 +13,9 @@ namespace sfnn::app {
 
 void write_scan_outputs(const sensor::Scan& scan, const world::Scene& scene,
                         const ScanProvenance& provenance, const std::string& dir) {
-  ensure_directory(dir);
+  prepare_output_folder(dir, {"scan.yaml"},
+                        {"depth.png", "depth_preview.png", "labels.png", "labels_preview.png",
+                         "cloud.pcd", "camera.yaml"});
   const auto path = [&dir](const char* name) { return (std::filesystem::path(dir) / name).string(); };
   const sensor::DepthImage& image = scan.image;
   const auto& k = image.intrinsics;

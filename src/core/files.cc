@@ -1,6 +1,10 @@
 #include "core/files.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +16,11 @@
 namespace fs = std::filesystem;
 
 namespace sfnn {
+namespace {
+
+constexpr const char* kTemporaryPrefix = ".tmp-";
+
+}  // namespace
 
 void ensure_directory(const std::string& dir) {
   std::error_code ec;
@@ -22,18 +31,62 @@ void ensure_directory(const std::string& dir) {
   }
 }
 
-void write_text_file(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));
-    out << content;
-    out.flush();
-    if (!out) throw IoError(path + ": write failed: " + std::strerror(errno));
-  }
+void write_file_atomically(const std::string& path,
+                           const std::function<void(const std::string& temporary)>& write_temporary) {
+  static std::atomic<unsigned> counter{0};
+  const fs::path target(path);
+  const std::string temporary =
+      (target.parent_path() / (kTemporaryPrefix + std::to_string(getpid()) + "-" +
+                               std::to_string(counter++) + "-" + target.filename().string()))
+          .string();
   std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) throw IoError(path + ": cannot write: " + ec.message());
+  try {
+    write_temporary(temporary);
+    if (!fs::is_regular_file(temporary, ec)) throw IoError(path + ": cannot write: nothing was written");
+    fs::rename(temporary, path, ec);
+    if (ec) throw IoError(path + ": cannot write: " + ec.message());
+  } catch (...) {
+    fs::remove(temporary, ec);
+    throw;
+  }
+}
+
+void write_text_file(const std::string& path, const std::string& content) {
+  write_file_atomically(path, [&](const std::string& temporary) {
+    FILE* out = std::fopen(temporary.c_str(), "wb");
+    if (!out) throw IoError(path + ": cannot write: " + std::strerror(errno));
+    const bool written = std::fwrite(content.data(), 1, content.size(), out) == content.size() &&
+                         std::fflush(out) == 0;
+    const int error = errno;
+    const bool closed = std::fclose(out) == 0;
+    if (!written || !closed) {
+      throw IoError(path + ": write failed: " + std::strerror(written ? errno : error));
+    }
+  });
+}
+
+void prepare_output_folder(const std::string& dir, const std::vector<std::string>& manifests,
+                           const std::vector<std::string>& outputs) {
+  ensure_directory(dir);
+  std::error_code ec;
+  auto remove = [&](const fs::path& file) {
+    fs::remove(file, ec);
+    if (ec) throw IoError(file.string() + ": cannot remove the earlier run's file: " + ec.message());
+  };
+  for (const std::string& name : manifests) remove(fs::path(dir) / name);
+  std::vector<std::string> prefixes = {kTemporaryPrefix};
+  for (const std::string& name : outputs) {
+    if (!name.empty() && name.back() == '*') prefixes.push_back(name.substr(0, name.size() - 1));
+    else remove(fs::path(dir) / name);
+  }
+  std::vector<fs::path> matching;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    for (const std::string& prefix : prefixes) {
+      if (file.rfind(prefix, 0) == 0 && entry.is_regular_file()) matching.push_back(entry.path());
+    }
+  }
+  for (const fs::path& file : matching) remove(file);
 }
 
 void require_readable_file(const std::string& path, const std::string& what) {

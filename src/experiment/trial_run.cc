@@ -80,6 +80,7 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
                    const std::string& strategy, int start, const robot::JointVector& q_start,
                    std::uint64_t run_seed, const TrialRunOptions& options) {
   const std::string label = options.variant.empty() ? strategy : options.variant;
+  if (!options.out_dir.empty()) prepare_trial_folder(options.out_dir);
   SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, label, start,
                        run_seed, options.threads);
   // Snapshots: every scan's (all) or the last one's (last, kept until the trial ends).
@@ -297,6 +298,13 @@ std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
   out.end_map();
   out.end_map().end_map();
   return out.str();
+}
+
+void prepare_trial_folder(const std::string& dir) {
+  // record.csv is the Table II runner's manifest of a trial, trial.yaml the trial's own.
+  prepare_output_folder(dir, {"record.csv", "trial.yaml"},
+                        {"steps.csv", "candidates.csv", "timing.csv", "map.ply", "filmstrip.png",
+                         "scan_*", "snapshot_*"});
 }
 
 void write_trial(const TrialRun& run, const LoadedScenario& loaded, const std::string& dir) {

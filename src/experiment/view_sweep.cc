@@ -290,7 +290,8 @@ std::string sweep_yaml(const SweepSettings& settings, const SweepResult& result)
 }
 
 void write_sweep(const SweepSettings& settings, const SweepResult& result, const std::string& dir) {
-  ensure_directory(dir);
+  prepare_output_folder(dir, {"sweep.yaml"},
+                        {"views.csv", "precision_recall.csv", "errors.csv", "timing.csv"});
   const auto path = [&dir](const char* name) {
     return (std::filesystem::path(dir) / name).string();
   };

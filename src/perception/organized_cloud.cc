@@ -1,11 +1,16 @@
 #include "perception/organized_cloud.h"
 
+#include <pcl/console/print.h>
+#include <pcl/exceptions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <string>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -39,7 +44,28 @@ void write_pcd(const OrganizedCloud& cloud, const std::string& path) {
     out[i].y = cloud.points[i].y();
     out[i].z = cloud.points[i].z();
   }
-  if (pcl::io::savePCDFileBinary(path, out) != 0) throw IoError(path + ": cannot write PCD file");
+  write_file_atomically(path, [&](const std::string& temporary) {
+    // PCL prints its own misleading line on a full disk ("posix_fallocate"); the IoError says
+    // what failed.
+    const auto verbosity = pcl::console::getVerbosityLevel();
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    errno = 0;
+    int result = -1;
+    std::string reason;
+    try {
+      result = pcl::io::savePCDFileBinary(temporary, out);
+    } catch (const pcl::PCLException& e) {  // a full disk throws from raw_fallocate
+      reason = e.detailedMessage();
+      reason.erase(0, reason.find_first_not_of(": "));
+      reason += " (no room on the device, or over the file size limit)";
+    }
+    const int error = errno;
+    pcl::console::setVerbosityLevel(verbosity);
+    if (result != 0) {
+      throw IoError(path + ": cannot write PCD file: " +
+                    (error != 0 ? std::string(std::strerror(error)) : reason.empty() ? "PCL refused it" : reason));
+    }
+  });
 }
 
 OrganizedCloud read_pcd(const std::string& path) {

@@ -9,21 +9,22 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/random.h"
+#include "render/png_writer.h"
 
 namespace sfnn::render {
-namespace {
-
 void write_png(const cv::Mat& image, const std::string& path) {
+  // Encoded in memory, so that a full disk or a bad folder shows as a failed write with its
+  // reason (cv::imwrite only says false), and written through the one atomic writer.
+  std::vector<unsigned char> bytes;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, image);
+    ok = cv::imencode(".png", image, bytes);
   } catch (const cv::Exception& e) {
-    throw IoError(path + ": cannot write PNG: " + e.what());
+    throw IoError(path + ": cannot encode PNG: " + e.what());
   }
-  if (!ok) throw IoError(path + ": cannot write PNG");
+  if (!ok) throw IoError(path + ": cannot encode PNG");
+  write_text_file(path, std::string(bytes.begin(), bytes.end()));
 }
-
-}  // namespace
 
 void write_depth_png(const sensor::DepthImage& image, const std::string& path) {
   cv::Mat out(image.height(), image.width(), CV_16UC1);

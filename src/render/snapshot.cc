@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
+#include "render/png_writer.h"
 
 namespace sfnn::render {
 namespace {
@@ -70,16 +71,6 @@ void caption_on(cv::Mat& image, const std::vector<std::string>& caption, double 
     cv::putText(image, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255),
                 1, cv::LINE_AA);
   }
-}
-
-void write_png_or_throw(const cv::Mat& image, const std::string& path) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw IoError(path + ": cannot write PNG");
 }
 
 }  // namespace
@@ -210,7 +201,7 @@ void write_rgb_png(const std::vector<std::uint8_t>& rgb, int width, int height,
                    const std::vector<std::string>& caption, const std::string& path) {
   cv::Mat image = to_mat(rgb, width, height);
   caption_on(image, caption, 0.5);
-  write_png_or_throw(image, path);
+  write_png(image, path);
 }
 
 void write_filmstrip_png(const std::vector<FilmstripFrame>& frames, double near, double far,
@@ -245,7 +236,7 @@ void write_filmstrip_png(const std::vector<FilmstripFrame>& frames, double near,
   if (rows.empty()) throw IoError(path + ": a filmstrip needs at least one frame");
   cv::Mat strip;
   cv::vconcat(rows, strip);
-  write_png_or_throw(strip, path);
+  write_png(strip, path);
 }
 
 std::string osmesa_version() {

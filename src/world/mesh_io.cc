@@ -83,7 +83,7 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   const std::string ext = lower_extension(path);
   std::string format;
   if (ext == ".ply") format = "plyb";
-  else if (ext == ".obj") format = "obj";
+  else if (ext == ".obj") format = "objnomtl";  // one file: no .mtl beside it
   else if (ext == ".stl") format = "stlb";
   else throw IoError(path + ": expected a mesh file name ending in .ply, .obj or .stl");
 
@@ -112,10 +112,13 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
     out->mFaces[f].mIndices =
         new unsigned[3]{mesh.triangles[f][0], mesh.triangles[f][1], mesh.triangles[f][2]};
   }
+  // Exported to memory and written by the atomic writer: Assimp's own file export reported
+  // success on a full device.
   Assimp::Exporter exporter;
-  if (exporter.Export(&scene, format, path) != AI_SUCCESS) {
-    throw IoError(path + ": cannot write mesh: " + exporter.GetErrorString());
-  }
+  const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, format);
+  if (blob == nullptr) throw IoError(path + ": cannot write mesh: " + exporter.GetErrorString());
+  if (blob->next != nullptr) throw IoError(path + ": cannot write mesh: Assimp made more than one file");
+  write_text_file(path, std::string(static_cast<const char*>(blob->data), blob->size));
 }
 
 std::string assimp_version() {

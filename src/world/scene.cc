@@ -150,9 +150,9 @@ Scene load_scene(const std::string& path) { return read_scene(ConfigNode::parse_
 
 std::string export_scene(const Scene& scene, const std::string& dir,
                          const std::string& mesh_extension) {
-  ensure_directory(dir);
   const std::string mesh_name = scene.name + mesh_extension;
   const std::string truth_name = scene.name + ".gt.yaml";
+  prepare_output_folder(dir, {scene.name + ".yaml"}, {mesh_name, truth_name});
   write_mesh_file(scene.mesh, (std::filesystem::path(dir) / mesh_name).string());
   write_text_file((std::filesystem::path(dir) / truth_name).string(),
                   ground_truth_to_yaml(scene.truth));

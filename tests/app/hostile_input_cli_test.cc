@@ -12,6 +12,7 @@
 #include <cstring>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "support/test_support.h"
 
@@ -207,6 +208,29 @@ TEST(HostileInputCli, ABrokenMeshInASceneIsBadDataNotACrash) {
   const test::CommandResult r = run_cli("validate " + scene);
   EXPECT_EQ(r.exit_code, 65) << r.output;
   EXPECT_EQ(first_line(r.output).rfind(dir + "/lab_c.ply:", 0), 0u) << r.output;
+}
+
+TEST(HostileInputCli, AFailedWriteIsExit74AndLeavesNoFileOfTheEarlierRun) {
+  // A full disk while writing cloud.pcd was an internal error (70) after PCL's own line, and left
+  // the new PNGs beside the old scan.yaml naming the old seed.
+  const std::string dir = test::fresh_temp_dir();
+  const std::string scan = "scan --scene " + source_path("scenes/girder_b.yaml") + " --out " + dir;
+  ASSERT_EQ(run_cli(scan + " --seed 9").exit_code, 0);
+  // 1000 KiB: room for the PNGs (under 130 KB each), not for the 3.7 MB cloud.
+  const test::CommandResult r = test::run_cli_with_file_size_limit(scan + " --seed 10", 1000);
+  EXPECT_EQ(r.exit_code, 74) << r.output;
+  EXPECT_EQ(first_line(r.output).rfind(dir + "/cloud.pcd: cannot write PCD file: ", 0), 0u) << r.output;
+  std::vector<std::string> left;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) left.push_back(entry.path().filename());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"depth.png", "depth_preview.png", "labels.png",
+                                            "labels_preview.png"}));
+  // `scene` exited 0 when Assimp could not write the mesh (it reports success on a full device).
+  const test::CommandResult mesh = test::run_cli_with_file_size_limit(
+      "scene --scene " + source_path("scenes/girder_b.yaml") + " --out " + dir + "/export", 8);
+  EXPECT_EQ(mesh.exit_code, 74) << mesh.output;
+  EXPECT_EQ(first_line(mesh.output), dir + "/export/girder_b.ply: write failed: File too large");
+  EXPECT_TRUE(std::filesystem::is_empty(dir + "/export"));
 }
 
 }  // namespace

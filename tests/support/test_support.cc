@@ -30,7 +30,14 @@ std::string fresh_temp_dir() {
 }
 
 CommandResult run_cli(const std::string& arguments) {
-  const std::string command = std::string("'") + SFNN_CLI_PATH + "' " + arguments + " 2>&1";
+  return run_cli_with_file_size_limit(arguments, 0);
+}
+
+CommandResult run_cli_with_file_size_limit(const std::string& arguments, int file_size_kib) {
+  const std::string limit = file_size_kib > 0 ? "ulimit -f " + std::to_string(file_size_kib) +
+                                                    "; trap '' XFSZ; "
+                                              : "";
+  const std::string command = limit + "'" + SFNN_CLI_PATH + "' " + arguments + " 2>&1";
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;

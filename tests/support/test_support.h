@@ -17,6 +17,9 @@ struct CommandResult {
 };
 // Runs the built sfnn-bench with `arguments` (a shell-quoted string).
 CommandResult run_cli(const std::string& arguments);
+// The same with no file allowed past `file_size_kib` KiB (ulimit -f, SIGXFSZ ignored): each write
+// past it fails with EFBIG, as on a full disk.
+CommandResult run_cli_with_file_size_limit(const std::string& arguments, int file_size_kib);
 
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& content);
