@@ -75,7 +75,10 @@ void SensorOptions::add_to(CLI::App& command) {
     }
     return names;
   }());
-  command.add_option("--noise-config", noise_config, "Noise model YAML with its parameters");
+  CLI::Option* config = command.add_option(
+      "--noise-config", noise_config, "Noise model YAML with its parameters (instead of --noise)");
+  // Both given: which one is meant is unknown (--noise none was silently overridden before).
+  command.get_option("--noise")->excludes(config);
   add_seed_option(command, seed, "Seed of every random draw");
   add_threads_option(command, threads, "Threads for rendering (default: all cores)");
 }

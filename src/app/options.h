@@ -33,7 +33,7 @@ struct ViewOptions {
 struct SensorOptions {
   std::string camera_file;   // empty: Structure Sensor defaults
   std::string noise = "none";
-  std::string noise_config;  // a noise YAML; overrides --noise
+  std::string noise_config;  // a noise YAML, instead of --noise (not both)
   std::uint64_t seed = 1;
   int threads = 0;
 

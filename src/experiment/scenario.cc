@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -149,6 +150,11 @@ LoadedScenario load_all(const Scenario& scenario) {
                                                            : scene.bases.front())
                                     : scene.base(scenario.base);
   const Pose X_WB = robot::attach_base(site);
+  try {  // checked before any trial allocates it
+    mapping::grid_geometry(scene.mesh.bounds(), scenario.map);
+  } catch (const std::invalid_argument& e) {
+    throw DataError(scenario.source + ": key 'scenario.map.resolution': " + e.what());
+  }
   for (std::size_t i = 0; i < scenario.start_poses_deg.size(); ++i) {
     const robot::JointVector q = robot::q_from_degrees(scenario.start_poses_deg[i]);
     const std::string problem = model.check_q(q);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -87,9 +88,13 @@ GridGeometry grid_geometry(const Eigen::AlignedBox3d& bounds, const MapParams& p
     g.dims[k] = std::max(1, static_cast<int>(std::ceil(span[k] / g.cell - 1e-9)));
     cells *= g.dims[k];
   }
-  if (cells > 2147483647.0) {
-    throw std::invalid_argument("OccupancyMap: " + std::to_string(cells) +
-                                " cells is more than 2^31; use coarser cells");
+  if (cells > kMaxMapCells) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "a %g m grid over %.3g x %.3g x %.3g m is %.3g cells, more than the limit of "
+                  "2^28 (about 1.3 GB); use coarser cells",
+                  g.cell, span.x(), span.y(), span.z(), cells);
+    throw std::invalid_argument(text);
   }
   return g;
 }

@@ -70,14 +70,17 @@ struct GridGeometry {
   double cell = 0.0;
   CellIndex dims = CellIndex::Zero();
 };
+// The most cells a map may have (README "Limits"): 5 bytes a cell, so about 1.3 GB.
+constexpr double kMaxMapCells = 268435456.0;  // 2^28
+
 // The grid over `bounds` grown by params.margin, as OccupancyMap lays it out. Throws
-// std::invalid_argument for bad params, empty bounds or more than 2^31 cells.
+// std::invalid_argument for bad params, empty bounds or more than kMaxMapCells cells.
 GridGeometry grid_geometry(const Eigen::AlignedBox3d& bounds, const MapParams& params);
 
 class OccupancyMap {
  public:
   // A grid over `bounds` grown by params.margin. Throws std::invalid_argument for bad params or
-  // a grid of more than 2^31 cells.
+  // a grid of more than kMaxMapCells cells.
   OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& params = {});
   ~OccupancyMap();
   OccupancyMap(const OccupancyMap&) = delete;

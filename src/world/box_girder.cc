@@ -372,6 +372,11 @@ GeneratedScene generate_box_girder(const BoxGirderParams& p) {
 
 // ---------------------------------------------------------------------------------------------
 
+// Limits on generated detail (README "Limits"): each rivet is about 40 triangles, so 10^6 rivets
+// is 4 * 10^7 triangles, as large a mesh as Embree and the audit handle in a few GB.
+constexpr double kMaxRivets = 1e6;
+constexpr double kMaxRustCells = 2e7;  // two triangles each
+
 BoxGirderParams read_box_girder_params(const ConfigNode& node) {
   const MapReader map(node);
   BoxGirderParams p;
@@ -413,6 +418,16 @@ BoxGirderParams read_box_girder_params(const ConfigNode& node) {
     rv.head_height = r.number("head_height", NumberRule::positive("metres"));
     rv.l_beam_pitch = r.number_or("l_beam_pitch", NumberRule::non_negative("metres"), 0.0);
     if (2 * rv.radius >= rv.pitch) r.get("radius").fail_expected("a radius below half the pitch");
+    // Counted before generation (a 1e-6 m pitch asked for 10^13 rivets), as the generator lays
+    // them: a row across every wall on each side of every lap joint, and one along each L-beam.
+    const double joint_rivets = 2.0 * (p.walls.plates_per_wall - 1) *
+                                (2 * (p.width + p.height) / rv.pitch + 4);
+    const double beam_rivets = rv.l_beam_pitch > 0 ? 4 * p.length / rv.l_beam_pitch : 0.0;
+    if (joint_rivets + beam_rivets > kMaxRivets) {
+      r.get(beam_rivets > joint_rivets ? "l_beam_pitch" : "pitch")
+          .fail("expected at most " + format_significant(kMaxRivets, 3) + " rivets; these " +
+                "pitches give " + format_significant(joint_rivets + beam_rivets, 3));
+    }
     if (rv.l_beam_pitch > 0 && 2 * rv.radius >= rv.l_beam_pitch) {
       r.get("l_beam_pitch").fail_expected("a pitch above the rivet diameter");
     }
@@ -429,6 +444,13 @@ BoxGirderParams read_box_girder_params(const ConfigNode& node) {
       r.get("max_radius").fail_expected("a radius >= 'min_radius'");
     }
     rs.cell = r.number_or("cell", NumberRule::between(0.005, 1.0, "metres"), 0.05);
+    const double rust_cells = 2 * (p.width + p.height) * p.length / (rs.cell * rs.cell);
+    if (rust_cells > kMaxRustCells) {
+      r.get("cell").fail_expected(
+          "a cell of at least " +
+          format_significant(std::sqrt(2 * (p.width + p.height) * p.length / kMaxRustCells), 3) +
+          " m (at most " + format_significant(kMaxRustCells, 3) + " rust cells over these walls)");
+    }
     rs.seed = static_cast<std::uint64_t>(
         r.integer_or("seed", NumberRule::non_negative_integer("a seed"), 1));
     r.finish();

@@ -66,6 +66,10 @@ TEST(HostileInputCli, ThreadCountsAndSeedsOutOfRangeAreUsageErrors) {
                    {2, std::string("--seed: expected a seed from 0 to 18446744073709551615, got \"") +
                            seed + "\""});
   }
+  // An explicit --noise none was silently overridden by --noise-config.
+  expect_refused(scan + " --noise none --noise-config " +
+                     source_path("configs/noise/structured_light.yaml"),
+                 {2, "--noise excludes --noise-config"});
   const std::string run = "run " + source_path("configs/table2_ci.yaml") + " --out " +
                           test::fresh_temp_dir() + "/run";
   expect_refused(run + " --threads 100000",
@@ -98,6 +102,51 @@ TEST(HostileInputCli, PosesThatAreNotFiniteOrFarOutsideTheSceneAreRefused) {
                  {2, "--max-yaw-deg must be a number of degrees from 0 to 180"});
   expect_refused(sweep + " --max-pitch-deg nan",
                  {2, "--max-pitch-deg must be a number of degrees from 0 to 89"});
+}
+
+TEST(HostileInputCli, GeneratedDetailAndMapsAreBoundedBeforeWorkStarts) {
+  // A girder at every allowed maximum ended in std::bad_alloc after several GB, or ran minutes.
+  const std::string dir = test::fresh_temp_dir();
+  const std::string big = edited_copy("scenes/girder_b.yaml", dir, "big.yaml",
+                                      "width: 1.8\n      height: 1.5\n      length: 12.0",
+                                      "width: 20\n      height: 20\n      length: 500");
+  const std::string rust = edited_copy("scenes/girder_b.yaml", dir, "rust.yaml", "cell: 0.05", "cell: 0.005");
+  std::string text = test::read_file(rust);
+  text.replace(text.find("width: 1.8\n      height: 1.5\n      length: 12.0"), 45,
+               "width: 20\n      height: 20\n      length: 500");
+  test::write_file(rust, text);
+  const test::CommandResult r = run_cli("validate " + rust);
+  EXPECT_EQ(r.exit_code, 65) << r.output;
+  EXPECT_TRUE(std::regex_search(first_line(r.output),
+                                std::regex(":[0-9]+:[0-9]+: key 'scene.box_girder.rust.cell': expected "
+                                           "a cell of at least 0.0447 m \\(at most 2e\\+07 rust "
+                                           "cells over these walls\\), got 0.005$")))
+      << r.output;
+  const std::string rivets = dir + "/rivets.yaml";
+  text = test::read_file(big);
+  text.replace(text.find("pitch: 0.08 "), 12, "pitch: 0.0001 ");
+  text.replace(text.find("radius: 0.008"), 13, "radius: 0.00001");
+  test::write_file(rivets, text);
+  const test::CommandResult many = run_cli("validate " + rivets);
+  EXPECT_EQ(many.exit_code, 65) << many.output;
+  EXPECT_TRUE(std::regex_search(first_line(many.output),
+                                std::regex("key 'scene.box_girder.rivets.pitch': expected at most "
+                                           "1e\\+06 rivets; these pitches give [0-9.]+e\\+06$")))
+      << many.output;
+  // The map of a scenario over the big girder at 2 cm cells: 25 * 10^9 cells.
+  std::string scenario_text = test::read_file(source_path("configs/scenarios/girder_b.yaml"));
+  scenario_text.replace(scenario_text.find("../../scenes/girder_b.yaml"), 26, big);
+  for (std::size_t at; (at = scenario_text.find("../../")) != std::string::npos;) {
+    scenario_text.replace(at, 6, source_path("") + "/");
+  }
+  const std::string scenario = dir + "/scenario.yaml";
+  test::write_file(scenario, scenario_text);
+  const test::CommandResult map = run_cli("validate " + scenario);
+  EXPECT_EQ(map.exit_code, 65) << map.output;
+  EXPECT_TRUE(std::regex_search(first_line(map.output),
+                                std::regex("^" + scenario + ": key 'scenario.map.resolution': a 0.0[0-9]+ "
+                                           "m grid over .* cells, more than the limit of 2\\^28")))
+      << map.output;
 }
 
 TEST(HostileInputCli, ASceneNameCannotWriteOutsideTheOutputFolder) {

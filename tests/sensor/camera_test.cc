@@ -33,7 +33,7 @@ TEST(Camera, ShippedConfigEqualsTheDefaults) {
 }
 
 TEST(Camera, KRowMajor) {
-  const Intrinsics k = read("width: 4\nheight: 3\nK: [100, 0, 1.5, 0, 110, 1, 0, 0, 1]\n"
+  const Intrinsics k = read("width: 32\nheight: 24\nK: [100, 0, 1.5, 0, 110, 1, 0, 0, 1]\n"
                             "min_range: 0.2\nmax_range: 5\n");
   EXPECT_DOUBLE_EQ(k.fx, 100);
   EXPECT_DOUBLE_EQ(k.fy, 110);
@@ -68,7 +68,16 @@ TEST(Camera, Errors) {
   EXPECT_EQ(error_of([] {
               read("width: 640.5\nheight: 480\nmin_range: 0.4\nmax_range: 3\nhorizontal_fov_deg: 58\n");
             }),
-            "camera.yaml:1:8: key 'width': expected a number from 1 to 16384 in pixels, got 640.5");
+            "camera.yaml:1:8: key 'width': expected a number from 32 to 4096 in pixels, got 640.5");
+  // A 16384 x 16384 camera ended in std::bad_alloc after several GB; a 1 x 1 one "saw" the tunnel.
+  EXPECT_EQ(error_of([] {
+              read("width: 16384\nheight: 16384\nmin_range: 0.4\nmax_range: 3\nhorizontal_fov_deg: 58\n");
+            }),
+            "camera.yaml:1:8: key 'width': expected a number from 32 to 4096 in pixels, got 16384");
+  EXPECT_EQ(error_of([] {
+              read("width: 640\nheight: 1\nmin_range: 0.4\nmax_range: 3\nhorizontal_fov_deg: 58\n");
+            }),
+            "camera.yaml:2:9: key 'height': expected a number from 24 to 4096 in pixels, got 1");
 }
 
 }  // namespace
