@@ -255,6 +255,30 @@ std::string instance_name(const PlyElement& element, std::uint64_t index) {
   return element.name + " " + std::to_string(index) + " of " + std::to_string(element.count);
 }
 
+// Reads one entry of `element` through `take(type, role)` (a value of the file's encoding),
+// property by property; `fail` reports a bad list length where the reader stands.
+template <typename Take, typename Fail>
+void walk_entry(const PlyElement& element, std::uint64_t i, const MeshFileLimits& limits,
+                Take&& take, Fail&& fail) {
+  for (const PlyProperty& property : element.properties) {
+    const Role role = role_of(element, property);
+    if (!property.count_type) {
+      take(*property.type, role);
+      continue;
+    }
+    const double corners = take(*property.count_type, Role::kOther);
+    // Fewer than 3 corners made Assimp's triangulation abort (ai_assert).
+    const double fewest = role == Role::kVertexIndex ? 3 : 0;
+    if (corners < fewest || corners > static_cast<double>(limits.max_face_corners)) {
+      fail(instance_name(element, i) + " has a list of " +
+           std::to_string(static_cast<long long>(corners)) + " values; expected " +
+           std::to_string(static_cast<int>(fewest)) + " to " +
+           std::to_string(limits.max_face_corners));
+    }
+    for (int k = 0; k < static_cast<int>(corners); ++k) take(*property.type, role);
+  }
+}
+
 void check_ply_ascii(const std::string& path, std::string_view bytes, const PlyHeader& header,
                      const MeshFileLimits& limits) {
   const std::uint64_t vertices = vertex_count(header);
@@ -295,23 +319,8 @@ void check_ply_ascii(const std::string& path, std::string_view bytes, const PlyH
         }
         return static_cast<double>(*value);
       };
-      for (const PlyProperty& property : element.properties) {
-        const Role role = role_of(element, property);
-        if (!property.count_type) {
-          take(*property.type, role);
-          continue;
-        }
-        const double corners = take(*property.count_type, Role::kOther);
-        // Fewer than 3 corners made Assimp's triangulation abort (ai_assert).
-        const double fewest = role == Role::kVertexIndex ? 3 : 0;
-        if (corners < fewest || corners > static_cast<double>(limits.max_face_corners)) {
-          fail_at_line(path, at, instance_name(element, i) + " has a list of " +
-                                     std::to_string(static_cast<long long>(corners)) +
-                                     " values; expected " + std::to_string(static_cast<int>(fewest)) +
-                                     " to " + std::to_string(limits.max_face_corners));
-        }
-        for (int k = 0; k < static_cast<int>(corners); ++k) take(*property.type, role);
-      }
+      walk_entry(element, i, limits, take,
+                 [&](const std::string& what) { fail_at_line(path, at, what); });
       if (w != words.size()) {
         fail_at_line(path, at, instance_name(element, i) + " has " + std::to_string(words.size()) +
                                    " values; the header's properties give " + std::to_string(w));
@@ -343,7 +352,6 @@ double read_binary(std::string_view bytes, std::size_t position, const PlyType& 
   if (big_endian == host_little) {
     for (int k = 0; k < type.bytes / 2; ++k) std::swap(raw[k], raw[type.bytes - 1 - k]);
   }
-  const std::string_view name = type.name;
   auto as = [&raw](auto value) {
     std::memcpy(&value, raw, sizeof value);
     return static_cast<double>(value);
@@ -355,7 +363,6 @@ double read_binary(std::string_view bytes, std::size_t position, const PlyType& 
     case 2: return is_signed ? as(std::int16_t{}) : as(std::uint16_t{});
     default: return is_signed ? as(std::int32_t{}) : as(std::uint32_t{});
   }
-  (void)name;
 }
 
 void check_ply_binary(const std::string& path, std::string_view bytes, const PlyHeader& header,
@@ -394,24 +401,8 @@ void check_ply_binary(const std::string& path, std::string_view bytes, const Ply
         position += type.bytes;
         return value;
       };
-      for (const PlyProperty& property : element.properties) {
-        const Role role = role_of(element, property);
-        if (!property.count_type) {
-          take(*property.type, role);
-          continue;
-        }
-        const double corners = take(*property.count_type, Role::kOther);
-        // Fewer than 3 corners made Assimp's triangulation abort (ai_assert).
-        const double fewest = role == Role::kVertexIndex ? 3 : 0;
-        if (corners < fewest || corners > static_cast<double>(limits.max_face_corners)) {
-          fail_at_byte(path, position,
-                       instance_name(element, i) + " has a list of " +
-                           std::to_string(static_cast<long long>(corners)) +
-                           " values; expected " + std::to_string(static_cast<int>(fewest)) +
-                           " to " + std::to_string(limits.max_face_corners));
-        }
-        for (int k = 0; k < static_cast<int>(corners); ++k) take(*property.type, role);
-      }
+      walk_entry(element, i, limits, take,
+                 [&](const std::string& what) { fail_at_byte(path, position, what); });
     }
   }
   // Trailing line ends are common after binary data; anything else means the header is wrong.
