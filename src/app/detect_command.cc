@@ -123,7 +123,7 @@ void add_detect_command(CLI::App& app) {
   command->add_option("--sweep", args->sweep_dir,
                       "Replay a view of the detect-sweep in this folder (with --view)");
   command->add_option("--view", args->view_index, "Index of the sweep's view to replay")
-      ->check(CLI::NonNegativeNumber);
+      ->check(index_validator());
   command->callback([args, command] { run_detect(*args, *command); });
 }
 

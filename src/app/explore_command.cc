@@ -74,7 +74,7 @@ void add_explore_command(CLI::App& app) {
   }
   command->add_option("--strategy", args->strategy, "Strategy: " + names)->required();
   command->add_option("--start", args->start, "Index of the scenario's start pose")
-      ->check(CLI::NonNegativeNumber);
+      ->check(index_validator());
   command->add_option("--q", args->q_deg, "Start pose in degrees instead: DEG,DEG,...");
   command->add_option("--out", args->out_dir, "Output folder")->required();
   add_seed_option(*command, args->seed, "Run seed (default: the scenario's)");

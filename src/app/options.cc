@@ -10,6 +10,19 @@
 
 namespace sfnn::app {
 
+CLI::Validator index_validator() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        long long value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (error != std::errc() || end != text.data() + text.size() || value < 0) {
+          return "expected a whole number from 0, got \"" + text + "\"";
+        }
+        return "";
+      },
+      "INDEX");
+}
+
 CLI::Option* add_threads_option(CLI::App& command, int& threads, const std::string& help) {
   return command.add_option("--threads", threads, help)
       ->check(CLI::Validator(

@@ -65,7 +65,7 @@ void add_snapshot_command(CLI::App& app) {
   command->add_option("--scenario", args->scenario_file, "Scenario YAML")->required();
   command->add_option("--q", args->q_deg, "Joint angles in degrees: DEG,DEG,...");
   command->add_option("--start", args->start, "Or the scenario's start pose K")
-      ->check(CLI::NonNegativeNumber);
+      ->check(index_validator());
   command->add_option("--out", args->out, "PNG file")->required();
   add_threads_option(*command, args->threads, "Threads for rendering the scan");
   command->callback([args] { run_snapshot(*args); });

@@ -70,6 +70,10 @@ TEST(HostileInputCli, ThreadCountsAndSeedsOutOfRangeAreUsageErrors) {
   expect_refused(scan + " --noise none --noise-config " +
                      source_path("configs/noise/structured_light.yaml"),
                  {2, "--noise excludes --noise-config"});
+  // CLI11's NonNegativeNumber printed a 309-digit bound for --start -1.
+  expect_refused("explore --scenario " + source_path("configs/scenarios/lab_c.yaml") +
+                     " --strategy sfnn --start -1 --out " + test::fresh_temp_dir(),
+                 {2, "--start: expected a whole number from 0, got \"-1\""});
   const std::string run = "run " + source_path("configs/table2_ci.yaml") + " --out " +
                           test::fresh_temp_dir() + "/run";
   expect_refused(run + " --threads 100000",
