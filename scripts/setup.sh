@@ -4,6 +4,7 @@
 #
 #   scripts/setup.sh            # install what is missing, configure, build
 #   SFNN_JOBS=1 scripts/setup.sh
+#   SFNN_SANITIZE=1 scripts/setup.sh   # an ASan + UBSan build in build-sanitize/ instead
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -34,7 +35,16 @@ else
 fi
 
 jobs=${SFNN_JOBS:-$(nproc)}
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=ON > build.log 2>&1 \
-  || { cat build.log; exit 1; }
-cmake --build build -j"$jobs" >> build.log 2>&1 || { tail -n 60 build.log; exit 1; }
-echo "setup: built build/bin/sfnn-bench (log in build.log)"
+build=build
+options=(-DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=ON)
+if [ "${SFNN_SANITIZE:-0}" = 1 ]; then
+  # Benchmarks are left out: their timings mean nothing under the sanitizers.
+  build=build-sanitize
+  options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=OFF
+           "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+           "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+           "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
+fi
+cmake -S . -B "$build" "${options[@]}" > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
+cmake --build "$build" -j"$jobs" >> "$build.log" 2>&1 || { tail -n 60 "$build.log"; exit 1; }
+echo "setup: built $build/bin/sfnn-bench (log in $build.log)"
