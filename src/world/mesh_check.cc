@@ -469,8 +469,8 @@ void check_obj(const std::string& path, std::string_view bytes, const MeshFileLi
     const std::string_view keyword = words[0];
     const int kind = keyword == "v" ? 0 : keyword == "vt" ? 1 : keyword == "vn" ? 2 : -1;
     if (kind >= 0) {
-      const std::size_t needed = kind == 1 ? 2 : 4;  // at least the coordinates it is read by
-      if (words.size() < (kind == 1 ? 2u : 4u)) {
+      const std::size_t needed = kind == 1 ? 2 : 4;  // the keyword and the coordinates read
+      if (words.size() < needed) {
         fail_at_line(path, at, std::string("'") + std::string(keyword) + "' needs " +
                                    std::to_string(needed - 1) + " numbers");
       }
