@@ -3,12 +3,15 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -123,6 +126,13 @@ NumberRule NumberRule::positive_integer(const std::string& what) {
   return rule;
 }
 
+NumberRule NumberRule::whole_between(double lo, double hi, const std::string& unit) {
+  NumberRule rule = between(lo, hi);
+  rule.expected = "a whole number of " + unit + " from " + format_number(lo) + " to " + format_number(hi);
+  rule.integer = true;
+  return rule;
+}
+
 NumberRule NumberRule::non_negative_integer(const std::string& what) {
   NumberRule rule;
   rule.expected = what.empty() ? "an integer >= 0" : "an integer >= 0 (" + what + ")";
@@ -134,17 +144,54 @@ NumberRule NumberRule::non_negative_integer(const std::string& what) {
 // ---------------------------------------------------------------------------------------------
 // ConfigNode
 
+namespace {
+
+bool is_marker(std::string_view line, std::string_view marker) {
+  return line.substr(0, 3) == marker && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+}
+
+// The 1-based line where a second YAML document starts, or 0. Documents are told apart by their
+// markers, not by YAML::LoadAll: yaml-cpp 0.7's LoadAll never returns on a document that starts
+// with a stray ',' (it yields empty documents without consuming it; docs/dependencies-notes.md).
+// A marker at column 0 ends any block scalar, so lines need no YAML context.
+int second_document_line(std::string_view text) {
+  bool content = false;  // the first document has begun
+  bool ended = false;    // ... and was closed by '...'
+  int number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    ++number;
+    if (is_marker(line, "---")) {
+      if (content) return number;
+      content = true;  // an explicit start: what follows is the first document
+      continue;
+    }
+    if (is_marker(line, "...")) {
+      ended = content;
+      continue;
+    }
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || line[first] == '#') continue;
+    if (line[0] == '%' && !content) continue;  // a directive before the first document
+    if (ended) return number;
+    content = true;
+  }
+  return 0;
+}
+
+}  // namespace
+
 ConfigNode ConfigNode::parse_string(const std::string& text, const std::string& source_name) {
   auto file = std::make_shared<const std::string>(source_name);
+  if (const int line = second_document_line(text); line > 0) {
+    throw DataError(source_name + ":" + std::to_string(line) +
+                    ": a second YAML document; a config file holds one (no '---' after it)");
+  }
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      const YAML::Mark mark = documents[1].Mark();
-      const std::string line = mark.is_null() ? "" : ":" + std::to_string(mark.line + 1);
-      throw DataError(source_name + line +
-                      ": a second YAML document; a config file holds one (no '---' after it)");
-    }
-    return ConfigNode(make_impl(documents.empty() ? YAML::Node() : documents.front(), file, ""));
+    return ConfigNode(make_impl(YAML::Load(text), file, ""));
   } catch (const YAML::ParserException& e) {
     throw DataError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
@@ -214,6 +261,14 @@ std::int64_t ConfigNode::to_integer(const NumberRule& rule) const {
   return static_cast<std::int64_t>(value);
 }
 
+int ConfigNode::to_int(const NumberRule& rule) const {
+  const std::int64_t value = to_integer(rule);
+  if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+    fail_expected(rule.expected + " below 2^31");
+  }
+  return static_cast<int>(value);
+}
+
 bool ConfigNode::to_bool() const {
   if (kind() == Kind::kScalar && impl_->node.Tag() != "!") {
     const std::string& text = impl_->node.Scalar();
@@ -226,6 +281,18 @@ bool ConfigNode::to_bool() const {
 std::string ConfigNode::to_string() const {
   if (kind() != Kind::kScalar) fail_expected("a string");
   return impl_->node.Scalar();
+}
+
+std::string ConfigNode::to_existing_file(const std::string& what) const {
+  const std::string path = resolve_relative_to(file(), to_string());
+  try {
+    require_readable_file(path, what);
+  } catch (const MissingInputError& e) {
+    std::string message = location() + ": ";
+    if (!key_path().empty()) message += "key '" + key_path() + "': ";
+    throw MissingInputError(message + e.what());
+  }
+  return path;
 }
 
 std::string ConfigNode::to_choice(const std::vector<std::string>& options) const {
@@ -331,12 +398,25 @@ std::int64_t MapReader::integer(const std::string& key, const NumberRule& rule) 
   return get(key, rule.expected).to_integer(rule);
 }
 
+int MapReader::int_value(const std::string& key, const NumberRule& rule) const {
+  return get(key, rule.expected).to_int(rule);
+}
+
 bool MapReader::boolean(const std::string& key) const {
   return get(key, "true or false").to_bool();
 }
 
 std::string MapReader::string(const std::string& key) const {
   return get(key, "a string").to_string();
+}
+
+std::string MapReader::file(const std::string& key, const std::string& what) const {
+  return get(key, "the name of a " + what).to_existing_file(what);
+}
+
+std::string MapReader::file_or(const std::string& key, const std::string& what) const {
+  const auto child = find(key);
+  return child ? child->to_existing_file(what) : std::string();
 }
 
 std::string MapReader::choice(const std::string& key,
@@ -374,6 +454,11 @@ std::int64_t MapReader::integer_or(const std::string& key, const NumberRule& rul
                                    std::int64_t fallback) const {
   const auto child = find(key);
   return child ? child->to_integer(rule) : fallback;
+}
+
+int MapReader::int_value_or(const std::string& key, const NumberRule& rule, int fallback) const {
+  const auto child = find(key);
+  return child ? child->to_int(rule) : fallback;
 }
 
 bool MapReader::boolean_or(const std::string& key, bool fallback) const {

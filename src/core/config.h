@@ -35,6 +35,8 @@ struct NumberRule {
   static NumberRule between(double lo, double hi, const std::string& unit = "");
   static NumberRule positive_integer(const std::string& what = "");
   static NumberRule non_negative_integer(const std::string& what = "");
+  // "a whole number of <unit> from lo to hi"
+  static NumberRule whole_between(double lo, double hi, const std::string& unit);
 };
 
 // An immutable view of one YAML node that knows its file, position and key path.
@@ -62,8 +64,13 @@ class ConfigNode {
 
   double to_number(const NumberRule& rule) const;
   std::int64_t to_integer(const NumberRule& rule) const;
+  // An integer that fits an int (what counts and sizes are held in).
+  int to_int(const NumberRule& rule) const;
   bool to_bool() const;
   std::string to_string() const;
+  // A file name, resolved against the folder of file(); throws MissingInputError naming this key
+  // when there is no readable regular file there.
+  std::string to_existing_file(const std::string& what) const;
   // One of `options`, exactly.
   std::string to_choice(const std::vector<std::string>& options) const;
 
@@ -93,9 +100,12 @@ class MapReader {
   ConfigNode get(const std::string& key, const std::string& expected = "") const;
   double number(const std::string& key, const NumberRule& rule) const;
   std::int64_t integer(const std::string& key, const NumberRule& rule) const;
+  int int_value(const std::string& key, const NumberRule& rule) const;
   bool boolean(const std::string& key) const;
   std::string string(const std::string& key) const;
   std::string choice(const std::string& key, const std::vector<std::string>& options) const;
+  // A file the config names (ConfigNode::to_existing_file); `what` as in "a noise config".
+  std::string file(const std::string& key, const std::string& what) const;
   Vec3 vec3(const std::string& key, const NumberRule& rule = NumberRule::any()) const;
   // A direction: three numbers of length 1 (within 1e-3), returned normalised.
   Vec3 unit_vec3(const std::string& key) const;
@@ -108,8 +118,11 @@ class MapReader {
   double number_or(const std::string& key, const NumberRule& rule, double fallback) const;
   std::int64_t integer_or(const std::string& key, const NumberRule& rule,
                           std::int64_t fallback) const;
+  int int_value_or(const std::string& key, const NumberRule& rule, int fallback) const;
   bool boolean_or(const std::string& key, bool fallback) const;
   std::string string_or(const std::string& key, const std::string& fallback) const;
+  // "" when the key is absent.
+  std::string file_or(const std::string& key, const std::string& what) const;
   std::string choice_or(const std::string& key, const std::vector<std::string>& options,
                         const std::string& fallback) const;
   Vec3 vec3_or(const std::string& key, const NumberRule& rule, const Vec3& fallback) const;

@@ -21,9 +21,9 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
   for (const ConfigNode& node : map.get("maps", "a list of {scenario, paper, starts}").elements()) {
     const MapReader m(node);
     MapEntry e;
-    e.scenario_file = resolve_relative_to(c.source, m.string("scenario"));
+    e.scenario_file = m.file("scenario", "scenario");
     e.paper_map = m.string_or("paper", "");
-    e.starts = static_cast<int>(m.integer_or("starts", NumberRule::non_negative_integer("starts"), 0));
+    e.starts = m.int_value_or("starts", NumberRule::non_negative_integer("starts"), 0);
     m.finish();
     c.maps.push_back(e);
   }
@@ -71,7 +71,7 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
   }
   if (c.variants.empty()) section.fail("expected 'strategies' or 'variants' (at least one)");
   if (const auto paper = map.find("paper_table")) {
-    c.paper_table = resolve_relative_to(c.source, paper->to_string());
+    c.paper_table = paper->to_existing_file("paper table");
   }
   c.baseline = map.string_or("baseline", c.variants.front().name);
   if (!names.count(c.baseline)) {

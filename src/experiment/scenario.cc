@@ -21,14 +21,8 @@
 namespace sfnn::experiment {
 namespace {
 
-std::string relative_file(const MapReader& map, const std::string& key, const std::string& source) {
-  const auto node = map.find(key);
-  if (!node) return "";
-  return resolve_relative_to(source, node->to_string());
-}
-
 // A registered model's name, a noise file (relative to the scenario), or an inline `noise:` map.
-std::unique_ptr<sensor::NoiseModel> read_noise(const ConfigNode& node, const std::string& source) {
+std::unique_ptr<sensor::NoiseModel> read_noise(const ConfigNode& node) {
   if (node.kind() != ConfigNode::Kind::kScalar) return sensor::read_noise_model(node);
   const std::string text = node.to_string();
   for (const std::string& name : sensor::noise_model_names()) {
@@ -37,9 +31,7 @@ std::unique_ptr<sensor::NoiseModel> read_noise(const ConfigNode& node, const std
   if (text.size() < 5 || text.substr(text.size() - 5) != ".yaml") {
     node.to_choice(sensor::noise_model_names());  // fails naming the known models
   }
-  const std::string file = resolve_relative_to(source, text);
-  require_readable_file(file, "noise config");
-  return sensor::load_noise_model(file);
+  return sensor::load_noise_model(node.to_existing_file("noise config"));
 }
 
 Eigen::AlignedBox3d read_box(const ConfigNode& node) {
@@ -68,13 +60,11 @@ Scenario read_scenario(const ConfigNode& root) {
   Scenario s;
   s.source = root.file();
   s.name = map.string("name");
-  s.scene_file = relative_file(map, "scene", s.source);
-  if (s.scene_file.empty()) map.get("scene", "the scene file");
-  s.urdf = relative_file(map, "robot", s.source);
-  if (s.urdf.empty()) map.get("robot", "the robot's URDF");
-  s.robot_config = relative_file(map, "robot_config", s.source);
+  s.scene_file = map.file("scene", "scene file");
+  s.urdf = map.file("robot", "URDF");
+  s.robot_config = map.file_or("robot_config", "robot config");
   s.base = map.string_or("base", "");
-  s.c_max = static_cast<int>(map.integer_or("c_max", NumberRule::between(1, 1000, "scans"), 20));
+  s.c_max = map.int_value_or("c_max", NumberRule::between(1, 1000, "scans"), 20);
   if (const auto stop = map.find("stop_on")) {
     s.stop_on.tunnel = s.stop_on.manhole = false;
     for (const ConfigNode& feature : stop->elements()) {
@@ -88,14 +78,14 @@ Scenario read_scenario(const ConfigNode& root) {
   s.noise = sensor::make_noise_model("none");
   if (const auto sensor_node = map.find("sensor")) {
     const MapReader sensor(*sensor_node);
-    s.camera_file = relative_file(sensor, "camera", s.source);
-    if (const auto noise = sensor.find("noise")) s.noise = read_noise(*noise, s.source);
+    s.camera_file = sensor.file_or("camera", "camera config");
+    if (const auto noise = sensor.find("noise")) s.noise = read_noise(*noise);
     s.encoder_error_deg = sensor.number_or(
         "encoder_error_deg", NumberRule::between(0, 10, "degrees"), 0.0);
     sensor.finish();
   }
-  s.perception_file = relative_file(map, "perception", s.source);
-  s.detection_file = relative_file(map, "detection", s.source);
+  s.perception_file = map.file_or("perception", "perception config");
+  s.detection_file = map.file_or("detection", "detection config");
   if (const auto map_node = map.find("map")) s.map = mapping::read_map_params(*map_node);
   if (const auto prior = map.find("prior_free")) {
     const MapReader p(*prior);
@@ -120,12 +110,11 @@ Scenario read_scenario(const ConfigNode& root) {
   } else if (sampler) {
     const MapReader m(*sampler);
     StartSampler sp;
-    sp.count = static_cast<int>(m.integer("count", NumberRule::between(1, 10000, "poses")));
+    sp.count = m.int_value("count", NumberRule::between(1, 10000, "poses"));
     sp.clearance = m.number_or("clearance", NumberRule::between(0, 0.5, "metres"), sp.clearance);
     sp.camera_inside =
         m.number_or("camera_inside", NumberRule::between(0, 2, "metres"), sp.camera_inside);
-    sp.max_draws = static_cast<int>(
-        m.integer_or("max_draws", NumberRule::between(1, 10000000, "draws"), sp.max_draws));
+    sp.max_draws = m.int_value_or("max_draws", NumberRule::between(1, 10000000, "draws"), sp.max_draws);
     m.finish();
     s.sampler = sp;
   } else {

@@ -309,7 +309,7 @@ SweepSettings read_sweep_settings(const std::string& dir) {
   const MapReader map(section);
   SweepSettings s;
   s.scene_file = map.string("scene_file");
-  s.views = static_cast<int>(map.integer("views", NumberRule::positive_integer("views")));
+  s.views = map.int_value("views", NumberRule::positive_integer("views"));
   const ConfigNode seed = map.get("seed", "the run's seed");
   try {
     std::size_t used = 0;

@@ -69,16 +69,15 @@ ExplorationParams read_exploration_params(const ConfigNode& node) {
   }
   if (const auto gain = map.find("gain")) {
     const MapReader g(*gain);
-    p.gain.ray_stride = static_cast<int>(
-        g.integer_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.gain.ray_stride));
+    p.gain.ray_stride = g.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.gain.ray_stride);
     p.gain.min_gain_fraction = g.number_or(
         "min_gain_fraction", NumberRule::between(0, 1, "a fraction"), p.gain.min_gain_fraction);
     g.finish();
   }
   if (const auto nbv = map.find("sampled_nbv")) {
     const MapReader s(*nbv);
-    p.sampled_nbv.samples = static_cast<int>(s.integer_or(
-        "samples", NumberRule::between(1, 100000, "poses"), p.sampled_nbv.samples));
+    p.sampled_nbv.samples = s.int_value_or(
+        "samples", NumberRule::between(1, 100000, "poses"), p.sampled_nbv.samples);
     s.finish();
   }
   if (p.objective == "weighted" && p.objectives.weighted.empty()) {

@@ -57,8 +57,7 @@ MapParams read_map_params(const ConfigNode& node) {
   p.p_min = map.number_or("p_min", probability, p.p_min);
   p.p_max = map.number_or("p_max", probability, p.p_max);
   p.p_occupied = map.number_or("p_occupied", probability, p.p_occupied);
-  p.ray_stride = static_cast<int>(
-      map.integer_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.ray_stride));
+  p.ray_stride = map.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.ray_stride);
   map.finish();
   // Name the key at fault: the first given key that the failed rule involves.
   const auto fail_on = [&map, &node](std::initializer_list<const char*> keys, const std::string& what) {

@@ -32,8 +32,8 @@ Intrinsics read_intrinsics(const ConfigNode& camera_node) {
   Intrinsics k;
   // Limits (README): below 32 x 24 the normals' smoothing border (about 10 px) leaves no inside
   // to find planes in; above 4096 a side one frame takes over 1 GB through perception.
-  k.width = static_cast<int>(map.integer("width", NumberRule::between(32, 4096, "pixels")));
-  k.height = static_cast<int>(map.integer("height", NumberRule::between(24, 4096, "pixels")));
+  k.width = map.int_value("width", NumberRule::between(32, 4096, "pixels"));
+  k.height = map.int_value("height", NumberRule::between(24, 4096, "pixels"));
   k.min_range = map.number("min_range", NumberRule::positive("metres"));
   k.max_range = map.number("max_range", NumberRule::positive("metres"));
   if (k.max_range <= k.min_range) {

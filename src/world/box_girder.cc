@@ -389,8 +389,7 @@ BoxGirderParams read_box_girder_params(const ConfigNode& node) {
   }
   if (const auto walls = map.find("walls")) {
     const MapReader w(*walls);
-    p.walls.plates_per_wall = static_cast<int>(
-        w.integer_or("plates_per_wall", NumberRule::between(1, 100, "plates"), 1));
+    p.walls.plates_per_wall = w.int_value_or("plates_per_wall", NumberRule::between(1, 100, "plates"), 1);
     p.walls.max_tilt_deg = w.number_or("max_tilt_deg", NumberRule::between(0, 5, "degrees"), 0);
     p.walls.max_offset = w.number_or("max_offset", NumberRule::between(0, 0.05, "metres"), 0);
     p.walls.lap = w.number_or("lap", NumberRule::between(0, 0.5, "metres"), 0.03);
@@ -437,7 +436,7 @@ BoxGirderParams read_box_girder_params(const ConfigNode& node) {
   if (const auto rust = map.find("rust")) {
     const MapReader r(*rust);
     BoxGirderParams::Rust rs;
-    rs.patches = static_cast<int>(r.integer("patches", NumberRule::between(0, 10000, "patches")));
+    rs.patches = r.int_value("patches", NumberRule::between(0, 10000, "patches"));
     rs.min_radius = r.number("min_radius", NumberRule::positive("metres"));
     rs.max_radius = r.number("max_radius", NumberRule::positive("metres"));
     if (rs.max_radius < rs.min_radius) {

@@ -184,7 +184,7 @@ GroundTruth read_ground_truth(const ConfigNode& root) {
       const MapReader m(node);
       GtManhole manhole;
       manhole.plate_plane_id =
-          static_cast<int>(m.integer("plate", NumberRule::positive_integer("plane id")));
+          m.int_value("plate", NumberRule::positive_integer("plane id"));
       if (!truth.plane(manhole.plate_plane_id)) {
         m.get("plate").fail("expected the id of a part with a plane");
       }

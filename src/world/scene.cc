@@ -114,11 +114,9 @@ Scene read_scene(const ConfigNode& root) {
     scene.truth = std::move(generated.truth);
   } else {
     const MapReader m(*mesh);
-    const ConfigNode file_node = m.get("file", "a mesh file name");
-    const std::string file = resolve_relative_to(root.file(), file_node.to_string());
+    const std::string file = m.file("file", "mesh file");
     const double scale = m.number_or("scale", NumberRule::positive("metres per mesh unit"), 1.0);
-    const std::string truth_file =
-        resolve_relative_to(root.file(), m.get("ground_truth", "a YAML file name").to_string());
+    const std::string truth_file = m.file("ground_truth", "ground truth");
     const double tolerance =
         m.number_or("label_tolerance", NumberRule::between(1e-5, 0.1, "metres"), 0.005);
     m.finish();

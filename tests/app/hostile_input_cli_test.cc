@@ -190,6 +190,17 @@ TEST(HostileInputCli, ASecondYamlDocumentIsRefused) {
       << r.output;
 }
 
+TEST(HostileInputCli, ADocumentStartingWithACommaEndsWithAMessage) {
+  // Found by the config fuzzer: yaml-cpp's LoadAll looped here, growing past 3 GB.
+  const std::string path = test::fresh_temp_dir() + "/comma.yaml";
+  test::write_file(path, ", 0.11]\n");
+  const test::CommandResult r = run_cli("validate " + path);
+  EXPECT_EQ(r.exit_code, 65) << r.output;
+  EXPECT_NE(r.output.find(path + ":1:1: expected a config file with one of the top-level keys"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(HostileInputCli, UrdfsThatOverflowedOrWereWronglyAcceptedAreRefused) {
   const std::string dir = test::fresh_temp_dir();
   test::write_file(dir + "/climber.yaml", test::read_file(source_path("robots/climber.yaml")));

@@ -120,6 +120,37 @@ TEST(Config, MissingFileIsMissingInput) {
   }
 }
 
+TEST(Config, FileNamedByAKeyIsResolvedAgainstTheConfigAndMustExist) {
+  const std::string scene = std::string(SFNN_SOURCE_DIR) + "/scenes/lab_c_mesh.yaml";
+  const MapReader map(ConfigNode::parse_string(
+      "mesh: meshes/lab_c.ply\nmissing: meshes/nope.ply\nfolder: meshes\n", scene));
+  EXPECT_EQ(map.file("mesh", "mesh file"), std::string(SFNN_SOURCE_DIR) + "/scenes/meshes/lab_c.ply");
+  EXPECT_EQ(map.file_or("absent", "mesh file"), "");
+  try {
+    map.file("missing", "mesh file");
+    FAIL() << "expected an error";
+  } catch (const MissingInputError& e) {
+    EXPECT_EQ(std::string(e.what()), scene + ":2:10: key 'missing': mesh file '" +
+                                         SFNN_SOURCE_DIR + "/scenes/meshes/nope.ply' does not exist");
+  }
+  EXPECT_EQ(error_of([&] { map.file_or("folder", "mesh file"); }),
+            scene + ":3:9: key 'folder': mesh file '" + SFNN_SOURCE_DIR +
+                "/scenes/meshes' is a folder, not a file");
+}
+
+TEST(Config, OneDocumentPerFileToldByItsMarkers) {
+  EXPECT_EQ(error_of([] { parse("a: 1\n---\nb: 2\n"); }),
+            "test.yaml:2: a second YAML document; a config file holds one (no '---' after it)");
+  EXPECT_EQ(error_of([] { parse("a: 1\n...\n# done\nb: 2\n"); }).rfind("test.yaml:4: a second", 0), 0u);
+  // A leading marker, a directive, comments, a closing '...' and an indented '---' in a block
+  // scalar are all one document.
+  EXPECT_EQ(MapReader(parse("%YAML 1.2\n# c\n---\na: 1\n...\n")).string("a"), "1");
+  EXPECT_EQ(MapReader(parse("a: |\n  ---\n  text\n")).string("a"), "---\ntext\n");
+  // Found by the config fuzzer: yaml-cpp 0.7's LoadAll never returned on a document starting
+  // with ','; it is one (empty) document now, refused by whoever wanted a map.
+  EXPECT_EQ(parse(", 0.11]\n").kind(), ConfigNode::Kind::kNull);
+}
+
 TEST(Config, UnitVector) {
   const MapReader map(parse("n: [0, 0.6, 0.8]\nm: [0, 0, 2]\n"));
   EXPECT_TRUE(map.unit_vec3("n").isApprox(Vec3(0, 0.6, 0.8)));
