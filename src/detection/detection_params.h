@@ -3,11 +3,14 @@
 // Parameters of the key-feature detectors, read strictly from the `detection:` map of
 // configs/detection.yaml. The defaults here are that file's values (a test checks they agree).
 // The detectors know nothing of a scene but these plausible bounds: the tunnel's dimensions are
-// unknown to them a priori (the paper, Section III).
+// unknown to them a priori (the paper, Section III). Each struct's keys and rules are listed once,
+// in its fields() below, which the reader, the writer, check() and operator== all walk
+// (core/params.h).
 
 #include <string>
 
 #include "core/config.h"
+#include "core/params.h"
 
 namespace sfnn::detection {
 
@@ -45,7 +48,47 @@ struct ManholeParams {
 struct DetectionParams {
   TunnelParams tunnel;
   ManholeParams manhole;
+
+  // "" when every field is within the range the reader accepts; else the field and the range.
+  // detect() calls it, so parameters built in code are checked too.
+  std::string check() const;
 };
+
+bool operator==(const DetectionParams& a, const DetectionParams& b);
+inline bool operator!=(const DetectionParams& a, const DetectionParams& b) { return !(a == b); }
+
+template <typename Fields>
+void fields(TunnelParams& p, Fields& f) {
+  f.number("min_wall_area", p.min_wall_area, NumberRule::positive("square metres"));
+  f.number("wall_merge_angle_deg", p.wall_merge_angle_deg, NumberRule::between(0, 45, "degrees"));
+  f.number("wall_merge_offset", p.wall_merge_offset, NumberRule::non_negative("metres"));
+  f.number("opposite_tolerance_deg", p.opposite_tolerance_deg,
+           NumberRule::between(0, 45, "degrees"));
+  f.number("perpendicular_tolerance_deg", p.perpendicular_tolerance_deg,
+           NumberRule::between(0, 45, "degrees"));
+  f.interval("width", p.width.min, p.width.max, NumberRule::positive("metres"));
+  f.interval("height", p.height.min, p.height.max, NumberRule::positive("metres"));
+}
+
+template <typename Fields>
+void fields(ManholeParams& p, Fields& f) {
+  f.number("min_plate_area", p.min_plate_area, NumberRule::positive("square metres"));
+  f.number("across_tolerance_deg", p.across_tolerance_deg, NumberRule::between(0, 90, "degrees"));
+  f.integer("min_hole_pixels", p.min_hole_pixels, NumberRule::positive_integer("pixels"));
+  f.integer("min_edge_points", p.min_edge_points, NumberRule::positive_integer("points"));
+  f.require(p.min_edge_points >= 5, "min_edge_points",
+            "at least 5 points (an ellipse has 5 parameters)");
+  f.number("max_ams_disagreement", p.max_ams_disagreement, NumberRule::positive("(a fraction)"));
+  f.interval("semi_major", p.semi_major.min, p.semi_major.max, NumberRule::positive("metres"));
+  f.interval("semi_minor", p.semi_minor.min, p.semi_minor.max, NumberRule::positive("metres"));
+  f.number("max_residual", p.max_residual, NumberRule::positive("metres"));
+}
+
+template <typename Fields>
+void fields(DetectionParams& p, Fields& f) {
+  f.section("tunnel", p.tunnel);
+  f.section("manhole", p.manhole);
+}
 
 // Reads a `detection:` map; unknown keys and bad values are errors naming file, line and key.
 DetectionParams read_detection_params(const ConfigNode& node);

@@ -257,6 +257,7 @@ Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plat
 ManholeDetection detect_manhole(const perception::PlaneFrame& frame,
                                 const std::optional<Vec3>& tunnel_axis,
                                 const ManholeParams& params) {
+  require_valid_params(params, "ManholeParams");
   const Vec3 across = tunnel_axis ? tunnel_axis->normalized() : Vec3(frame.X_WC.linear().col(2));
   const double cos_tol = std::cos(deg_to_rad(params.across_tolerance_deg));
   ManholeDetection best;

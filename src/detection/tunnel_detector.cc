@@ -68,6 +68,7 @@ std::string metres(double x) {
 
 TunnelDetection detect_tunnel(const std::vector<perception::Plane>& planes,
                               const Vec3& view_direction, const TunnelParams& params) {
+  require_valid_params(params, "TunnelParams");
   TunnelDetection result;
   const std::vector<Wall> walls = group_walls(planes, params);
   if (walls.size() < 4) {

@@ -133,6 +133,7 @@ void NormalEstimator::Impl::estimate(const OrganizedCloud& cloud, int threads,
 
 NormalEstimator::NormalEstimator(const PerceptionParams::Normals& params)
     : impl_(std::make_unique<Impl>()) {
+  require_valid_params(params, "PerceptionParams::Normals");
   impl_->params = params;
   impl_->smoothing = static_cast<float>(params.smoothing_size / params.decimation);
 }

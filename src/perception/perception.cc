@@ -53,8 +53,10 @@ struct Perception::Impl {
   Impl(const PerceptionParams& p, int t) : params(p), threads(t), normals_estimator(p.normals) {}
 };
 
-Perception::Perception(const PerceptionParams& params, int threads)
-    : impl_(std::make_unique<Impl>(params, threads)) {}
+Perception::Perception(const PerceptionParams& params, int threads) {
+  require_valid_params(params, "PerceptionParams");
+  impl_ = std::make_unique<Impl>(params, threads);
+}
 Perception::~Perception() = default;
 
 const PerceptionParams& Perception::params() const { return impl_->params; }

@@ -2,11 +2,14 @@
 
 // Parameters of the perception pipeline (depth image -> normals -> planes -> areas -> PlaneSet),
 // read strictly from the `perception:` map of configs/perception.yaml. The defaults here are the
-// values in that file (a test checks they agree).
+// values in that file (a test checks they agree). Each struct's keys and rules are listed once,
+// in its fields() below, which the reader, the writer, check() and operator== all walk
+// (core/params.h).
 
 #include <string>
 
 #include "core/config.h"
+#include "core/params.h"
 
 namespace sfnn::perception {
 
@@ -15,6 +18,7 @@ enum class AreaMethod {
   kMesh,       // sum of OrganizedFastMesh triangles whose three vertices are inliers (the paper's)
   kBoth,       // both computed; `area` is the footprint one
 };
+const NameTable<AreaMethod>& area_methods();
 const char* to_string(AreaMethod method);
 
 struct PerceptionParams {
@@ -65,7 +69,62 @@ struct PerceptionParams {
     double merge_angle_deg = 3.0;
     double merge_offset = 0.03;  // m
   } plane_set;
+
+  // "" when every field is within the range the reader accepts; else the field and the range.
+  // Perception's constructor calls it, so parameters built in code are checked too.
+  std::string check() const;
 };
+
+bool operator==(const PerceptionParams& a, const PerceptionParams& b);
+inline bool operator!=(const PerceptionParams& a, const PerceptionParams& b) { return !(a == b); }
+
+template <typename Fields>
+void fields(PerceptionParams::Normals& p, Fields& f) {
+  f.number("smoothing_size", p.smoothing_size, NumberRule::between(3, 50, "pixels"));
+  f.number("max_depth_change_factor", p.max_depth_change_factor, NumberRule::positive());
+  f.integer("bands", p.bands, NumberRule::whole_between(1, 16, "bands"));
+  f.integer("decimation", p.decimation, NumberRule::between(1, 4, "pixels"));
+  f.require(p.smoothing_size / p.decimation >= 3, "decimation",
+            "a decimation that leaves a window of 3 samples or more");
+}
+
+template <typename Fields>
+void fields(PerceptionParams::Dropouts& p, Fields& f) {
+  f.boolean("fill", p.fill);
+  f.integer("radius", p.radius, NumberRule::whole_between(1, 10, "pixels"));
+}
+
+template <typename Fields>
+void fields(PerceptionParams::Planes& p, Fields& f) {
+  f.integer("min_inliers", p.min_inliers, NumberRule::positive_integer("pixels"));
+  f.number("angle_threshold_deg", p.angle_threshold_deg, NumberRule::between(0.1, 45, "degrees"));
+  f.number("distance_threshold", p.distance_threshold, NumberRule::positive("metres"));
+  f.number("distance_threshold_quadratic", p.distance_threshold_quadratic,
+           NumberRule::non_negative("metres per square metre"));
+  f.number("seed_angle_deg", p.seed_angle_deg, NumberRule::between(0.1, 45, "degrees"));
+  f.integer("refine_steps", p.refine_steps, NumberRule::non_negative_integer("pixel steps"));
+}
+
+template <typename Fields>
+void fields(PerceptionParams::Area& p, Fields& f) {
+  f.choice("method", p.method, area_methods());
+}
+
+template <typename Fields>
+void fields(PerceptionParams::PlaneSetParams& p, Fields& f) {
+  f.boolean("merge", p.merge);
+  f.number("merge_angle_deg", p.merge_angle_deg, NumberRule::between(0, 90, "degrees"));
+  f.number("merge_offset", p.merge_offset, NumberRule::non_negative("metres"));
+}
+
+template <typename Fields>
+void fields(PerceptionParams& p, Fields& f) {
+  f.section("normals", p.normals);
+  f.section("dropouts", p.dropouts);
+  f.section("planes", p.planes);
+  f.section("area", p.area);
+  f.section("plane_set", p.plane_set);
+}
 
 // Reads a `perception:` map; unknown keys and bad values are errors naming file, line and key.
 PerceptionParams read_perception_params(const ConfigNode& node);

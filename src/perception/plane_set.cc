@@ -5,7 +5,9 @@
 
 namespace sfnn::perception {
 
-PlaneSet::PlaneSet(const PerceptionParams::PlaneSetParams& params) : params_(params) {}
+PlaneSet::PlaneSet(const PerceptionParams::PlaneSetParams& params) : params_(params) {
+  require_valid_params(params, "PerceptionParams::PlaneSetParams");
+}
 
 void PlaneSet::clear() {
   planes_.clear();

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "detection/detector.h"
+#include "detection/manhole_detector.h"
+#include "detection/tunnel_detector.h"
 #include "support/error_matchers.h"
 #include "support/test_support.h"
 
@@ -16,9 +19,8 @@ DetectionParams parse(const std::string& text) {
 }
 
 void expect_equal(const DetectionParams& a, const DetectionParams& b) {
+  EXPECT_TRUE(a == b) << detection_params_yaml(a) << "\nis not\n" << detection_params_yaml(b);
   EXPECT_EQ(detection_params_yaml(a), detection_params_yaml(b));  // every field, shortest digits
-  EXPECT_EQ(a.tunnel.width.min, b.tunnel.width.min);
-  EXPECT_EQ(a.manhole.max_residual, b.manhole.max_residual);
 }
 
 TEST(DetectionParams, ShippedConfigIsTheBuiltInDefault) {
@@ -56,6 +58,25 @@ TEST(DetectionParams, ErrorsNameFileLineKeyAndExpectation) {
               parse("detection:\n  tunel: {}\n");
             }).find("detection.yaml:2:3: unknown key 'detection.tunel'"),
             0u);
+}
+
+TEST(DetectionParams, ParamsBuiltInCodeAreCheckedByTheSameRules) {
+  EXPECT_EQ(DetectionParams{}.check(), "");
+  DetectionParams p;
+  p.tunnel.width = Range{2.0, 1.0};
+  EXPECT_EQ(p.check(), "tunnel.width: expected [min, max] with min <= max, got 2, 1");
+  EXPECT_FALSE(p == DetectionParams{});
+  p = DetectionParams{};
+  p.manhole.min_edge_points = 4;
+  EXPECT_EQ(p.check(),
+            "manhole.min_edge_points: expected at least 5 points (an ellipse has 5 parameters), "
+            "got otherwise");
+  EXPECT_THROW(detect(perception::PlaneFrame{}, p, std::nullopt), std::invalid_argument);
+  EXPECT_THROW(detect_manhole(perception::PlaneFrame{}, std::nullopt, p.manhole),
+               std::invalid_argument);
+  TunnelParams t;
+  t.opposite_tolerance_deg = -1;
+  EXPECT_THROW(detect_tunnel({}, Vec3::UnitX(), t), std::invalid_argument);
 }
 
 }  // namespace

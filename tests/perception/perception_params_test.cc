@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "perception/perception.h"
+#include "perception/plane_set.h"
 #include "support/error_matchers.h"
 #include "support/test_support.h"
 
@@ -17,22 +19,8 @@ PerceptionParams parse(const std::string& text) {
 }
 
 void expect_equal(const PerceptionParams& a, const PerceptionParams& b) {
-  EXPECT_EQ(a.dropouts.fill, b.dropouts.fill);
-  EXPECT_EQ(a.dropouts.radius, b.dropouts.radius);
-  EXPECT_EQ(a.normals.smoothing_size, b.normals.smoothing_size);
-  EXPECT_EQ(a.normals.max_depth_change_factor, b.normals.max_depth_change_factor);
-  EXPECT_EQ(a.normals.bands, b.normals.bands);
-  EXPECT_EQ(a.planes.min_inliers, b.planes.min_inliers);
-  EXPECT_EQ(a.planes.angle_threshold_deg, b.planes.angle_threshold_deg);
-  EXPECT_EQ(a.planes.distance_threshold, b.planes.distance_threshold);
-  EXPECT_EQ(a.planes.distance_threshold_quadratic, b.planes.distance_threshold_quadratic);
-  EXPECT_EQ(a.planes.seed_angle_deg, b.planes.seed_angle_deg);
-  EXPECT_EQ(a.planes.refine_steps, b.planes.refine_steps);
-  EXPECT_EQ(a.normals.decimation, b.normals.decimation);
-  EXPECT_EQ(a.area.method, b.area.method);
-  EXPECT_EQ(a.plane_set.merge, b.plane_set.merge);
-  EXPECT_EQ(a.plane_set.merge_angle_deg, b.plane_set.merge_angle_deg);
-  EXPECT_EQ(a.plane_set.merge_offset, b.plane_set.merge_offset);
+  EXPECT_TRUE(a == b) << perception_params_yaml(a) << "\nis not\n" << perception_params_yaml(b);
+  EXPECT_EQ(perception_params_yaml(a), perception_params_yaml(b));
 }
 
 TEST(PerceptionParams, ShippedConfigIsTheBuiltInDefault) {
@@ -62,7 +50,8 @@ TEST(PerceptionParams, ErrorsNameFileLineKeyAndExpectation) {
             "both, got \"triangles\"");
   EXPECT_EQ(
       error_of([] { parse("perception:\n  normals:\n    bands: 40\n"); }),
-      "perception.yaml:3:12: key 'perception.normals.bands': expected at most 16 bands, got 40");
+      "perception.yaml:3:12: key 'perception.normals.bands': expected a whole number of bands from 1 "
+      "to 16, got 40");
   EXPECT_EQ(error_of([] { parse("perception:\n  normals:\n    decimation: 5\n"); }),
             "perception.yaml:3:17: key 'perception.normals.decimation': expected a number from 1 "
             "to 4 in pixels, got 5");
@@ -78,6 +67,39 @@ TEST(PerceptionParams, ErrorsNameFileLineKeyAndExpectation) {
               parse("perception:\n  planes:\n    min_inlier: 5\n");
             }).find("perception.yaml:3:5: unknown key 'perception.planes.min_inlier'"),
             std::string::npos);
+}
+
+TEST(PerceptionParams, EqualityAndTheWriterSeeEveryFieldOfTheList) {
+  const PerceptionParams defaults;
+  PerceptionParams p;
+  p.plane_set.merge_offset = 0.031;
+  EXPECT_FALSE(p == defaults);
+  EXPECT_NE(perception_params_yaml(p), perception_params_yaml(defaults));
+  p = defaults;
+  p.area.method = AreaMethod::kMesh;
+  EXPECT_FALSE(p == defaults);
+  EXPECT_NE(perception_params_yaml(p).find("method: mesh"), std::string::npos);
+}
+
+TEST(PerceptionParams, ParamsBuiltInCodeAreCheckedByTheSameRules) {
+  EXPECT_EQ(PerceptionParams{}.check(), "");
+  PerceptionParams p;
+  p.planes.min_inliers = 0;
+  EXPECT_EQ(p.check(), "planes.min_inliers: expected a positive integer (pixels), got 0");
+  p = PerceptionParams{};
+  p.normals.smoothing_size = 6;
+  p.normals.decimation = 4;
+  EXPECT_EQ(p.check(),
+            "normals.decimation: expected a decimation that leaves a window of 3 samples or more, "
+            "got otherwise");
+  EXPECT_THROW(Perception{p}, std::invalid_argument);
+  PerceptionParams::PlaneSetParams merge;
+  merge.merge_angle_deg = 120;
+  EXPECT_THROW(PlaneSet{merge}, std::invalid_argument);
+  // A rule across keys whose key was left at its default fails at the map, saying so.
+  EXPECT_EQ(error_of([] { parse("perception:\n  normals:\n    smoothing_size: 5\n"); }),
+            "perception.yaml:3:5: key 'perception.normals': 'decimation' at its default: expected "
+            "a decimation that leaves a window of 3 samples or more");
 }
 
 TEST(PerceptionParams, MissingFileAndWrongTopLevelKey) {
