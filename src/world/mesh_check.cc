@@ -559,6 +559,9 @@ void check_stl(const std::string& path, std::string_view bytes, const MeshFileLi
       fail_at_line(path, at, "text after 'endsolid'");
     } else if (keyword == "facet") {
       if (facet_line) fail_at_line(path, at, "'facet' inside the facet of line " + std::to_string(facet_line));
+      if (words.size() != 5 || words[1] != "normal") {
+        fail_at_line(path, at, "expected 'facet normal <nx> <ny> <nz>'");
+      }
       for (std::size_t k = 2; k < words.size(); ++k) {
         if (!parse_real(words[k])) fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
       }
@@ -580,7 +583,11 @@ void check_stl(const std::string& path, std::string_view bytes, const MeshFileLi
     } else if (keyword == "endsolid") {
       if (facet_line) fail_at_line(path, at, "'endsolid' inside the facet of line " + std::to_string(facet_line));
       ended = true;
-    } else if (keyword != "outer" && keyword != "endloop") {
+    } else if (keyword == "outer" || keyword == "endloop") {
+      const bool whole = keyword == "outer" ? words.size() == 2 && words[1] == "loop" : words.size() == 1;
+      if (!whole) fail_at_line(path, at, keyword == "outer" ? "expected 'outer loop'" : "expected 'endloop' alone");
+      if (!facet_line) fail_at_line(path, at, quoted(keyword) + " outside a facet");
+    } else {
       fail_at_line(path, at, "unknown ASCII STL line " + quoted(keyword));
     }
   }

@@ -33,11 +33,14 @@ TriangleMesh read_mesh_file(const std::string& path, double scale) {
   if (ext != ".ply" && ext != ".obj" && ext != ".stl") {
     throw DataError(path + ": expected a mesh file ending in .ply, .obj or .stl");
   }
-  const MeshFileLimits limits;
   // Assimp parses exactly the bytes that were checked (read once, handed over from memory).
-  const std::string bytes = read_text_file(path, "mesh file", limits.max_bytes);
-  const std::string format = ext.substr(1);
-  check_mesh_file(path, bytes, format, limits);
+  return read_mesh_bytes(read_text_file(path, "mesh file", MeshFileLimits{}.max_bytes),
+                         ext.substr(1), path, scale);
+}
+
+TriangleMesh read_mesh_bytes(const std::string& bytes, const std::string& format,
+                             const std::string& source, double scale) {
+  check_mesh_file(source, bytes, format);
   Assimp::Importer importer;
   // Keep only triangles; points and lines of a mixed file are dropped.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -47,7 +50,7 @@ TriangleMesh read_mesh_file(const std::string& path, double scale) {
           aiProcess_PreTransformVertices,
       format.c_str());
   if (scene == nullptr) {
-    throw DataError(path + ": cannot read mesh: " + importer.GetErrorString());
+    throw DataError(source + ": cannot read mesh: " + importer.GetErrorString());
   }
   TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -64,7 +67,7 @@ TriangleMesh read_mesh_file(const std::string& path, double scale) {
       // but it must not become ours.
       for (unsigned k = 0; k < 3; ++k) {
         if (face.mIndices[k] >= part->mNumVertices) {
-          throw DataError(path + ": cannot read mesh: face " + std::to_string(f) +
+          throw DataError(source + ": cannot read mesh: face " + std::to_string(f) +
                           " refers to vertex " + std::to_string(face.mIndices[k]) + " of " +
                           std::to_string(part->mNumVertices));
         }
@@ -75,7 +78,7 @@ TriangleMesh read_mesh_file(const std::string& path, double scale) {
   }
   mesh.triangle_part.assign(mesh.triangles.size(), kNoPart);
   mesh.triangle_material.assign(mesh.triangles.size(), Material::kSteel);
-  validate_mesh(mesh, path);
+  validate_mesh(mesh, source);
   return mesh;
 }
 

@@ -3,7 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <map>
 
 #include "render/image_io.h"
 #include "support/test_support.h"
@@ -14,6 +20,50 @@ namespace {
 namespace fs = std::filesystem;
 using test::run_cli;
 using test::source_path;
+
+TEST(ScanCli, AScanKilledAtAnyMomentLeavesWholeFilesAndItsManifestOnlyWhenDone) {
+  const std::string dir = test::fresh_temp_dir();
+  const std::string scene = source_path("scenes/girder_b.yaml");
+  const char* const outputs[] = {"depth.png", "depth_preview.png", "labels.png",
+                                 "labels_preview.png", "cloud.pcd", "camera.yaml"};
+  ASSERT_EQ(run_cli("-q scan --scene " + scene + " --out " + dir + "/reference").exit_code, 0);
+  std::map<std::string, std::string> reference;
+  for (const char* name : outputs) reference[name] = test::read_file(dir + "/reference/" + name);
+  const std::string out = dir + "/killed";
+  // The same scan again and again into one folder, killed after 0 to 1.5 s (start-up, render,
+  // perception of the cloud, writing): whatever is there is a whole file of that scan.
+  for (int delay_ms = 0; delay_ms <= 1500; delay_ms += 100) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      dup2(null, 2);
+      execl(SFNN_CLI_PATH, SFNN_CLI_PATH, "-q", "scan", "--scene", scene.c_str(), "--out",
+            out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    usleep(delay_ms * 1000);
+    kill(child, SIGKILL);
+    waitpid(child, nullptr, 0);
+    for (const char* name : outputs) {
+      if (fs::exists(out + "/" + name)) {
+        EXPECT_EQ(test::read_file(out + "/" + name), reference[name])
+            << name << " is not whole after a kill at " << delay_ms << " ms";
+      } else {
+        EXPECT_FALSE(fs::exists(out + "/scan.yaml"))
+            << "scan.yaml without " << name << " after a kill at " << delay_ms << " ms";
+      }
+    }
+  }
+  // The next scan clears what a killed one left (its temporaries too) and finishes.
+  ASSERT_EQ(run_cli("-q scan --scene " + scene + " --out " + out).exit_code, 0);
+  for (const char* name : outputs) EXPECT_EQ(test::read_file(out + "/" + name), reference[name]);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename().string().rfind(".tmp-", 0), std::string::npos)
+        << entry.path();
+  }
+}
 
 TEST(ScanCli, WritesEveryOutputFile) {
   const std::string out = test::fresh_temp_dir();

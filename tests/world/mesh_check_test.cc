@@ -143,6 +143,12 @@ TEST(MeshCheck, StlIsBinaryOfTheRightSizeOrAsciiFacetsOfThree) {
   EXPECT_EQ((read_error("inf.stl", "solid s\nfacet normal 0 0 1\nouter loop\n"
                                               "vertex 0 0 inf\n")),
             "inf.stl:4: 'inf' is not a finite number");
+  // Found by the mesh fuzzer: Assimp leaked the meshes of a facet line it could not parse.
+  EXPECT_EQ((read_error("nirmal.stl", "solid s\nfacet nirmal 0 0 -1\nouter loop\n")),
+            "nirmal.stl:2: expected 'facet normal <nx> <ny> <nz>'");
+  EXPECT_EQ((read_error("lop.stl", "solid s\nfacet normal 0 0 1\nouter lop\n")),
+            "lop.stl:3: expected 'outer loop'");
+  EXPECT_EQ((read_error("loose.stl", "solid s\nouter loop\n")), "loose.stl:2: 'outer' outside a facet");
 }
 
 TEST(MeshCheck, LimitsAreCheckedBeforeParsing) {
