@@ -13,7 +13,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   shift
   export SFNN_SANITIZE=1
   build=build-sanitize
-  export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:suppressions=$PWD/scripts/sanitize/lsan.supp"
+  export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1"
   export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitize/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 fi

@@ -1,7 +1,10 @@
 // `sfnn-bench check` (regression thresholds on a run) and `export` (a run as OMPL benchmark logs).
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/error.h"
@@ -24,9 +27,21 @@ void add_check_command(CLI::App& app) {
       "check", "Check a run folder against regression thresholds; exit 1 when one fails");
   check->add_option("run_dir", *run_dir, "Run folder (of sfnn-bench run)")->required();
   check->add_option("--thresholds", *file, "Thresholds YAML (configs/thresholds.yaml)")->required();
-  check->callback([run_dir, file] {
-    const auto results =
-        experiment::check_thresholds(experiment::load_thresholds(*file), *run_dir);
+  auto skipped = std::make_shared<std::vector<std::string>>();
+  check->add_option("--skip-metric", *skipped,
+                    "Leave out the thresholds on this metric (e.g. step_ms under the sanitizers, "
+                    "where timings mean nothing); repeatable")
+      ->check(CLI::IsMember(experiment::threshold_metrics()));
+  check->callback([run_dir, file, skipped] {
+    std::vector<experiment::Threshold> thresholds;
+    for (const experiment::Threshold& t : experiment::load_thresholds(*file)) {
+      if (std::find(skipped->begin(), skipped->end(), t.metric) == skipped->end()) {
+        thresholds.push_back(t);
+      } else {
+        std::printf("SKIP %s (metric %s left out)\n", t.name.c_str(), t.metric.c_str());
+      }
+    }
+    const auto results = experiment::check_thresholds(thresholds, *run_dir);
     int failed = 0;
     for (const auto& r : results) {
       std::printf("%s\n", r.text.c_str());

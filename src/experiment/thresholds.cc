@@ -88,6 +88,8 @@ double metric_of(const std::string& metric, const std::vector<TrialRecord>& rows
 
 }  // namespace
 
+const std::vector<std::string>& threshold_metrics() { return kMetrics; }
+
 std::vector<Threshold> load_thresholds(const std::string& path) {
   require_readable_file(path, "thresholds");
   const ConfigNode section = read_section(ConfigNode::parse_file(path), "thresholds");

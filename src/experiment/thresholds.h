@@ -43,6 +43,8 @@ struct Threshold {
 };
 
 std::vector<Threshold> load_thresholds(const std::string& path);
+// The metrics a threshold may bound, in the order above.
+const std::vector<std::string>& threshold_metrics();
 
 struct ThresholdResult {
   Threshold threshold;

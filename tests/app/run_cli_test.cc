@@ -116,6 +116,17 @@ TEST(RunCli, CheckPrintsEveryThresholdAndFailsWithExitOne) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL impossible: mean_scans "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("1 of 1 thresholds failed"), std::string::npos) << r.output;
+  // Left out by its metric, the failing bound is named and passes nothing: 0 thresholds hold.
+  test::write_file(dir + "/timed.yaml",
+                   "thresholds:\n  - {name: impossible, metric: mean_scans, max: 0.5}\n"
+                   "  - {name: no collisions, metric: collisions, max: 0}\n");
+  r = test::run_cli("check " + dir + "/run --thresholds " + dir + "/timed.yaml --skip-metric mean_scans");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("SKIP impossible (metric mean_scans left out)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("PASS no collisions"), std::string::npos) << r.output;
+  r = test::run_cli("check " + dir + "/run --thresholds " + dir + "/timed.yaml --skip-metric speed");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   // A map the run does not hold is a data error, not a pass.
   test::write_file(dir + "/typo.yaml",
                    "thresholds:\n  - {name: typo, metric: collisions, map: lab_x, max: 0}\n");
