@@ -11,6 +11,8 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
 
 option(BUILD_TESTING "Build the GoogleTest suites" ON)
 option(BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
+# libFuzzer programs in bin/fuzz/ (scripts/fuzz.sh configures clang 14 with the sanitizers).
+option(SFNN_FUZZ "Build the fuzz targets of tests/fuzz/ as libFuzzer programs" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -30,6 +32,10 @@ if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(SFNN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(BUILD_BENCHMARKS)

@@ -5,6 +5,7 @@
 #   scripts/setup.sh            # install what is missing, configure, build
 #   SFNN_JOBS=1 scripts/setup.sh
 #   SFNN_SANITIZE=1 scripts/setup.sh   # an ASan + UBSan build in build-sanitize/ instead
+#   SFNN_FUZZ=1 scripts/setup.sh       # the libFuzzer programs in build-fuzz/bin/fuzz/ instead
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,6 +17,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev liboctomap-dev ompl-demos
   python3-matplotlib python3-numpy python3-open3d
 )
+if [ "${SFNN_FUZZ:-0}" = 1 ]; then
+  packages+=(clang-14 libfuzzer-14-dev libomp-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -37,6 +41,7 @@ fi
 jobs=${SFNN_JOBS:-$(nproc)}
 build=build
 options=(-DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=ON)
+targets=(all)
 if [ "${SFNN_SANITIZE:-0}" = 1 ]; then
   # Benchmarks are left out: their timings mean nothing under the sanitizers.
   build=build-sanitize
@@ -45,6 +50,16 @@ if [ "${SFNN_SANITIZE:-0}" = 1 ]; then
            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
            "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
 fi
+if [ "${SFNN_FUZZ:-0}" = 1 ]; then
+  # clang for libFuzzer; the project's code is instrumented for coverage and the sanitizers, the
+  # Debian libraries (GCC-built) link as they are.
+  build=build-fuzz
+  flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  options=(-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14
+           -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DBUILD_BENCHMARKS=OFF -DSFNN_FUZZ=ON
+           "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+  targets=(fuzz_config fuzz_robot fuzz_mesh)
+fi
 cmake -S . -B "$build" "${options[@]}" > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
-cmake --build "$build" -j"$jobs" >> "$build.log" 2>&1 || { tail -n 60 "$build.log"; exit 1; }
-echo "setup: built $build/bin/sfnn-bench (log in $build.log)"
+cmake --build "$build" -j"$jobs" --target "${targets[@]}" >> "$build.log" 2>&1 || { tail -n 60 "$build.log"; exit 1; }
+echo "setup: built ${targets[*]} in $build/ (log in $build.log)"

@@ -13,3 +13,8 @@ foreach(module core world sensor robot perception detection mapping exploration 
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The fuzz targets' replay programs over their saved corpora (libFuzzer builds: scripts/fuzz.sh).
+if(NOT SFNN_FUZZ)
+  add_subdirectory(fuzz)
+endif()

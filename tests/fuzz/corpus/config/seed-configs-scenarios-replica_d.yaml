@@ -1,0 +1,29 @@
+# Map (d) of the paper's Experiment 2, emulated: the replica tunnel with rivets and a manhole
+# (scenes/replica_d.yaml), the robot on the floor 1 m before the manhole plate ("close enough to
+# the manhole to detect the key features"), the structured-light sensor and joint-encoder error,
+# 10 start poses, c_max = 20.
+scenario:
+  name: replica_d
+  scene: ../../scenes/replica_d.yaml
+  robot: ../../robots/climber.urdf
+  base: floor_before_manhole
+  c_max: 20
+  stop_on: [tunnel, manhole]
+  seed: 1
+  sensor:
+    noise: ../noise/structured_light.yaml
+    encoder_error_deg: 0.5   # see lab_c.yaml
+  map:
+    resolution: 0.02
+  prior_free:
+    # m around the body at the start: about what one 10 degree step moves the middle links
+    # (0.02 m at the base turret, 0.2 m at the hand); it got there by such moves
+    start_margin: 0.1
+    swept_from_default_pose: true
+    boxes:
+      - {min: [0.0, -0.25, 0.06], max: [1.9, 0.25, 1.0]}
+  exploration:
+    delta_q_deg: 10
+    objective: manhole      # g_m: the manhole alignment case
+  start_sampler:
+    count: 10
