@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/random.h"
-#include "render/png_writer.h"
+#include "render/internal_png_writer.h"
 
 namespace sfnn::render {
 void write_png(const cv::Mat& image, const std::string& path) {

@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
-#include "render/png_writer.h"
+#include "render/internal_png_writer.h"
 
 namespace sfnn::render {
 namespace {
