@@ -18,7 +18,7 @@ ctags -R --languages=C++ --kinds-C++=f --fields=+ne --output-format=u-ctags -o -
         else if ($i ~ /^(class|struct|namespace):/) scope = substr($i, index($i, ":") + 1);
       }
       if (line != "" && end != "") {
-        name = $1; sub(/^sfnn::/, "", scope); gsub(/__anon[0-9a-f]+::/, "", scope);
+        name = $1; sub(/^sfnn::/, "", scope); gsub(/__anon[0-9a-f]+/, "", scope); gsub(/::::/, "::", scope); sub(/::$/, "", scope);
         if (scope != "") name = scope "::" $1;
         printf "%5d  %s:%s  %s\n", end - line + 1, $2, line, name;
       }

@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format-14
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libembree-dev libbullet-dev libpcl-dev liburdfdom-dev libassimp-dev
   libopencv-dev libosmesa6-dev
