@@ -33,7 +33,8 @@ const Fixture& fixture(const std::string& name) {
   auto& entry = cache[name];
   if (!entry) {
     entry = std::make_unique<Fixture>();
-    entry->scene = sfnn::world::load_scene(std::string(SFNN_SOURCE_DIR) + "/scenes/" + name + ".yaml");
+    entry->scene =
+        sfnn::world::load_scene(std::string(SFNN_SOURCE_DIR) + "/scenes/" + name + ".yaml");
     entry->X_WC = sfnn::look_at(entry->scene.default_view.eye, entry->scene.default_view.target);
   }
   return *entry;
@@ -72,10 +73,10 @@ void BM_RawEmbreeIntersect16(benchmark::State& state) {
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                        RTC_FORMAT_FLOAT3, 12, mesh.vertices.size()));
-  auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
-                                                           RTC_FORMAT_UINT3, 12, mesh.triangles.size()));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, mesh.vertices.size()));
+  auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, mesh.triangles.size()));
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     for (int c = 0; c < 3; ++c) v[3 * i + c] = mesh.vertices[i][c];
   }
@@ -184,11 +185,20 @@ void BM_BulletRayTest(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ProjectCamera)->ArgsProduct({{0, 1}, {1, 2}})->ArgNames({"scene", "threads"})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_RawEmbreeIntersect16)->ArgsProduct({{0, 1}, {1, 2}})->ArgNames({"scene", "threads"})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_BulletRayTest)->ArgsProduct({{0, 1}})->ArgNames({"scene"})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ProjectCamera)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({"scene", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_RawEmbreeIntersect16)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({"scene", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_BulletRayTest)
+    ->ArgsProduct({{0, 1}})
+    ->ArgNames({"scene"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

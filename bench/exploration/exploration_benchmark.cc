@@ -5,7 +5,8 @@
 // Targets on the 2-core machine: integration at most 10 ms and at least 5x faster than OctoMap,
 // an SFNN step at most 2 ms (the paper: 400-600 ms), an NN step at most 20 ms.
 //
-//   build/bin/bench/exploration --benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
+//   build/bin/bench/exploration --benchmark_repetitions=9
+//   --benchmark_enable_random_interleaving=true
 
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
@@ -27,7 +28,7 @@ using namespace sfnn;
 
 struct Fixture {
   experiment::LoadedScenario loaded;
-  sensor::Scan scan;                        // from the robot's camera at the step's pose
+  sensor::Scan scan;                           // from the robot's camera at the step's pose
   std::unique_ptr<mapping::OccupancyMap> map;  // after the prior and a few scans
   std::vector<perception::Plane> planes;
   robot::JointVector q;
@@ -51,8 +52,9 @@ struct Fixture {
     for (const double yaw : {-20.0, 0.0, 20.0}) {
       robot::JointVector turned = q;
       turned[0] += deg_to_rad(yaw);
-      map->integrate(caster.render(loaded.intrinsics,
-                                   robot::camera_pose(loaded.model, loaded.X_WB, turned)).image);
+      map->integrate(
+          caster.render(loaded.intrinsics, robot::camera_pose(loaded.model, loaded.X_WB, turned))
+              .image);
     }
     perception::Perception perception(loaded.perception);
     planes = perception.process(scan.image).planes;
@@ -71,7 +73,11 @@ void BM_IntegrateScan(benchmark::State& state) {
   state.SetLabel("threads " + std::to_string(state.range(0)) + ", ray stride " +
                  std::to_string(state.range(1)));
 }
-BENCHMARK(BM_IntegrateScan)->Args({1, 2})->Args({2, 2})->Args({1, 1})->Args({2, 1})
+BENCHMARK(BM_IntegrateScan)
+    ->Args({1, 2})
+    ->Args({2, 2})
+    ->Args({1, 1})
+    ->Args({2, 1})
     ->Unit(benchmark::kMillisecond);
 
 // OctoMap (single-threaded) on the same points as the project's map at that stride.
@@ -86,7 +92,8 @@ void BM_OctoMapInsertPointCloud(benchmark::State& state) {
       const float d = image.at(u, v);
       if (!(d > 0)) continue;
       const Vec3 p = image.X_WC * (k.ray(u, v) * static_cast<double>(d));
-      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                      static_cast<float>(p.z()));
     }
   }
   const Vec3 eye = image.X_WC.translation();
@@ -120,10 +127,12 @@ void step_with(benchmark::State& state, const char* strategy_name) {
     const auto decision = strategy->choose(step);
     benchmark::DoNotOptimize(decision);
     safe = static_cast<int>(step.safe([&] {
-             std::vector<int> all(step.candidates().size());
-             for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-             return all;
-           }()).size());
+                                  std::vector<int> all(step.candidates().size());
+                                  for (std::size_t i = 0; i < all.size(); ++i)
+                                    all[i] = static_cast<int>(i);
+                                  return all;
+                                }())
+                                .size());
   }
   state.SetLabel(std::to_string(safe) + " of 14 candidates safe");
 }

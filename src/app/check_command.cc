@@ -17,7 +17,8 @@ namespace sfnn::app {
 // Raised when a threshold fails: exit 1, the results already printed.
 class ThresholdsFailed : public Error {
  public:
-  explicit ThresholdsFailed(const std::string& message) : Error(static_cast<ExitCode>(1), message) {}
+  explicit ThresholdsFailed(const std::string& message)
+      : Error(static_cast<ExitCode>(1), message) {}
 };
 
 void add_check_command(CLI::App& app) {
@@ -28,9 +29,10 @@ void add_check_command(CLI::App& app) {
   check->add_option("run_dir", *run_dir, "Run folder (of sfnn-bench run)")->required();
   check->add_option("--thresholds", *file, "Thresholds YAML (configs/thresholds.yaml)")->required();
   auto skipped = std::make_shared<std::vector<std::string>>();
-  check->add_option("--skip-metric", *skipped,
-                    "Leave out the thresholds on this metric (e.g. step_ms under the sanitizers, "
-                    "where timings mean nothing); repeatable")
+  check
+      ->add_option("--skip-metric", *skipped,
+                   "Leave out the thresholds on this metric (e.g. step_ms under the sanitizers, "
+                   "where timings mean nothing); repeatable")
       ->check(CLI::IsMember(experiment::threshold_metrics()));
   check->callback([run_dir, file, skipped] {
     std::vector<experiment::Threshold> thresholds;
@@ -60,7 +62,9 @@ void add_check_command(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   CLI::App* exporter = app.add_subcommand(
       "export", "Write a run's trials as OMPL benchmark logs (one per map) for Planner Arena");
-  exporter->add_option("--format", *format, "Format: ompl")->required()->check(CLI::IsMember({"ompl"}));
+  exporter->add_option("--format", *format, "Format: ompl")
+      ->required()
+      ->check(CLI::IsMember({"ompl"}));
   exporter->add_option("run_dir", *export_dir, "Run folder")->required();
   exporter->add_option("--out", *out, "FILE.log: writes FILE_<map>.log for each map")->required();
   exporter->callback([format, export_dir, out] {

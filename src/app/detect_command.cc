@@ -22,7 +22,7 @@ struct DetectArgs {
   RobotOptions robot;  // the robot's depth camera instead of --eye/--target
   SensorOptions sensor;
   PipelineOptions pipeline;
-  std::string sweep_dir;   // replay a sweep's view instead
+  std::string sweep_dir;  // replay a sweep's view instead
   std::int64_t view_index = -1;
 };
 
@@ -51,9 +51,9 @@ DetectRequest from_options(const DetectArgs& args) {
 }
 
 DetectRequest from_sweep(const DetectArgs& args, const CLI::App& command) {
-  for (const char* option : {"--scene", "--eye", "--target", "--robot", "--camera", "--noise",
-                             "--noise-config", "--seed", "--perception-config",
-                             "--detection-config"}) {
+  for (const char* option :
+       {"--scene", "--eye", "--target", "--robot", "--camera", "--noise", "--noise-config",
+        "--seed", "--perception-config", "--detection-config"}) {
     if (command.count(option) > 0) {
       throw UsageError(std::string(option) +
                        " cannot go with --sweep: the sweep's sweep.yaml says how view K was made");
@@ -95,11 +95,13 @@ void run_detect(const DetectArgs& args, const CLI::App& command) {
   std::ostringstream line;
   line.precision(3);
   line << request.scene.name
-       << (request.provenance.robot.empty() ? ""
-                                            : ", camera of robot '" + request.provenance.robot + "'")
+       << (request.provenance.robot.empty()
+               ? ""
+               : ", camera of robot '" + request.provenance.robot + "'")
        << ": " << view.frame.planes.size() << " planes; tunnel "
        << (found.tunnel.found ? "found" : "not found");
-  if (found.tunnel.found) line << " (" << found.tunnel.width << " x " << found.tunnel.height << " m)";
+  if (found.tunnel.found)
+    line << " (" << found.tunnel.width << " x " << found.tunnel.height << " m)";
   line << "; manhole " << detection::to_string(found.manhole.status) << "; "
        << view.frame.times.total + found.times.tunnel + found.times.manhole << " ms -> "
        << args.out_dir;

@@ -82,8 +82,9 @@ void add_explore_command(CLI::App& app) {
                     "Write each scan's depth PNG, preview and planes picture");
   command->add_flag("--save-map", args->save_map,
                     "Write the final occupancy map as map.ply (occupied cells, unknown frontier)");
-  command->add_option("--snapshots", args->snapshots,
-                      "Third-person snapshots of none, the last or all scans, and a filmstrip")
+  command
+      ->add_option("--snapshots", args->snapshots,
+                   "Third-person snapshots of none, the last or all scans, and a filmstrip")
       ->check(CLI::IsMember({"none", "last", "all"}));
   add_threads_option(*command, args->threads,
                      "Threads for rendering, perception and mapping (default: all cores)");

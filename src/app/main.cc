@@ -11,8 +11,9 @@
 #include "core/log.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"sfnn-bench: key-feature exploration benchmark for an inchworm climbing robot "
-               "in steel box girders (after Paul et al., SFNN)"};
+  CLI::App app{
+      "sfnn-bench: key-feature exploration benchmark for an inchworm climbing robot "
+      "in steel box girders (after Paul et al., SFNN)"};
   app.require_subcommand(1);
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "Print errors only");

@@ -28,7 +28,8 @@ CLI::Option* add_threads_option(CLI::App& command, int& threads, const std::stri
       ->check(CLI::Validator(
           [](const std::string& text) -> std::string {
             long long value = 0;
-            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+            const auto [end, error] =
+                std::from_chars(text.data(), text.data() + text.size(), value);
             if (error != std::errc() || end != text.data() + text.size()) {
               return "expected a thread count from 0 (every core) to " +
                      std::to_string(kMaxThreads) + ", got \"" + text + "\"";
@@ -43,7 +44,8 @@ CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::
       ->check(CLI::Validator(
           [](const std::string& text) -> std::string {
             std::uint64_t value = 0;
-            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+            const auto [end, error] =
+                std::from_chars(text.data(), text.data() + text.size(), value);
             if (text.empty() || text[0] == '-' || text[0] == '+' || error != std::errc() ||
                 end != text.data() + text.size()) {
               return "expected a seed from 0 to 18446744073709551615, got \"" + text + "\"";
@@ -81,13 +83,14 @@ world::View ViewOptions::resolve(const world::Scene& scene) const {
 void SensorOptions::add_to(CLI::App& command) {
   command.add_option("--camera", camera_file,
                      "Camera intrinsics YAML (default: Structure Sensor, 640x480, 58 deg)");
-  command.add_option("--noise", noise, "Noise model: " + [] {
-    std::string names;
-    for (const auto& m : sensor::noise_models()) {
-      names += std::string(names.empty() ? "" : ", ") + m.name + " (" + m.summary + ")";
-    }
-    return names;
-  }());
+  command.add_option(
+      "--noise", noise, "Noise model: " + [] {
+        std::string names;
+        for (const auto& m : sensor::noise_models()) {
+          names += std::string(names.empty() ? "" : ", ") + m.name + " (" + m.summary + ")";
+        }
+        return names;
+      }());
   CLI::Option* config = command.add_option(
       "--noise-config", noise_config, "Noise model YAML with its parameters (instead of --noise)");
   // Both given: which one is meant is unknown (--noise none was silently overridden before).

@@ -34,7 +34,7 @@ struct ViewOptions {
 };
 
 struct SensorOptions {
-  std::string camera_file;   // empty: Structure Sensor defaults
+  std::string camera_file;  // empty: Structure Sensor defaults
   std::string noise = "none";
   std::string noise_config;  // a noise YAML, instead of --noise (not both)
   std::uint64_t seed = 1;

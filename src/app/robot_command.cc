@@ -110,8 +110,8 @@ void run_robot(const RobotArgs& args) {
   }
   out.end_map();
 
-  robot::CollisionWorld collision =
-      scene ? robot::CollisionWorld(model, scene->mesh, scene->truth) : robot::CollisionWorld(model);
+  robot::CollisionWorld collision = scene ? robot::CollisionWorld(model, scene->mesh, scene->truth)
+                                          : robot::CollisionWorld(model);
   const robot::CollisionReport report = collision.check(X_WB, q);
   out.key("collision").begin_map();
   out.key("checked").value(std::string(scene ? "robot against the scene and its own links"

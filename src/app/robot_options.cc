@@ -89,8 +89,9 @@ CameraPlacement place_camera(const ViewOptions& view, const RobotOptions& robot,
   CameraPlacement placement;
   if (robot.given()) {
     if (!view.eye.empty() || !view.target.empty()) {
-      throw UsageError("--robot and --eye/--target exclude each other: the robot's camera gives "
-                       "the view");
+      throw UsageError(
+          "--robot and --eye/--target exclude each other: the robot's camera gives "
+          "the view");
     }
     const robot::RobotModel model = robot.load_model();
     placement.X_WC = robot::camera_pose(model, robot.base_pose(&scene), robot.q(model));

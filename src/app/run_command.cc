@@ -60,8 +60,9 @@ void run(const RunArgs& args) {
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* command = app.add_subcommand(
-      "run", "Run an experiment config (configs/table2.yaml): every strategy from every start of "
-             "every map; trials.csv, summary.csv, table2.md");
+      "run",
+      "Run an experiment config (configs/table2.yaml): every strategy from every start of "
+      "every map; trials.csv, summary.csv, table2.md");
   command->add_option("config", args->config, "Experiment YAML")->required();
   command->add_option("--out", args->out_dir, "Run folder")->required();
   add_threads_option(*command, args->threads, "Trials at once (default: every core)");

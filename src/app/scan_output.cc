@@ -16,7 +16,9 @@ void write_scan_outputs(const sensor::Scan& scan, const world::Scene& scene,
   prepare_output_folder(dir, {"scan.yaml"},
                         {"depth.png", "depth_preview.png", "labels.png", "labels_preview.png",
                          "cloud.pcd", "camera.yaml"});
-  const auto path = [&dir](const char* name) { return (std::filesystem::path(dir) / name).string(); };
+  const auto path = [&dir](const char* name) {
+    return (std::filesystem::path(dir) / name).string();
+  };
   const sensor::DepthImage& image = scan.image;
   const auto& k = image.intrinsics;
 

@@ -40,19 +40,18 @@ void run_snapshot(const SnapshotArgs& args) {
   const experiment::ViewResult& view = pipeline.run(
       X_WC, experiment::stream_seed(loaded.scenario.seed, experiment::Stream::kSensorNoise,
                                     experiment::StreamKey(loaded.scene.name)));
-  const auto rgb =
-      experiment::render_trial_snapshot(loaded, pipeline.caster(), q, view.measured.image,
-                                        view.frame, view.found);
+  const auto rgb = experiment::render_trial_snapshot(loaded, pipeline.caster(), q,
+                                                     view.measured.image, view.frame, view.found);
   const sensor::Intrinsics k = experiment::snapshot_intrinsics();
   std::ostringstream pose;
   for (const double d : robot::q_to_degrees(q)) pose << (pose.tellp() > 0 ? ", " : "") << d;
   const std::string tunnel = view.found.tunnel.found ? "found" : "not found";
-  render::write_rgb_png(rgb, k.width, k.height,
-                        {loaded.scenario.name + " at q = [" + pose.str() + "] deg",
-                         "tunnel " + tunnel + ", manhole " +
-                             detection::to_string(view.found.manhole.status) + ", " +
-                             std::to_string(view.frame.planes.size()) + " planes"},
-                        args.out);
+  render::write_rgb_png(
+      rgb, k.width, k.height,
+      {loaded.scenario.name + " at q = [" + pose.str() + "] deg",
+       "tunnel " + tunnel + ", manhole " + detection::to_string(view.found.manhole.status) + ", " +
+           std::to_string(view.frame.planes.size()) + " planes"},
+      args.out);
   log_info(loaded.scenario.name + ": snapshot -> " + args.out);
 }
 

@@ -44,13 +44,15 @@ const std::vector<ConfigKind>& config_kinds() {
          return "camera " + std::to_string(k.width) + "x" + std::to_string(k.height);
        }},
       {"noise",
-       [](const std::string& path) { return "noise model " + sensor::load_noise_model(path)->name(); }},
+       [](const std::string& path) {
+         return "noise model " + sensor::load_noise_model(path)->name();
+       }},
       {"robot",
        [](const std::string& path) {
          const auto config = robot::load_robot_config(path);
          const auto model = robot::RobotModel::load(config.urdf, config);
-         return "robot '" + model.name() + "' (" + config.urdf + "): " +
-                std::to_string(model.dof()) + " joints, " +
+         return "robot '" + model.name() + "' (" + config.urdf +
+                "): " + std::to_string(model.dof()) + " joints, " +
                 std::to_string(model.ellipsoids().size()) + " link ellipsoids";
        }},
       {"perception",
@@ -82,8 +84,10 @@ const std::vector<ConfigKind>& config_kinds() {
          int trials = 0;
          for (const experiment::MapEntry& map : c.maps) {
            const experiment::Scenario s = experiment::load_scenario(map.scenario_file);
-           for (const experiment::Variant& v : c.variants) experiment::variant_scenario(c, map, s, v);
-           const int starts = map.starts > 0 ? std::min(map.starts, s.start_count()) : s.start_count();
+           for (const experiment::Variant& v : c.variants)
+             experiment::variant_scenario(c, map, s, v);
+           const int starts =
+               map.starts > 0 ? std::min(map.starts, s.start_count()) : s.start_count();
            trials += starts * static_cast<int>(c.variants.size());
          }
          return "experiment '" + c.name + "': " + std::to_string(c.maps.size()) + " maps, " +
@@ -107,7 +111,8 @@ const std::vector<ConfigKind>& config_kinds() {
 std::string validate_file(const std::string& path) {
   const ConfigNode root = ConfigNode::parse_file(path);
   std::string known;
-  for (const auto& kind : config_kinds()) known += std::string(known.empty() ? "" : ", ") + kind.top_key;
+  for (const auto& kind : config_kinds())
+    known += std::string(known.empty() ? "" : ", ") + kind.top_key;
   if (root.kind() == ConfigNode::Kind::kMap) {
     const MapReader top(root);
     for (const auto& kind : config_kinds()) {
@@ -122,7 +127,8 @@ std::string validate_file(const std::string& path) {
 void add_validate_command(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* command = app.add_subcommand(
-      "validate", "Check config files (scene, camera, noise, robot, perception, detection, scenario, "
+      "validate",
+      "Check config files (scene, camera, noise, robot, perception, detection, scenario, "
       "experiment, thresholds, ground truth) strictly");
   command->add_option("files", *files, "YAML files")->required();
   command->callback([files] {

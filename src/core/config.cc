@@ -1,7 +1,7 @@
 #include "core/config.h"
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cerrno>
@@ -128,7 +128,8 @@ NumberRule NumberRule::positive_integer(const std::string& what) {
 
 NumberRule NumberRule::whole_between(double lo, double hi, const std::string& unit) {
   NumberRule rule = between(lo, hi);
-  rule.expected = "a whole number of " + unit + " from " + format_number(lo) + " to " + format_number(hi);
+  rule.expected =
+      "a whole number of " + unit + " from " + format_number(lo) + " to " + format_number(hi);
   rule.integer = true;
   return rule;
 }
@@ -328,8 +329,7 @@ std::vector<ConfigNode> ConfigNode::elements() const {
 std::vector<double> read_numbers(const ConfigNode& node, const NumberRule& rule,
                                  std::size_t count) {
   const std::string expected =
-      count == 0 ? "a list of numbers"
-                 : "a list of " + std::to_string(count) + " numbers";
+      count == 0 ? "a list of numbers" : "a list of " + std::to_string(count) + " numbers";
   if (node.kind() != ConfigNode::Kind::kSequence) node.fail_expected(expected);
   const std::size_t n = node.size();
   if (n == 0 || (count != 0 && n != count)) {
@@ -444,8 +444,7 @@ std::vector<double> MapReader::numbers(const std::string& key, const NumberRule&
   return read_numbers(get(key, "a list of numbers"), rule, count);
 }
 
-double MapReader::number_or(const std::string& key, const NumberRule& rule,
-                            double fallback) const {
+double MapReader::number_or(const std::string& key, const NumberRule& rule, double fallback) const {
   const auto child = find(key);
   return child ? child->to_number(rule) : fallback;
 }
@@ -519,8 +518,7 @@ Vec3 parse_vec3_argument(const std::string& option, const std::string& text) {
     if ((comma == std::string::npos) != last) {
       throw UsageError(option + ": expected X,Y,Z (three numbers in metres), got \"" + text + "\"");
     }
-    const std::string part =
-        text.substr(start, last ? std::string::npos : comma - start);
+    const std::string part = text.substr(start, last ? std::string::npos : comma - start);
     const auto value = parse_double(part);
     if (!value) {
       throw UsageError(option + ": expected X,Y,Z (three numbers in metres), got \"" + text + "\"");
@@ -531,9 +529,7 @@ Vec3 parse_vec3_argument(const std::string& option, const std::string& text) {
   return result;
 }
 
-std::string yaml_cpp_version() {
-  return SFNN_YAML_CPP_VERSION;
-}
+std::string yaml_cpp_version() { return SFNN_YAML_CPP_VERSION; }
 
 std::string eigen_version() {
   return std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +

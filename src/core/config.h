@@ -3,7 +3,8 @@
 // Strict reading of the project's YAML files. Every config goes through here so that unknown keys,
 // duplicate keys, wrong types, missing keys and out-of-range values all give a message naming the
 // file, line, column, key and what was expected, e.g.
-//   scenes/girder_b.yaml:12:5: key 'scene.tunnel.width': expected a positive number in metres, got "wide"
+//   scenes/girder_b.yaml:12:5: key 'scene.tunnel.width': expected a positive number in metres, got
+//   "wide"
 
 #include <cstdint>
 #include <limits>
@@ -142,8 +143,7 @@ ConfigNode read_section(const ConfigNode& root, const std::string& key,
                         const std::vector<std::string>& also_allowed = {});
 
 // Reads a list of numbers of fixed length from a node (used by MapReader::vec3 and friends).
-std::vector<double> read_numbers(const ConfigNode& node, const NumberRule& rule,
-                                 std::size_t count);
+std::vector<double> read_numbers(const ConfigNode& node, const NumberRule& rule, std::size_t count);
 
 // Parses "X,Y,Z" as given on a command line (no YAML); throws UsageError naming `option`.
 Vec3 parse_vec3_argument(const std::string& option, const std::string& text);

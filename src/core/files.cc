@@ -31,8 +31,9 @@ void ensure_directory(const std::string& dir) {
   }
 }
 
-void write_file_atomically(const std::string& path,
-                           const std::function<void(const std::string& temporary)>& write_temporary) {
+void write_file_atomically(
+    const std::string& path,
+    const std::function<void(const std::string& temporary)>& write_temporary) {
   static std::atomic<unsigned> counter{0};
   const fs::path target(path);
   const std::string temporary =
@@ -42,7 +43,8 @@ void write_file_atomically(const std::string& path,
   std::error_code ec;
   try {
     write_temporary(temporary);
-    if (!fs::is_regular_file(temporary, ec)) throw IoError(path + ": cannot write: nothing was written");
+    if (!fs::is_regular_file(temporary, ec))
+      throw IoError(path + ": cannot write: nothing was written");
     fs::rename(temporary, path, ec);
     if (ec) throw IoError(path + ": cannot write: " + ec.message());
   } catch (...) {
@@ -71,13 +73,16 @@ void prepare_output_folder(const std::string& dir, const std::vector<std::string
   std::error_code ec;
   auto remove = [&](const fs::path& file) {
     fs::remove(file, ec);
-    if (ec) throw IoError(file.string() + ": cannot remove the earlier run's file: " + ec.message());
+    if (ec)
+      throw IoError(file.string() + ": cannot remove the earlier run's file: " + ec.message());
   };
   for (const std::string& name : manifests) remove(fs::path(dir) / name);
   std::vector<std::string> prefixes = {kTemporaryPrefix};
   for (const std::string& name : outputs) {
-    if (!name.empty() && name.back() == '*') prefixes.push_back(name.substr(0, name.size() - 1));
-    else remove(fs::path(dir) / name);
+    if (!name.empty() && name.back() == '*')
+      prefixes.push_back(name.substr(0, name.size() - 1));
+    else
+      remove(fs::path(dir) / name);
   }
   std::vector<fs::path> matching;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
@@ -96,10 +101,12 @@ void require_readable_file(const std::string& path, const std::string& what) {
     throw MissingInputError(what + " '" + path + "' is a folder, not a file");
   }
   if (!fs::is_regular_file(path, ec)) {
-    throw MissingInputError(what + " '" + path + "' is not a regular file (a device, FIFO or socket)");
+    throw MissingInputError(what + " '" + path +
+                            "' is not a regular file (a device, FIFO or socket)");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw MissingInputError(what + " '" + path + "' cannot be opened: " + std::strerror(errno));
+  if (!in)
+    throw MissingInputError(what + " '" + path + "' cannot be opened: " + std::strerror(errno));
 }
 
 std::string read_text_file(const std::string& path, const std::string& what,
@@ -108,8 +115,8 @@ std::string read_text_file(const std::string& path, const std::string& what,
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > max_bytes) {
-    throw DataError(what + " '" + path + "' has " + std::to_string(size) +
-                    " bytes; the limit is " + std::to_string(max_bytes));
+    throw DataError(what + " '" + path + "' has " + std::to_string(size) + " bytes; the limit is " +
+                    std::to_string(max_bytes));
   }
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -13,8 +13,9 @@ void ensure_directory(const std::string& dir);
 // folder (named ".tmp-<pid>-<n>-<file name>", so a library that picks its format by extension
 // still sees it), which is renamed onto `path` only once it is whole. On any failure the
 // temporary is removed and IoError names `path`; a reader never sees a half-written file.
-void write_file_atomically(const std::string& path,
-                           const std::function<void(const std::string& temporary)>& write_temporary);
+void write_file_atomically(
+    const std::string& path,
+    const std::function<void(const std::string& temporary)>& write_temporary);
 // write_file_atomically with `content` as the bytes (text or binary).
 void write_text_file(const std::string& path, const std::string& content);
 // Before a command writes into `dir`: creates it, removes `manifests` (files written last, whose

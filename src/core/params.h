@@ -5,8 +5,8 @@
 //   template <typename Fields>
 //   void fields(Planes& p, Fields& f) {
 //     f.integer("min_inliers", p.min_inliers, NumberRule::positive_integer("pixels"));
-//     f.number("angle_threshold_deg", p.angle_threshold_deg, NumberRule::between(0.1, 45, "degrees"));
-//     f.section("area", p.area);  // a nested struct with its own fields()
+//     f.number("angle_threshold_deg", p.angle_threshold_deg, NumberRule::between(0.1, 45,
+//     "degrees")); f.section("area", p.area);  // a nested struct with its own fields()
 //     f.require(p.a <= p.b, "b", "a b of at least a");  // a rule across fields
 //   }
 //
@@ -99,7 +99,9 @@ class ParamsWriter {
  public:
   explicit ParamsWriter(YamlWriter& out) : out_(out) {}
 
-  void number(const std::string& key, double value, const NumberRule&) { out_.key(key).value(value); }
+  void number(const std::string& key, double value, const NumberRule&) {
+    out_.key(key).value(value);
+  }
   void integer(const std::string& key, int value, const NumberRule&) { out_.key(key).value(value); }
   void boolean(const std::string& key, bool value) { out_.key(key).value(value); }
   template <typename Enum>

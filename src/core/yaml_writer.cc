@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-
 namespace sfnn {
 
 struct YamlWriter::Impl {

@@ -1,8 +1,8 @@
 #include "detection/manhole_detector.h"
 
-#include <opencv2/core/utility.hpp>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <tuple>
 
@@ -10,12 +10,9 @@ namespace sfnn::detection {
 
 const char* to_string(ManholeStatus status) {
   switch (status) {
-    case ManholeStatus::kNone:
-      return "none";
-    case ManholeStatus::kCandidate:
-      return "candidate";
-    case ManholeStatus::kFound:
-      return "found";
+    case ManholeStatus::kNone: return "none";
+    case ManholeStatus::kCandidate: return "candidate";
+    case ManholeStatus::kFound: return "found";
   }
   return "?";
 }
@@ -280,8 +277,6 @@ ManholeDetection detect_manhole(const perception::PlaneFrame& frame,
   return best;
 }
 
-std::string opencv_version() {
-  return cv::getVersionString();
-}
+std::string opencv_version() { return cv::getVersionString(); }
 
 }  // namespace sfnn::detection

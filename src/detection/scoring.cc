@@ -155,8 +155,8 @@ Visibility visible_features(const sensor::Scan& ideal, const world::GroundTruth&
     measure_walls(ideal, walls_of_parts(truth), vis);
     vis.tunnel = true;
     for (int w = 0; w < kWalls; ++w) {
-      vis.tunnel = vis.tunnel && vis.wall_area[w] >= minimum.area &&
-                   vis.wall_pixels[w] >= minimum.pixels;
+      vis.tunnel =
+          vis.tunnel && vis.wall_area[w] >= minimum.area && vis.wall_pixels[w] >= minimum.pixels;
     }
   }
   const Vec3 eye = ideal.image.X_WC.translation();

@@ -18,10 +18,10 @@ namespace sfnn::detection {
 // the centre bound: 3 degrees turn a line by 0.1 m at 2 m, the middle of the camera's range, so
 // an axis or a plate normal off by more would put the template's far end outside the 0.1 m a
 // centre may be off by.
-constexpr double kMaxSizeError = 0.10;         // relative
-constexpr double kMaxCentreError = 0.10;       // m
-constexpr double kMaxAxisErrorDeg = 3.0;       // tunnel axis
-constexpr double kMaxNormalErrorDeg = 3.0;     // manhole plate normal
+constexpr double kMaxSizeError = 0.10;      // relative
+constexpr double kMaxCentreError = 0.10;    // m
+constexpr double kMaxAxisErrorDeg = 3.0;    // tunnel axis
+constexpr double kMaxNormalErrorDeg = 3.0;  // manhole plate normal
 
 struct TunnelScore {
   double width_error = 0.0;       // |w - w_gt| / w_gt, the pairs matched to the truth by direction
@@ -68,7 +68,7 @@ struct Visibility {
 // detector's minimum wall area (TunnelParams::min_wall_area) and perception's minimum plane
 // (PerceptionParams::Planes::min_inliers pixels).
 struct WallMinimum {
-  double area = 0.15;        // m^2
+  double area = 0.15;  // m^2
   std::size_t pixels = 1500;
 };
 

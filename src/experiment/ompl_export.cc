@@ -63,14 +63,15 @@ std::string ompl_benchmark_log(const RunConfig& config, const std::string& run_d
   log << "0 experiment properties\n";
   log << "Running on " << read_value(run, "host") << "\n";
   log << "Starting at " << read_value(run, "started_utc") << "\n";
-  log << "<<<|\n" << config.text << (config.text.empty() || config.text.back() == '\n' ? "" : "\n")
-      << "|>>>\n";
+  log << "<<<|\n"
+      << config.text << (config.text.empty() || config.text.back() == '\n' ? "" : "\n") << "|>>>\n";
   log << "<<<|\n" << read_value(run, "cpu") << "\n|>>>\n";
   log << config.seed << " is the random seed\n";
   log << "0 seconds per run\n";  // no time limit: a trial ends by scans, not time
   log << "0 MB per run\n";
   int runs = 0;
-  for (const TrialRecord& r : all) runs += r.map == map && r.variant == config.variants.front().name;
+  for (const TrialRecord& r : all)
+    runs += r.map == map && r.variant == config.variants.front().name;
   log << runs << " runs per planner\n";
   log << format_double(total) << " seconds spent to collect the data\n";
   log << "1 enum type\n";
@@ -101,9 +102,9 @@ std::string ompl_benchmark_log(const RunConfig& config, const std::string& run_d
 }
 
 std::vector<std::string> export_ompl(const std::string& run_dir, const std::string& out) {
-  const std::string source = read_text_file(run_dir + "/config_file.txt",
-                                            "run folder file (is " + run_dir +
-                                                " a folder of sfnn-bench run?)");
+  const std::string source =
+      read_text_file(run_dir + "/config_file.txt",
+                     "run folder file (is " + run_dir + " a folder of sfnn-bench run?)");
   const RunConfig config = load_run_config(source);
   if (config.text != read_text_file(run_dir + "/config.yaml", "run config")) {
     throw UsageError(source + " has changed since the run in " + run_dir + " was made");

@@ -53,7 +53,8 @@ render::SnapshotScene snapshot_scene(const LoadedScenario& loaded, const robot::
     scene.bodies.push_back(body);
   }
   // The camera's frustum to 0.6 m, in yellow.
-  for (const auto& line : render::frustum_lines(image.intrinsics, image.X_WC, 0.6, {255, 220, 40})) {
+  for (const auto& line :
+       render::frustum_lines(image.intrinsics, image.X_WC, 0.6, {255, 220, 40})) {
     scene.lines.push_back(line);
   }
   // Every fourth pixel of the scan, by plane (grey for none).
@@ -79,7 +80,8 @@ render::SnapshotScene snapshot_scene(const LoadedScenario& loaded, const robot::
     for (const double s : {0.0, 2.0}) {
       const Vec3 c = t.centre + s * t.axis;
       const Vec3 corners[4] = {c + w + h, c + w - h, c - w - h, c - w + h};
-      for (int i = 0; i < 4; ++i) scene.lines.push_back({corners[i], corners[(i + 1) % 4], {60, 230, 90}});
+      for (int i = 0; i < 4; ++i)
+        scene.lines.push_back({corners[i], corners[(i + 1) % 4], {60, 230, 90}});
     }
   }
   // The manhole's fitted ellipse, in cyan (a candidate in magenta).

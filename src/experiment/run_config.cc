@@ -54,7 +54,8 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
           const MapReader t(term_node);
           exploration::ObjectiveParams::Term term;
           term.objective = t.choice("objective", exploration::objective_names());
-          if (term.objective == "weighted") t.get("objective").fail("a weighted term cannot be weighted");
+          if (term.objective == "weighted")
+            t.get("objective").fail("a weighted term cannot be weighted");
           term.weight = t.number("weight", NumberRule::any());
           t.finish();
           terms.push_back(term);
@@ -78,7 +79,7 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
     map.get("baseline").fail_expected("the name of one of the run's strategies or variants");
   }
   const std::string snapshots = map.choice_or("snapshots", {"none", "last", "all"}, "none");
-  c.snapshots = snapshots == "all" ? Snapshots::kAll
+  c.snapshots = snapshots == "all"    ? Snapshots::kAll
                 : snapshots == "last" ? Snapshots::kLast
                                       : Snapshots::kNone;
   map.finish();
@@ -100,7 +101,8 @@ Scenario variant_scenario(const RunConfig& config, const MapEntry& map, const Sc
   if (s.exploration.objective == "weighted" && s.exploration.objectives.weighted.empty()) {
     throw DataError(config.source + ": variant '" + variant.name +
                     "' uses objective 'weighted' with no terms (expected weighted: "
-                    "[{objective: NAME, weight: W}, ...] in it or in " + map.scenario_file + ")");
+                    "[{objective: NAME, weight: W}, ...] in it or in " +
+                    map.scenario_file + ")");
   }
   return s;
 }

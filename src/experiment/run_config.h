@@ -31,11 +31,8 @@ struct Variant {
   std::optional<std::vector<exploration::ObjectiveParams::Term>> weighted;
   std::optional<double> map_resolution;
 
-  bool overrides_anything() const {
-    return delta_q_deg || objective || weighted || map_resolution;
-  }
+  bool overrides_anything() const { return delta_q_deg || objective || weighted || map_resolution; }
 };
-
 
 struct RunConfig {
   std::string source;  // the config file
@@ -44,7 +41,7 @@ struct RunConfig {
   std::uint64_t seed = 1;
   std::vector<MapEntry> maps;
   std::vector<Variant> variants;
-  std::string paper_table;  // the paper's values (results/paper_table2.csv), "" for none
+  std::string paper_table;        // the paper's values (results/paper_table2.csv), "" for none
   std::string baseline = "sfnn";  // table2.md tests every other variant against this one
   Snapshots snapshots = Snapshots::kNone;
 };

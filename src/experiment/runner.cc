@@ -19,13 +19,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/config.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
 #include "core/log.h"
 #include "core/threads.h"
 #include "core/timer.h"
-#include "core/config.h"
 #include "core/yaml_writer.h"
 #include "detection/manhole_detector.h"
 #include "experiment/scenario.h"
@@ -84,7 +84,8 @@ class Scenarios {
  public:
   explicit Scenarios(const RunConfig& config) : config_(config) {
     for (const MapEntry& entry : config.maps) {
-      base_.push_back(std::make_unique<LoadedScenario>(load_all(load_scenario(entry.scenario_file))));
+      base_.push_back(
+          std::make_unique<LoadedScenario>(load_all(load_scenario(entry.scenario_file))));
     }
     for (std::size_t m = 0; m < config.maps.size(); ++m) {
       for (std::size_t v = 0; v < config.variants.size(); ++v) {
@@ -231,7 +232,8 @@ TrialRecord record_of(const TrialRun& run, const MapEntry& entry, const std::str
 }
 
 // Prefixes every data row of a per-trial CSV with the trial's key.
-std::string keyed_rows(const std::string& csv, const std::string& key, bool header, const std::string& key_header) {
+std::string keyed_rows(const std::string& csv, const std::string& key, bool header,
+                       const std::string& key_header) {
   std::ostringstream out;
   const std::vector<std::string> lines = split(csv, '\n');
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -281,10 +283,14 @@ std::string utc_now() {
 
 // Every library whose code computes a result, with its version (the module that wraps it says it).
 std::vector<std::pair<std::string, std::string>> library_versions() {
-  return {{"embree", sensor::embree_version()},        {"bullet", robot::bullet_version()},
-          {"pcl", perception::pcl_version()},          {"opencv", detection::opencv_version()},
-          {"urdfdom", robot::urdfdom_version()},       {"yaml-cpp", yaml_cpp_version()},
-          {"eigen", eigen_version()},                  {"assimp", world::assimp_version()},
+  return {{"embree", sensor::embree_version()},
+          {"bullet", robot::bullet_version()},
+          {"pcl", perception::pcl_version()},
+          {"opencv", detection::opencv_version()},
+          {"urdfdom", robot::urdfdom_version()},
+          {"yaml-cpp", yaml_cpp_version()},
+          {"eigen", eigen_version()},
+          {"assimp", world::assimp_version()},
           {"osmesa", render::osmesa_version()}};
 }
 
@@ -321,18 +327,21 @@ void claim_folder(const RunConfig& config, const std::string& dir, bool resume) 
   const std::string file = dir + "/config.yaml";
   if (fs::exists(file)) {
     if (read_text_file(file, "run config") != config.text) {
-      throw UsageError(dir + " holds a run of another config (its config.yaml differs); give "
-                             "another --out");
+      throw UsageError(dir +
+                       " holds a run of another config (its config.yaml differs); give "
+                       "another --out");
     }
     if (!resume) {
-      throw UsageError(dir + " already holds this run; --resume finishes it, or give another --out");
+      throw UsageError(dir +
+                       " already holds this run; --resume finishes it, or give another --out");
     }
     return;
   }
   if (fs::exists(dir + "/trials")) {
     throw UsageError(dir + " holds trials of an unknown run (no config.yaml); give another --out");
   }
-  write_text_file(dir + "/config_file.txt", fs::absolute(config.source).lexically_normal().string());
+  write_text_file(dir + "/config_file.txt",
+                  fs::absolute(config.source).lexically_normal().string());
   write_text_file(file, config.text);  // last: the folder is claimed when it exists
 }
 
@@ -353,8 +362,8 @@ class Progress {
       const int filled = total_ > 0 ? width * done_ / total_ : width;
       std::string bar(static_cast<std::size_t>(filled), '#');
       bar.resize(width, '.');
-      std::snprintf(line, sizeof line, "\r[%s] %d/%d trials, %d running, %.0f s left   ", bar.c_str(),
-                    done_, total_, running_.load(), left);
+      std::snprintf(line, sizeof line, "\r[%s] %d/%d trials, %d running, %.0f s left   ",
+                    bar.c_str(), done_, total_, running_.load(), left);
       std::fputs(line, stderr);
       if (done_ == total_) std::fputs("\n", stderr);
     } else {
@@ -384,16 +393,17 @@ std::string TrialRecord::csv_header() {
 
 std::string TrialRecord::csv_row() const {
   std::ostringstream row;
-  row << map << ',' << paper_map << ',' << variant << ',' << strategy << ',' << start << ','
-      << seed << ',' << c_max << ',' << scans << ',' << scans_table2 << ',' << found << ',' << end
-      << ',' << false_detections << ',' << collisions << ','
+  row << map << ',' << paper_map << ',' << variant << ',' << strategy << ',' << start << ',' << seed
+      << ',' << c_max << ',' << scans << ',' << scans_table2 << ',' << found << ',' << end << ','
+      << false_detections << ',' << collisions << ','
       << (std::isfinite(min_distance) ? g(min_distance) : "") << ',' << join_degrees(q_start_deg);
   return row.str();
 }
 
 TrialRecord TrialRecord::from_csv_row(const std::string& row, const std::string& where) {
   const std::vector<std::string> c = split(row, ',');
-  if (c.size() != 15) throw DataError(where + ": expected 15 fields, got " + std::to_string(c.size()));
+  if (c.size() != 15)
+    throw DataError(where + ": expected 15 fields, got " + std::to_string(c.size()));
   try {
     TrialRecord r;
     r.map = c[0];
@@ -453,7 +463,8 @@ struct PaperValue {
   double sd = std::numeric_limits<double>::quiet_NaN();
 };
 
-std::map<std::pair<std::string, std::string>, PaperValue> read_paper_table(const std::string& file) {
+std::map<std::pair<std::string, std::string>, PaperValue> read_paper_table(
+    const std::string& file) {
   std::map<std::pair<std::string, std::string>, PaperValue> values;
   if (file.empty()) return values;
   const std::vector<std::string> lines = split(read_text_file(file, "paper table"), '\n');
@@ -468,7 +479,8 @@ std::map<std::pair<std::string, std::string>, PaperValue> read_paper_table(const
       if (!c[2].empty()) v.mean = std::stod(c[2]);
       if (!c[3].empty()) v.sd = std::stod(c[3]);
     } catch (const std::logic_error&) {
-      throw DataError(file + ":" + std::to_string(i + 1) + ": mean and sd must be numbers or empty");
+      throw DataError(file + ":" + std::to_string(i + 1) +
+                      ": mean and sd must be numbers or empty");
     }
     values[{c[0], c[1]}] = v;
   }
@@ -543,7 +555,8 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
   md << "Mean (SD) of the scans per trial, as the paper's Table II counts them: the start scan is "
         "scan 1, and a trial that does not find the tunnel or manhole (in c_max scans, or "
         "ending early with no candidate left) is recorded as c_max. Ours over the starts of "
-        "each map (the same starts for every strategy); the paper's in the row below each strategy it "
+        "each map (the same starts for every strategy); the paper's in the row below each strategy "
+        "it "
         "ran, N/A on the maps it did not run it on. Seed "
      << config.seed << ", " << records.size() << " trials.\n\n";
   md << "| strategy |";
@@ -566,8 +579,8 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
         found += r->end == "found";
       }
       const Summary s = summarise(scans);
-      md << ' ' << (rows.empty() ? std::string("-") : mean_sd(s.mean, s.sd)) << ", found "
-         << found << "/" << rows.size() << " |";
+      md << ' ' << (rows.empty() ? std::string("-") : mean_sd(s.mean, s.sd)) << ", found " << found
+         << "/" << rows.size() << " |";
     }
     // The paper's row, for the strategies it ran (N/A on the maps it did not run them on).
     std::vector<std::string> cells;
@@ -646,8 +659,8 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
       for (std::size_t v = 0; v < config.variants.size(); ++v, ++index) {
         if (index % options.shards != options.shard) continue;
         ++total;
-        const std::string folder = trial_dir(dir, scenarios.base(m).scenario.name,
-                                             config.variants[v].name, k);
+        const std::string folder =
+            trial_dir(dir, scenarios.base(m).scenario.name, config.variants[v].name, k);
         if (options.resume && fs::exists(folder + "/record.csv")) continue;
         tasks.push_back({index, static_cast<int>(m), k, static_cast<int>(v)});
       }
@@ -661,8 +674,8 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
   parallel_for(static_cast<int>(tasks.size()), threads, [&](int i, int worker) {
     const TrialTask& task = tasks[static_cast<std::size_t>(i)];
     const Variant& variant = config.variants[static_cast<std::size_t>(task.variant)];
-    const LoadedScenario& loaded = scenarios.arm(static_cast<std::size_t>(task.map),
-                                                 static_cast<std::size_t>(task.variant));
+    const LoadedScenario& loaded =
+        scenarios.arm(static_cast<std::size_t>(task.map), static_cast<std::size_t>(task.variant));
     auto& mine = workspaces[static_cast<std::size_t>(worker)];
     auto& workspace = mine[&loaded];
     if (!workspace) workspace = std::make_unique<TrialWorkspace>(loaded, 1);
@@ -673,14 +686,15 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
     trial_options.out_dir = folder;
     trial_options.variant = variant.name;
     trial_options.snapshots = snapshots;
-    const TrialRun run = run_trial(loaded, *workspace, variant.strategy, task.start,
-                                   starts[static_cast<std::size_t>(task.map)]
-                                         [static_cast<std::size_t>(task.start)],
-                                   config.seed, trial_options);
+    const TrialRun run =
+        run_trial(loaded, *workspace, variant.strategy, task.start,
+                  starts[static_cast<std::size_t>(task.map)][static_cast<std::size_t>(task.start)],
+                  config.seed, trial_options);
     write_trial(run, loaded, folder);
-    const TrialRecord record = record_of(run, config.maps[static_cast<std::size_t>(task.map)],
-                                         variant.name, loaded);
-    write_text_file(folder + "/record.csv", TrialRecord::csv_header() + "\n" + record.csv_row() + "\n");
+    const TrialRecord record =
+        record_of(run, config.maps[static_cast<std::size_t>(task.map)], variant.name, loaded);
+    write_text_file(folder + "/record.csv",
+                    TrialRecord::csv_header() + "\n" + record.csv_row() + "\n");
     progress.finished(record);
   });
 

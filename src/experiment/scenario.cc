@@ -80,8 +80,8 @@ Scenario read_scenario(const ConfigNode& root) {
     const MapReader sensor(*sensor_node);
     s.camera_file = sensor.file_or("camera", "camera config");
     if (const auto noise = sensor.find("noise")) s.noise = read_noise(*noise);
-    s.encoder_error_deg = sensor.number_or(
-        "encoder_error_deg", NumberRule::between(0, 10, "degrees"), 0.0);
+    s.encoder_error_deg =
+        sensor.number_or("encoder_error_deg", NumberRule::between(0, 10, "degrees"), 0.0);
     sensor.finish();
   }
   s.perception_file = map.file_or("perception", "perception config");
@@ -114,7 +114,8 @@ Scenario read_scenario(const ConfigNode& root) {
     sp.clearance = m.number_or("clearance", NumberRule::between(0, 0.5, "metres"), sp.clearance);
     sp.camera_inside =
         m.number_or("camera_inside", NumberRule::between(0, 2, "metres"), sp.camera_inside);
-    sp.max_draws = m.int_value_or("max_draws", NumberRule::between(1, 10000000, "draws"), sp.max_draws);
+    sp.max_draws =
+        m.int_value_or("max_draws", NumberRule::between(1, 10000000, "draws"), sp.max_draws);
     m.finish();
     s.sampler = sp;
   } else {
@@ -132,12 +133,11 @@ Scenario load_scenario(const std::string& path) {
 LoadedScenario load_all(const Scenario& scenario) {
   world::Scene scene = world::load_scene(scenario.scene_file);
   robot::RobotModel model = robot::load_robot(scenario.urdf, scenario.robot_config);
-  const world::BaseSite& site = scenario.base.empty()
-                                    ? (scene.bases.empty() ? throw DataError(
-                                                                 scenario.source +
-                                                                 ": the scene has no base site")
-                                                           : scene.bases.front())
-                                    : scene.base(scenario.base);
+  const world::BaseSite& site =
+      scenario.base.empty()
+          ? (scene.bases.empty() ? throw DataError(scenario.source + ": the scene has no base site")
+                                 : scene.bases.front())
+          : scene.base(scenario.base);
   const Pose X_WB = robot::attach_base(site);
   try {  // checked before any trial allocates it
     mapping::grid_geometry(scene.mesh.bounds(), scenario.map);
@@ -151,20 +151,19 @@ LoadedScenario load_all(const Scenario& scenario) {
       throw DataError(scenario.source + ": start_poses[" + std::to_string(i) + "]: " + problem);
     }
   }
-  LoadedScenario loaded{scenario,
-                        std::move(scene),
-                        std::move(model),
-                        scenario.camera_file.empty()
-                            ? sensor::Intrinsics::structure_sensor()
-                            : sensor::load_intrinsics(scenario.camera_file),
-                        scenario.perception_file.empty()
-                            ? perception::PerceptionParams{}
-                            : perception::load_perception_params(scenario.perception_file),
-                        scenario.detection_file.empty()
-                            ? detection::DetectionParams{}
-                            : detection::load_detection_params(scenario.detection_file),
-                        X_WB,
-                        std::make_shared<PriorTruth>()};
+  LoadedScenario loaded{
+      scenario,
+      std::move(scene),
+      std::move(model),
+      scenario.camera_file.empty() ? sensor::Intrinsics::structure_sensor()
+                                   : sensor::load_intrinsics(scenario.camera_file),
+      scenario.perception_file.empty()
+          ? perception::PerceptionParams{}
+          : perception::load_perception_params(scenario.perception_file),
+      scenario.detection_file.empty() ? detection::DetectionParams{}
+                                      : detection::load_detection_params(scenario.detection_file),
+      X_WB,
+      std::make_shared<PriorTruth>()};
   loaded.scenario.base = site.name;
   return loaded;
 }
@@ -181,8 +180,8 @@ std::string part_name(const world::GroundTruth& truth, int id) {
 robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
   const Scenario& s = loaded.scenario;
   if (index < 0 || index >= s.start_count()) {
-    throw UsageError("start " + std::to_string(index) + ": scenario '" + s.name + "' has starts 0 to " +
-                     std::to_string(s.start_count() - 1));
+    throw UsageError("start " + std::to_string(index) + ": scenario '" + s.name +
+                     "' has starts 0 to " + std::to_string(s.start_count() - 1));
   }
   if (!s.sampler) return robot::q_from_degrees(s.start_poses_deg[static_cast<std::size_t>(index)]);
 
@@ -213,7 +212,8 @@ robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
   }
   const auto moving_clearance = [&stationary](const robot::CollisionReport& r) {
     for (const robot::Proximity& p : r.near) {  // nearest first
-      if (p.link_b == robot::Proximity::kScene && stationary[static_cast<std::size_t>(p.link_a)]) continue;
+      if (p.link_b == robot::Proximity::kScene && stationary[static_cast<std::size_t>(p.link_a)])
+        continue;
       return p.distance;
     }
     return std::numeric_limits<double>::infinity();
@@ -253,8 +253,8 @@ robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
                   " with the feature already in view; the rest outside the joint limits)");
 }
 
-std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label,
-                            int start_index, std::uint64_t run_seed) {
+std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label, int start_index,
+                            std::uint64_t run_seed) {
   return stream_seed(run_seed, Stream::kStrategy,
                      StreamKey(loaded.scene.name).trial(loaded.scenario.base, start_index, label));
 }
@@ -288,8 +288,8 @@ exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::str
                                          const mapping::CellIndex& c) {
     std::call_once(truth->once, [&] {
       truth->grid = grid;
-      truth->steel = std::make_unique<world::MeshCells>(scene->scene.mesh, grid.origin, grid.cell,
-                                                        grid.dims);
+      truth->steel =
+          std::make_unique<world::MeshCells>(scene->scene.mesh, grid.origin, grid.cell, grid.dims);
       truth->walls = std::make_unique<world::TunnelWalls>(scene->scene.truth);
     });
     if (truth->grid.cell != map.resolution() || truth->grid.dims != map.dims()) {

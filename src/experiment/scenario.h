@@ -30,9 +30,9 @@ namespace sfnn::experiment {
 // no key feature (one the scenario stops on) from the pose on the ideal render.
 struct StartSampler {
   int count = 20;
-  double clearance = 0.02;      // m
-  double camera_inside = 0.1;   // m
-  int max_draws = 20000;        // per pose, before giving up
+  double clearance = 0.02;     // m
+  double camera_inside = 0.1;  // m
+  int max_draws = 20000;       // per pose, before giving up
 };
 
 struct Scenario {
@@ -50,9 +50,9 @@ struct Scenario {
   std::string perception_file;     // "" for the built-in defaults
   std::string detection_file;
   mapping::MapParams map;
-  double start_margin = 0.0;                      // prior free: the start body grown by this, m
+  double start_margin = 0.0;        // prior free: the start body grown by this, m
   bool swept_from_default = false;  // prior free: the body's sweep from its default pose
-  std::vector<Eigen::AlignedBox3d> free_boxes;    // prior free: boxes, world frame
+  std::vector<Eigen::AlignedBox3d> free_boxes;  // prior free: boxes, world frame
   exploration::ExplorationParams exploration;
   std::vector<std::vector<double>> start_poses_deg;  // listed, or
   std::optional<StartSampler> sampler;               // drawn
@@ -91,8 +91,8 @@ robot::JointVector start_pose(const LoadedScenario& loaded, int index);
 
 // The seed of a trial's strategy draws (RAND's choices, the sampler's poses); `label` is the
 // strategy's or variant's name.
-std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label,
-                            int start_index, std::uint64_t run_seed);
+std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label, int start_index,
+                            std::uint64_t run_seed);
 
 // A trial's setup from the scenario for `strategy` from start `start_index` at `q_start`. The
 // setup refers to `loaded`, which must outlive it.

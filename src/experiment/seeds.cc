@@ -6,16 +6,11 @@ namespace sfnn::experiment {
 
 const char* to_string(Stream stream) {
   switch (stream) {
-    case Stream::kSensorNoise:
-      return "sensor_noise";
-    case Stream::kViewSample:
-      return "view_sample";
-    case Stream::kStartPose:
-      return "start_pose";
-    case Stream::kStrategy:
-      return "strategy";
-    case Stream::kEncoder:
-      return "encoder";
+    case Stream::kSensorNoise: return "sensor_noise";
+    case Stream::kViewSample: return "view_sample";
+    case Stream::kStartPose: return "start_pose";
+    case Stream::kStrategy: return "strategy";
+    case Stream::kEncoder: return "encoder";
   }
   return "?";
 }

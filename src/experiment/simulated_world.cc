@@ -8,8 +8,8 @@ namespace sfnn::experiment {
 
 SimulatedWorld::SimulatedWorld(const LoadedScenario& loaded, const sensor::RayCaster& caster,
                                robot::CollisionWorld& audit, const robot::JointVector& start,
-                               const std::string& strategy, int start_index,
-                               std::uint64_t run_seed, int threads)
+                               const std::string& strategy, int start_index, std::uint64_t run_seed,
+                               int threads)
     : loaded_(loaded),
       caster_(caster),
       audit_(audit),
@@ -38,8 +38,7 @@ robot::JointVector SimulatedWorld::executed_pose(const robot::JointVector& comma
 void SimulatedWorld::move(const robot::JointVector& /*from*/, const robot::JointVector& to) {
   // The joints go from where they really are to the commanded pose, reached within the error.
   const robot::JointVector target = executed_pose(to, moves_made_++);
-  const robot::SweepReport sweep =
-      audit_.check_motion(loaded_.X_WB, executed_, target - executed_);
+  const robot::SweepReport sweep = audit_.check_motion(loaded_.X_WB, executed_, target - executed_);
   MoveAudit a;
   a.to_scan = static_cast<int>(truths_.size());
   a.collision = !sweep.collision_free();
@@ -62,11 +61,11 @@ sensor::DepthImage SimulatedWorld::scan(const robot::JointVector& /*q*/, int sca
   // The start scan is the same for every strategy from a start, so paired comparisons begin
   // from the same image; later scans draw from the strategy's own stream.
   const std::string owner = scan == 0 ? std::string() : strategy_;
-  loaded_.scenario.noise->apply(
-      measured_, stream_seed(run_seed_, Stream::kSensorNoise,
-                             StreamKey(loaded_.scene.name)
-                                 .trial(loaded_.scenario.base, start_index_, owner)
-                                 .scan(scan)));
+  loaded_.scenario.noise->apply(measured_,
+                                stream_seed(run_seed_, Stream::kSensorNoise,
+                                            StreamKey(loaded_.scene.name)
+                                                .trial(loaded_.scenario.base, start_index_, owner)
+                                                .scan(scan)));
   return measured_.image;
 }
 
@@ -77,8 +76,8 @@ void SimulatedWorld::observed(int scan, const perception::PlaneFrame& frame,
   t.score = score_view(ideal_, loaded_.scene, found, minimum_);
   t.tunnel_correct = t.score.tunnel_correct(found);
   t.manhole_correct = t.score.manhole_correct(found);
-  t.false_detection = (found.tunnel.found && !t.tunnel_correct) ||
-                      (found.manhole.found() && !t.manhole_correct);
+  t.false_detection =
+      (found.tunnel.found && !t.tunnel_correct) || (found.manhole.found() && !t.manhole_correct);
   truths_.push_back(t);
 }
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "exploration/trial.h"
 #include "experiment/scenario.h"
 #include "experiment/view_pipeline.h"
+#include "exploration/trial.h"
 #include "robot/collision/collision_world.h"
 #include "sensor/ray_caster.h"
 
@@ -20,7 +20,7 @@ namespace sfnn::experiment {
 
 // One executed motion as the audit saw it.
 struct MoveAudit {
-  int to_scan = 0;            // the scan taken after it
+  int to_scan = 0;  // the scan taken after it
   bool collision = false;
   double min_distance = 0.0;  // over the motion, m (< 0: the deepest penetration)
   std::string contact;        // the first contact, described; "" when free

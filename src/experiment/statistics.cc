@@ -71,7 +71,8 @@ SignedRankTest wilcoxon_signed_rank(const std::vector<double>& x, const std::vec
   ways[0] = 1.0;
   int reach = 0;
   for (const int r : rank2) {
-    for (int s = reach; s >= 0; --s) ways[static_cast<std::size_t>(s + r)] += ways[static_cast<std::size_t>(s)];
+    for (int s = reach; s >= 0; --s)
+      ways[static_cast<std::size_t>(s + r)] += ways[static_cast<std::size_t>(s)];
     reach += r;
   }
   const double all = std::pow(2.0, static_cast<double>(d.size()));

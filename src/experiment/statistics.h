@@ -31,9 +31,9 @@ double quantile_of_sorted(const std::vector<double>& sorted, double q);
 // the ranks of the positive ones. The two-sided p-value is exact: the share of the 2^n sign
 // assignments of those ranks whose W+ lies at least as far from its mean n(n+1)/4.
 struct SignedRankTest {
-  int n = 0;             // non-zero differences
-  double w_plus = 0.0;   // sum of the ranks of the positive differences
-  double p = 1.0;        // two-sided; 1 when every difference is zero
+  int n = 0;            // non-zero differences
+  double w_plus = 0.0;  // sum of the ranks of the positive differences
+  double p = 1.0;       // two-sided; 1 when every difference is zero
 };
 SignedRankTest wilcoxon_signed_rank(const std::vector<double>& x, const std::vector<double>& y);
 

@@ -27,10 +27,12 @@ std::vector<std::string> split(const std::string& text, char by) {
 // The trials.csv rows of a run folder.
 std::vector<TrialRecord> trial_rows(const std::string& dir) {
   std::vector<TrialRecord> rows;
-  const std::vector<std::string> lines = split(read_text_file(dir + "/trials.csv", "trials table"), '\n');
+  const std::vector<std::string> lines =
+      split(read_text_file(dir + "/trials.csv", "trials table"), '\n');
   for (std::size_t i = 1; i < lines.size(); ++i) {
     if (!lines[i].empty()) {
-      rows.push_back(TrialRecord::from_csv_row(lines[i], dir + "/trials.csv:" + std::to_string(i + 1)));
+      rows.push_back(
+          TrialRecord::from_csv_row(lines[i], dir + "/trials.csv:" + std::to_string(i + 1)));
     }
   }
   return rows;
@@ -43,7 +45,8 @@ bool selected(const std::vector<std::string>& maps, const std::string& map) {
 // Mean milliseconds of a step (all stages) over timing.csv rows of the selection.
 double step_ms(const std::string& dir, const std::vector<std::string>& maps,
                const std::string& strategy, int* steps) {
-  const std::vector<std::string> lines = split(read_text_file(dir + "/timing.csv", "run timing"), '\n');
+  const std::vector<std::string> lines =
+      split(read_text_file(dir + "/timing.csv", "run timing"), '\n');
   double total = 0.0;
   *steps = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -78,7 +81,8 @@ double metric_of(const std::string& metric, const std::vector<TrialRecord>& rows
     if (metric == "success_rate") sum += r->end == "found";
     if (metric == "mean_scans") sum += r->scans_table2;
   }
-  if (metric == "success_rate" || metric == "mean_scans") return sum / static_cast<double>(chosen.size());
+  if (metric == "success_rate" || metric == "mean_scans")
+    return sum / static_cast<double>(chosen.size());
   if (metric == "step_ms") {
     int steps = 0;
     return step_ms(dir, maps, strategy, &steps);

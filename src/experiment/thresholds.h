@@ -39,7 +39,7 @@ struct Threshold {
   std::optional<double> min;
   std::optional<double> max;
   std::string at_most_strategy;  // compare against this strategy's value
-  double margin = 0.0;  // added to the other strategy's value; negative demands a lead
+  double margin = 0.0;           // added to the other strategy's value; negative demands a lead
 };
 
 std::vector<Threshold> load_thresholds(const std::string& path);

@@ -41,12 +41,9 @@ const char* tunnel_status(const detection::FrameDetection& found) {
 
 const char* to_string(Snapshots snapshots) {
   switch (snapshots) {
-    case Snapshots::kNone:
-      return "none";
-    case Snapshots::kLast:
-      return "last";
-    case Snapshots::kAll:
-      return "all";
+    case Snapshots::kNone: return "none";
+    case Snapshots::kLast: return "last";
+    case Snapshots::kAll: return "all";
   }
   return "?";
 }
@@ -81,8 +78,8 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
                    std::uint64_t run_seed, const TrialRunOptions& options) {
   const std::string label = options.variant.empty() ? strategy : options.variant;
   if (!options.out_dir.empty()) prepare_trial_folder(options.out_dir);
-  SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, label, start,
-                       run_seed, options.threads);
+  SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, label, start, run_seed,
+                       options.threads);
   // Snapshots: every scan's (all) or the last one's (last, kept until the trial ends).
   std::vector<render::FilmstripFrame> film;
   std::optional<render::FilmstripFrame> last;
@@ -102,7 +99,8 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
                 std::to_string(frame.planes.size()) + " planes";
     return f;
   };
-  if (options.keep_scans || options.snapshots != Snapshots::kNone) ensure_directory(options.out_dir);
+  if (options.keep_scans || options.snapshots != Snapshots::kNone)
+    ensure_directory(options.out_dir);
   world.on_scan = [&](int scan, const sensor::Scan& /*ideal*/, const sensor::Scan& measured,
                       const perception::PlaneFrame& frame, const detection::FrameDetection& found) {
     if (options.keep_scans) {
@@ -113,7 +111,8 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
                                       base + "_depth_preview.png");
       write_planes_png(measured.image, frame, found, base + "_planes.png");
     }
-    if (options.snapshots == Snapshots::kAll) film.push_back(snapshot(scan, measured, frame, found));
+    if (options.snapshots == Snapshots::kAll)
+      film.push_back(snapshot(scan, measured, frame, found));
     if (options.snapshots == Snapshots::kLast) last = snapshot(scan, measured, frame, found);
   };
   exploration::TrialSetup setup =
@@ -139,11 +138,12 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
   }
   if (last) film.push_back(std::move(*last));
   for (std::size_t i = 0; i < film.size(); ++i) {
-    const int scan = options.snapshots == Snapshots::kLast ? run.result.scans - 1 : static_cast<int>(i);
-    render::write_rgb_png(film[i].snapshot, film[i].snapshot_width, film[i].snapshot_height,
-                          {run.scenario + " " + label + " start " + std::to_string(start),
-                           film[i].caption},
-                          path_in(options.out_dir, "snapshot_" + scan_name(scan).substr(5) + ".png"));
+    const int scan =
+        options.snapshots == Snapshots::kLast ? run.result.scans - 1 : static_cast<int>(i);
+    render::write_rgb_png(
+        film[i].snapshot, film[i].snapshot_width, film[i].snapshot_height,
+        {run.scenario + " " + label + " start " + std::to_string(start), film[i].caption},
+        path_in(options.out_dir, "snapshot_" + scan_name(scan).substr(5) + ".png"));
   }
   if (!film.empty()) {
     const auto& k = loaded.intrinsics;
@@ -180,9 +180,9 @@ std::string steps_csv(const TrialRun& run) {
     }
     csv << ',' << (move ? std::to_string(move->collision) : "") << ','
         << (move ? g(move->min_distance) : "");
-    const ScanTruth* truth =
-        s.scan < static_cast<int>(run.truths.size()) ? &run.truths[static_cast<std::size_t>(s.scan)]
-                                                     : nullptr;
+    const ScanTruth* truth = s.scan < static_cast<int>(run.truths.size())
+                                 ? &run.truths[static_cast<std::size_t>(s.scan)]
+                                 : nullptr;
     if (truth) {
       csv << ',' << truth->score.visibility.tunnel << ',' << truth->tunnel_correct << ','
           << (truth->score.visibility.manhole >= 0) << ',' << truth->manhole_correct;
@@ -203,8 +203,9 @@ std::string candidates_csv(const TrialRun& run) {
   const auto rows = [&csv](int scan, const std::vector<exploration::Candidate>& candidates) {
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       const exploration::Candidate& c = candidates[i];
-      csv << scan << ',' << i << ',' << c.around << ',' << (c.joint >= 0 ? std::to_string(c.joint + 1) : "")
-          << ',' << (c.joint >= 0 ? std::to_string(c.sign) : "");
+      csv << scan << ',' << i << ',' << c.around << ','
+          << (c.joint >= 0 ? std::to_string(c.joint + 1) : "") << ','
+          << (c.joint >= 0 ? std::to_string(c.sign) : "");
       for (const double d : robot::q_to_degrees(c.q)) csv << ',' << g(d);
       csv << ',' << g(c.objective) << ',' << g(c.gain) << ',' << exploration::to_string(c.verdict)
           << ',' << c.motion_checked << '\n';
@@ -271,8 +272,8 @@ std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
     const ScanTruth& t = run.truths[i];
     const bool visible = (s.stop_on.tunnel && t.score.visibility.tunnel) ||
                          (s.stop_on.manhole && t.score.visibility.manhole >= 0);
-    const bool correct = (s.stop_on.tunnel && t.tunnel_correct) ||
-                         (s.stop_on.manhole && t.manhole_correct);
+    const bool correct =
+        (s.stop_on.tunnel && t.tunnel_correct) || (s.stop_on.manhole && t.manhole_correct);
     if (visible && first_visible < 0) first_visible = static_cast<int>(i);
     if (correct && first_correct < 0) first_correct = static_cast<int>(i);
   }

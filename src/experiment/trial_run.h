@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "exploration/trial.h"
 #include "experiment/scenario.h"
 #include "experiment/simulated_world.h"
+#include "exploration/trial.h"
 #include "mapping/occupancy_map.h"
 #include "perception/perception.h"
 #include "robot/collision/collision_world.h"
@@ -29,7 +29,7 @@ struct TrialRunOptions {
   bool keep_scans = false;  // each scan's depth, preview and planes pictures
   bool save_map = false;    // the final map as PLY (occupied cells and the unknown frontier)
   Snapshots snapshots = Snapshots::kNone;
-  std::string out_dir;      // where the pictures and the map go
+  std::string out_dir;  // where the pictures and the map go
   int threads = 0;
 };
 
@@ -38,7 +38,7 @@ struct TrialRun {
   std::string scene;
   std::string strategy;
   std::string variant;  // the name it ran under
-  int start = -1;  // index, -1 for a pose given directly
+  int start = -1;       // index, -1 for a pose given directly
   robot::JointVector q_start;
   std::uint64_t seed = 1;
   exploration::TrialResult result;

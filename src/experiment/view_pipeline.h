@@ -41,8 +41,7 @@ detection::WallMinimum wall_minimum(const perception::PerceptionParams& percepti
 // Scores `found` against the scene's truth; visibility is judged on `ideal`, the noise-free
 // render of the same view.
 ViewScore score_view(const sensor::Scan& ideal, const world::Scene& scene,
-                     const detection::FrameDetection& found,
-                     const detection::WallMinimum& minimum);
+                     const detection::FrameDetection& found, const detection::WallMinimum& minimum);
 
 struct ViewResult {
   sensor::Scan ideal;     // the render: noise-free depth and the ground-truth channels

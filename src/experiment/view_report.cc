@@ -201,7 +201,9 @@ std::string detection_yaml(const ViewProvenance& provenance, const world::Scene&
 void write_view_report(const ViewProvenance& provenance, const world::Scene& scene,
                        const ViewResult& view, const std::string& dir) {
   prepare_output_folder(dir, {"detection.yaml"}, {"planes.csv", "planes.png", "timing.yaml"});
-  const auto path = [&dir](const char* name) { return (std::filesystem::path(dir) / name).string(); };
+  const auto path = [&dir](const char* name) {
+    return (std::filesystem::path(dir) / name).string();
+  };
   write_text_file(path("planes.csv"), planes_csv(view.frame));
   write_planes_png(view.measured.image, view.frame, view.found, path("planes.png"));
   write_text_file(path("timing.yaml"), timing_yaml(view));

@@ -16,7 +16,7 @@ struct ViewProvenance {
   std::string q_deg;  // the robot's joint angles as given, when it is
   std::string noise;  // the noise model's name
   std::uint64_t seed = 0;
-  std::string sweep;      // the sweep folder a replayed view comes from, "" otherwise
+  std::string sweep;       // the sweep folder a replayed view comes from, "" otherwise
   std::int64_t view = -1;  // its view index
 };
 

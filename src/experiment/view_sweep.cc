@@ -21,9 +21,7 @@ std::string g(double value) { return format_significant(value); }
 
 // A value for a CSV cell, or "" when `present` is false.
 std::string cell(bool present, double value) { return present ? g(value) : ""; }
-std::string cell(bool present, std::int64_t value) {
-  return present ? std::to_string(value) : "";
-}
+std::string cell(bool present, std::int64_t value) { return present ? std::to_string(value) : ""; }
 
 }  // namespace
 
@@ -35,7 +33,8 @@ std::string SweepSettings::check() const {
   if (!(max_pitch_deg >= 0.0 && max_pitch_deg <= 89.0)) {
     return "--max-pitch-deg must be a number of degrees from 0 to 89";
   }
-  if (!(margin > 0.0) || !std::isfinite(margin)) return "--margin must be a positive number of metres";
+  if (!(margin > 0.0) || !std::isfinite(margin))
+    return "--margin must be a positive number of metres";
   return "";
 }
 
@@ -125,8 +124,7 @@ SweepResult run_sweep(const world::Scene& scene, const SweepSettings& settings) 
     result.manhole.visible += s.visibility.manhole >= 0;
     if (v.found.tunnel.found) {
       ++result.tunnel.found;
-      s.tunnel_correct(v.found) ? ++result.tunnel.true_positives
-                                : ++result.tunnel.false_positives;
+      s.tunnel_correct(v.found) ? ++result.tunnel.true_positives : ++result.tunnel.false_positives;
       if (s.tunnel_correct(v.found) && s.visibility.tunnel) ++result.tunnel.visible_found_correct;
     }
     if (v.found.manhole.found()) {
@@ -135,7 +133,8 @@ SweepResult run_sweep(const world::Scene& scene, const SweepSettings& settings) 
       correct ? ++result.manhole.true_positives : ++result.manhole.false_positives;
       // Recall counts a correct detection of a manhole that the view shows.
       const int matched = s.manhole.manhole;
-      if (correct && matched >= 0 && s.visibility.manhole_in_view[static_cast<std::size_t>(matched)])
+      if (correct && matched >= 0 &&
+          s.visibility.manhole_in_view[static_cast<std::size_t>(matched)])
         ++result.manhole.visible_found_correct;
     } else if (v.found.manhole.has_centre()) {
       ++result.manhole_candidates;
@@ -260,8 +259,9 @@ std::string timing_csv(const SweepResult& result) {
 
 std::string sweep_yaml(const SweepSettings& settings, const SweepResult& result) {
   YamlWriter out;
-  out.comment("Settings of a detect-sweep run (`detect --sweep DIR --view K` replays view K) "
-              "and its tallies");
+  out.comment(
+      "Settings of a detect-sweep run (`detect --sweep DIR --view K` replays view K) "
+      "and its tallies");
   out.begin_map().key("detect_sweep").begin_map();
   out.key("scene").value(result.scene).key("scene_file").value(settings.scene_file);
   out.key("views").value(settings.views);

@@ -24,18 +24,17 @@ std::string ExplorationParams::check() const {
 ExplorationParams read_exploration_params(const ConfigNode& node) {
   const MapReader map(node);
   ExplorationParams p;
-  p.delta_q_deg = map.number_or("delta_q_deg", NumberRule::between(0.1, 90, "degrees"),
-                                p.delta_q_deg);
-  p.merge_planes =
-      map.choice_or("plane_set", {"latest", "merged"}, p.merge_planes ? "merged" : "latest") ==
-      "merged";
+  p.delta_q_deg =
+      map.number_or("delta_q_deg", NumberRule::between(0.1, 90, "degrees"), p.delta_q_deg);
+  p.merge_planes = map.choice_or("plane_set", {"latest", "merged"},
+                                 p.merge_planes ? "merged" : "latest") == "merged";
   p.objective = map.choice_or("objective", objective_names(), p.objective);
   if (const auto safety = map.find("safety")) {
     const MapReader s(*safety);
-    p.safety.cell_margin = s.number_or("cell_margin", NumberRule::between(0, 0.5, "metres"),
-                                       p.safety.cell_margin);
-    p.safety.self_margin = s.number_or("self_margin", NumberRule::between(0, 0.1, "metres"),
-                                       p.safety.self_margin);
+    p.safety.cell_margin =
+        s.number_or("cell_margin", NumberRule::between(0, 0.5, "metres"), p.safety.cell_margin);
+    p.safety.self_margin =
+        s.number_or("self_margin", NumberRule::between(0, 0.1, "metres"), p.safety.self_margin);
     p.safety.self_collision = s.boolean_or("self_collision", p.safety.self_collision);
     s.finish();
   }
@@ -53,7 +52,8 @@ ExplorationParams read_exploration_params(const ConfigNode& node) {
     if (const auto weighted = o.find("weighted")) {
       const MapReader w(*weighted);
       p.objectives.weighted.clear();
-      for (const ConfigNode& term_node : w.get("terms", "a list of {objective, weight}").elements()) {
+      for (const ConfigNode& term_node :
+           w.get("terms", "a list of {objective, weight}").elements()) {
         const MapReader t(term_node);
         ObjectiveParams::Term term;
         std::vector<std::string> names = objective_names();
@@ -69,20 +69,23 @@ ExplorationParams read_exploration_params(const ConfigNode& node) {
   }
   if (const auto gain = map.find("gain")) {
     const MapReader g(*gain);
-    p.gain.ray_stride = g.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.gain.ray_stride);
+    p.gain.ray_stride =
+        g.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.gain.ray_stride);
     p.gain.min_gain_fraction = g.number_or(
         "min_gain_fraction", NumberRule::between(0, 1, "a fraction"), p.gain.min_gain_fraction);
     g.finish();
   }
   if (const auto nbv = map.find("sampled_nbv")) {
     const MapReader s(*nbv);
-    p.sampled_nbv.samples = s.int_value_or(
-        "samples", NumberRule::between(1, 100000, "poses"), p.sampled_nbv.samples);
+    p.sampled_nbv.samples =
+        s.int_value_or("samples", NumberRule::between(1, 100000, "poses"), p.sampled_nbv.samples);
     s.finish();
   }
   if (p.objective == "weighted" && p.objectives.weighted.empty()) {
-    map.get("objective").fail("objective 'weighted' needs objectives: weighted: terms: "
-                              "[{objective: NAME, weight: W}, ...]");
+    map.get("objective")
+        .fail(
+            "objective 'weighted' needs objectives: weighted: terms: "
+            "[{objective: NAME, weight: W}, ...]");
   }
   map.finish();
   return p;

@@ -9,7 +9,8 @@ InformationGain::InformationGain(const sensor::Intrinsics& k, int ray_stride) {
   const double offset = 0.5 * (ray_stride - 1);
   for (int v = 0; v < k.height; v += ray_stride) {
     for (int u = 0; u < k.width; u += ray_stride) {
-      const Vec3 ray = k.ray(std::min(u + offset, k.width - 1.0), std::min(v + offset, k.height - 1.0));
+      const Vec3 ray =
+          k.ray(std::min(u + offset, k.width - 1.0), std::min(v + offset, k.height - 1.0));
       directions_.push_back(ray.normalized());
       lengths_.push_back(k.max_range * ray.norm());  // depth is along the optical axis
     }

@@ -11,7 +11,8 @@ class Nn final : public Strategy {
   std::string name() const override { return "nn"; }
   std::optional<Decision> choose(Step& step) override {
     const std::vector<int> candidates = step.neighbours(step.here());
-    return best_reachable(step, candidates, [&step](int i) { return step.gain(i); }, 0.0);
+    return best_reachable(
+        step, candidates, [&step](int i) { return step.gain(i); }, 0.0);
   }
 };
 

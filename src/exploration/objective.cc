@@ -7,7 +7,8 @@
 
 namespace sfnn::exploration {
 
-double TunnelObjective::plane_score(const robot::CameraRay& camera, const perception::Plane& plane) {
+double TunnelObjective::plane_score(const robot::CameraRay& camera,
+                                    const perception::Plane& plane) {
   const double phi = std::abs(camera.direction.dot(plane.normal));  // eq. 3
   const double d1 = (camera.centre - plane.point).norm();           // eq. 4
   if (!(d1 > 0.0)) return 0.0;
@@ -50,13 +51,13 @@ bool ManholeObjective::kept(const robot::CameraRay& camera, const perception::Pl
          (camera.centre - plane.point).norm() <= params_.d_max;
 }
 
-double ManholeObjective::plane_score(const robot::CameraRay& camera,
-                                     const perception::Plane& plane,
+double ManholeObjective::plane_score(const robot::CameraRay& camera, const perception::Plane& plane,
                                      const std::optional<Vec3>& p_mc) const {
   if (!kept(camera, plane)) return 0.0;
-  const double angle = std::acos(std::clamp(std::abs(camera.direction.dot(plane.normal)), 0.0, 1.0));
-  return plane.area *
-         (angle_score(angle) + distance_score(camera, plane) + centre_score(camera, p_mc));  // eq. 11
+  const double angle =
+      std::acos(std::clamp(std::abs(camera.direction.dot(plane.normal)), 0.0, 1.0));
+  return plane.area * (angle_score(angle) + distance_score(camera, plane) +
+                       centre_score(camera, p_mc));  // eq. 11
 }
 
 double ManholeObjective::score(const robot::CameraRay& camera, const ObjectiveInput& input) const {

@@ -8,22 +8,14 @@ namespace sfnn::exploration {
 
 const char* to_string(Verdict verdict) {
   switch (verdict) {
-    case Verdict::kChosen:
-      return "chosen";
-    case Verdict::kSafe:
-      return "safe";
-    case Verdict::kJointLimit:
-      return "joint_limit";
-    case Verdict::kVisited:
-      return "visited";
-    case Verdict::kSelfCollision:
-      return "self_collision";
-    case Verdict::kObstacle:
-      return "obstacle";
-    case Verdict::kUnknown:
-      return "unknown";
-    case Verdict::kSweptMotion:
-      return "swept_motion";
+    case Verdict::kChosen: return "chosen";
+    case Verdict::kSafe: return "safe";
+    case Verdict::kJointLimit: return "joint_limit";
+    case Verdict::kVisited: return "visited";
+    case Verdict::kSelfCollision: return "self_collision";
+    case Verdict::kObstacle: return "obstacle";
+    case Verdict::kUnknown: return "unknown";
+    case Verdict::kSweptMotion: return "swept_motion";
   }
   return "?";
 }

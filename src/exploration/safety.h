@@ -52,7 +52,7 @@ class SafetyCheck {
   Pose X_WB_;
   bool self_collision_;
   double margin_;
-  double step_;  // largest move of any robot point between checks of a motion, m
+  double step_;             // largest move of any robot point between checks of a motion, m
   std::vector<bool> skip_;  // links eq. 13 leaves out: the attached base, stationary links
   Eigen::VectorXd reach_;
   robot::SelfCollisionCheck self_;

@@ -13,7 +13,8 @@ class Sfnn final : public Strategy {
   std::string name() const override { return "sfnn"; }
   std::optional<Decision> choose(Step& step) override {
     const std::vector<int> candidates = step.neighbours(step.here());
-    return best_reachable(step, candidates, [&step](int i) { return step.objective(i); }, 0.0);
+    return best_reachable(
+        step, candidates, [&step](int i) { return step.objective(i); }, 0.0);
   }
 };
 

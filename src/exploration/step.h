@@ -36,8 +36,8 @@ struct Candidate {
 struct Knowledge {
   const robot::RobotModel& model;
   Pose X_WB;
-  std::string base;  // the visited database is kept per base location
-  const std::vector<robot::JointVector>& path;  // poses scanned from, oldest first; back() is now
+  std::string base;                              // the visited database is kept per base location
+  const std::vector<robot::JointVector>& path;   // poses scanned from, oldest first; back() is now
   const std::vector<perception::Plane>& planes;  // the plane set Pi the objectives read
   std::optional<Vec3> manhole_centre;            // p_mc of an earlier candidate
   const mapping::OccupancyMap& map;

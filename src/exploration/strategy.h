@@ -20,7 +20,7 @@
 namespace sfnn::exploration {
 
 struct Decision {
-  int candidate = -1;  // index into Step::candidates()
+  int candidate = -1;                                       // index into Step::candidates()
   double score = std::numeric_limits<double>::quiet_NaN();  // what chose it (objective, gain)
   // When >= 0, the robot first moves back along its path to path()[backtrack_to] (passing the
   // poses in between, without scanning), then to the candidate.

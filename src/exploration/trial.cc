@@ -68,12 +68,9 @@ std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
 
 const char* to_string(TrialEnd end) {
   switch (end) {
-    case TrialEnd::kFound:
-      return "found";
-    case TrialEnd::kMaxScans:
-      return "c_max";
-    case TrialEnd::kNoCandidate:
-      return "no_candidate";
+    case TrialEnd::kFound: return "found";
+    case TrialEnd::kMaxScans: return "c_max";
+    case TrialEnd::kNoCandidate: return "no_candidate";
   }
   return "?";
 }

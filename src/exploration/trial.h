@@ -102,9 +102,9 @@ struct StepTimes {
 struct StepRecord {
   int scan = 0;  // 0 for the start scan
   robot::JointVector q;
-  Pose X_WC = Pose::Identity();  // as the robot computes it from q
+  Pose X_WC = Pose::Identity();                             // as the robot computes it from q
   double score = std::numeric_limits<double>::quiet_NaN();  // that chose q (NaN at the start)
-  int backtracked = 0;  // path poses passed on the way back before this move
+  int backtracked = 0;                // path poses passed on the way back before this move
   std::vector<Candidate> candidates;  // of the choice that led here
   std::array<int, kVerdicts> verdicts{};
   std::size_t planes = 0;

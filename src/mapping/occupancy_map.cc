@@ -20,12 +20,9 @@ float log_odds_of(double p) { return static_cast<float>(std::log(p / (1.0 - p)))
 
 const char* to_string(CellState state) {
   switch (state) {
-    case CellState::kUnknown:
-      return "unknown";
-    case CellState::kFree:
-      return "free";
-    case CellState::kOccupied:
-      return "occupied";
+    case CellState::kUnknown: return "unknown";
+    case CellState::kFree: return "free";
+    case CellState::kOccupied: return "occupied";
   }
   return "?";
 }
@@ -34,8 +31,8 @@ std::string MapParams::check() const {
   if (!(resolution >= 0.002 && resolution <= 1.0)) return "resolution must be 0.002 to 1 m";
   if (!(margin >= 0.0 && margin <= 10.0)) return "margin must be 0 to 10 m";
   const auto probability = [](double p) { return p > 0.0 && p < 1.0; };
-  if (!probability(p_hit) || !probability(p_miss) || !probability(p_min) ||
-      !probability(p_max) || !probability(p_occupied)) {
+  if (!probability(p_hit) || !probability(p_miss) || !probability(p_min) || !probability(p_max) ||
+      !probability(p_occupied)) {
     return "probabilities must lie strictly between 0 and 1";
   }
   if (!(p_hit > 0.5)) return "p_hit must be above 0.5 (a hit is evidence of occupancy)";
@@ -48,8 +45,8 @@ std::string MapParams::check() const {
 MapParams read_map_params(const ConfigNode& node) {
   const MapReader map(node);
   MapParams p;
-  p.resolution = map.number_or("resolution", NumberRule::between(0.002, 1.0, "metres"),
-                               p.resolution);
+  p.resolution =
+      map.number_or("resolution", NumberRule::between(0.002, 1.0, "metres"), p.resolution);
   p.margin = map.number_or("margin", NumberRule::between(0.0, 10.0, "metres"), p.margin);
   const NumberRule probability{"a probability strictly between 0 and 1", 0.0, 1.0, true, true};
   p.p_hit = map.number_or("p_hit", probability, p.p_hit);
@@ -60,14 +57,17 @@ MapParams read_map_params(const ConfigNode& node) {
   p.ray_stride = map.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.ray_stride);
   map.finish();
   // Name the key at fault: the first given key that the failed rule involves.
-  const auto fail_on = [&map, &node](std::initializer_list<const char*> keys, const std::string& what) {
+  const auto fail_on = [&map, &node](std::initializer_list<const char*> keys,
+                                     const std::string& what) {
     for (const char* key : keys) {
       if (map.has(key)) map.get(key).fail(what);
     }
     node.fail(what);
   };
-  if (!(p.p_hit > 0.5)) fail_on({"p_hit"}, "p_hit must be above 0.5 (a hit is evidence of occupancy)");
-  if (!(p.p_miss < 0.5)) fail_on({"p_miss"}, "p_miss must be below 0.5 (a miss is evidence of free space)");
+  if (!(p.p_hit > 0.5))
+    fail_on({"p_hit"}, "p_hit must be above 0.5 (a hit is evidence of occupancy)");
+  if (!(p.p_miss < 0.5))
+    fail_on({"p_miss"}, "p_miss must be below 0.5 (a miss is evidence of free space)");
   if (!(p.p_min < p.p_occupied && p.p_occupied < p.p_max)) {
     fail_on({"p_occupied", "p_min", "p_max"}, "p_min < p_occupied < p_max is needed");
   }
@@ -192,7 +192,8 @@ void OccupancyMap::integrate(const sensor::DepthImage& image, int threads) {
   // Every cell a ray can reach lies in the box around the eye and the far corners of the view.
   Eigen::AlignedBox3d reach(eye);
   for (const double u : {0.0, k.width - 1.0}) {
-    for (const double v : {0.0, k.height - 1.0}) reach.extend(eye + R * (k.ray(u, v) * k.max_range));
+    for (const double v : {0.0, k.height - 1.0})
+      reach.extend(eye + R * (k.ray(u, v) * k.max_range));
   }
   const CellIndex lo = cell_of(reach.min()).cwiseMax(CellIndex::Zero());
   const CellIndex hi = cell_of(reach.max()).cwiseMin(dims_ - CellIndex::Ones());

@@ -18,8 +18,8 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -137,8 +137,7 @@ class OccupancyMap {
     return (static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x();
   }
   std::size_t block_of(const CellIndex& c) const {
-    return (static_cast<std::size_t>(c.z() / kBlock) * blocks_.y() + c.y() / kBlock) *
-               blocks_.x() +
+    return (static_cast<std::size_t>(c.z() / kBlock) * blocks_.y() + c.y() / kBlock) * blocks_.x() +
            c.x() / kBlock;
   }
   void set_state(std::size_t index, const CellIndex& c, CellState next);

@@ -1,8 +1,8 @@
 #include "perception/normals.h"
 
-#include <pcl/pcl_config.h>
 #include <omp.h>
 #include <pcl/features/integral_image_normal.h>
+#include <pcl/pcl_config.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/search.h>
@@ -153,7 +153,8 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
   sampled.points.resize(static_cast<std::size_t>(sampled.width) * sampled.height);
   for (int v = 0; v < sampled.height; ++v) {
     for (int u = 0; u < sampled.width; ++u) {
-      sampled.points[static_cast<std::size_t>(v) * sampled.width + u] = cloud.at(u * step, v * step);
+      sampled.points[static_cast<std::size_t>(v) * sampled.width + u] =
+          cloud.at(u * step, v * step);
     }
   }
   impl_->estimate(sampled, threads, &impl_->sampled_normals);
@@ -170,8 +171,8 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
       out = Vec3f(nan, nan, nan);
       if (!OrganizedCloud::is_valid(cloud.points[i])) continue;
       const int su = u / step, su1 = std::min(su + 1, sampled.width - 1);
-      for (const auto& [a, b] : {std::pair{su, sv}, std::pair{su1, sv}, std::pair{su, sv1},
-                                 std::pair{su1, sv1}}) {
+      for (const auto& [a, b] :
+           {std::pair{su, sv}, std::pair{su1, sv}, std::pair{su, sv1}, std::pair{su1, sv1}}) {
         const Vec3f& n = sampled_normals[static_cast<std::size_t>(b) * sampled.width + a];
         if (std::isfinite(n.x())) {
           out = n;
@@ -182,8 +183,6 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
   }
 }
 
-std::string pcl_version() {
-  return PCL_VERSION_PRETTY;
-}
+std::string pcl_version() { return PCL_VERSION_PRETTY; }
 
 }  // namespace sfnn::perception

@@ -28,7 +28,8 @@ OrganizedCloud depth_to_cloud(const sensor::DepthImage& image) {
     for (int u = 0; u < cloud.width; ++u) {
       const float d = image.at(u, v);
       if (d > 0.0f) {
-        cloud.points[static_cast<std::size_t>(v) * cloud.width + u] = (d * k.ray(u, v)).cast<float>();
+        cloud.points[static_cast<std::size_t>(v) * cloud.width + u] =
+            (d * k.ray(u, v)).cast<float>();
       }
     }
   }
@@ -63,7 +64,9 @@ void write_pcd(const OrganizedCloud& cloud, const std::string& path) {
     pcl::console::setVerbosityLevel(verbosity);
     if (result != 0) {
       throw IoError(path + ": cannot write PCD file: " +
-                    (error != 0 ? std::string(std::strerror(error)) : reason.empty() ? "PCL refused it" : reason));
+                    (error != 0       ? std::string(std::strerror(error))
+                     : reason.empty() ? "PCL refused it"
+                                      : reason));
     }
   });
 }

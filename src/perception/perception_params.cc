@@ -3,8 +3,9 @@
 namespace sfnn::perception {
 
 const NameTable<AreaMethod>& area_methods() {
-  static const NameTable<AreaMethod> kNames = {
-      {"footprint", AreaMethod::kFootprint}, {"mesh", AreaMethod::kMesh}, {"both", AreaMethod::kBoth}};
+  static const NameTable<AreaMethod> kNames = {{"footprint", AreaMethod::kFootprint},
+                                               {"mesh", AreaMethod::kMesh},
+                                               {"both", AreaMethod::kBoth}};
   return kNames;
 }
 
@@ -27,6 +28,8 @@ PerceptionParams load_perception_params(const std::string& path) {
   return p;
 }
 
-std::string perception_params_yaml(const PerceptionParams& p) { return params_yaml("perception", p); }
+std::string perception_params_yaml(const PerceptionParams& p) {
+  return params_yaml("perception", p);
+}
 
 }  // namespace sfnn::perception

@@ -49,7 +49,8 @@ std::vector<float> read_depth_png(const std::string& path, int* width, int* heig
   std::vector<float> depth(static_cast<std::size_t>(in.rows) * in.cols);
   for (int v = 0; v < in.rows; ++v) {
     const auto* row = in.ptr<std::uint16_t>(v);
-    for (int u = 0; u < in.cols; ++u) depth[static_cast<std::size_t>(v) * in.cols + u] = row[u] / 1000.0f;
+    for (int u = 0; u < in.cols; ++u)
+      depth[static_cast<std::size_t>(v) * in.cols + u] = row[u] / 1000.0f;
   }
   return depth;
 }
@@ -64,8 +65,8 @@ void write_depth_preview_png(const sensor::DepthImage& image, double near, doubl
       const double d = image.at(u, v);
       valid.at<std::uint8_t>(v, u) = d > 0 ? 255 : 0;
       // 255 = near: TURBO maps it to red.
-      scaled.at<std::uint8_t>(v, u) =
-          static_cast<std::uint8_t>(std::lround(255.0 * (1.0 - std::clamp((d - near) / span, 0.0, 1.0))));
+      scaled.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(
+          std::lround(255.0 * (1.0 - std::clamp((d - near) / span, 0.0, 1.0))));
     }
   }
   cv::Mat colour;
@@ -108,7 +109,8 @@ void write_planes_png(const sensor::DepthImage& image, double near, double far,
   cv::Mat out(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
   const auto colour_of = [](std::int32_t id) {
     const std::uint64_t c = mix64(static_cast<std::uint64_t>(id) + 1);
-    return cv::Vec3d(static_cast<double>(64 + (c & 0xBF)), static_cast<double>(64 + ((c >> 8) & 0xBF)),
+    return cv::Vec3d(static_cast<double>(64 + (c & 0xBF)),
+                     static_cast<double>(64 + ((c >> 8) & 0xBF)),
                      static_cast<double>(64 + ((c >> 16) & 0xBF)));
   };
   for (int v = 0; v < h; ++v) {
@@ -133,15 +135,18 @@ void write_planes_png(const sensor::DepthImage& image, double near, double far,
     std::vector<cv::Point> points;
     for (const Vec2& p : line) {
       if (std::isfinite(p.x()) && std::isfinite(p.y())) {
-        points.emplace_back(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+        points.emplace_back(static_cast<int>(std::lround(p.x())),
+                            static_cast<int>(std::lround(p.y())));
       }
     }
-    if (points.size() >= 2) cv::polylines(out, points, true, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+    if (points.size() >= 2)
+      cv::polylines(out, points, true, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
   }
   for (std::size_t id = 0; id < plane_centres.size(); ++id) {
     const Vec2& c = plane_centres[id];
     if (!std::isfinite(c.x()) || !std::isfinite(c.y())) continue;
-    const cv::Point at(static_cast<int>(std::lround(c.x())) - 6, static_cast<int>(std::lround(c.y())) + 5);
+    const cv::Point at(static_cast<int>(std::lround(c.x())) - 6,
+                       static_cast<int>(std::lround(c.y())) + 5);
     cv::putText(out, std::to_string(id), at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3,
                 cv::LINE_AA);
     cv::putText(out, std::to_string(id), at, cv::FONT_HERSHEY_SIMPLEX, 0.5,
@@ -149,7 +154,8 @@ void write_planes_png(const sensor::DepthImage& image, double near, double far,
   }
   for (std::size_t k = 0; k < caption.size(); ++k) {
     const cv::Point at(8, 20 + 20 * static_cast<int>(k));
-    cv::putText(out, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+    cv::putText(out, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3,
+                cv::LINE_AA);
     cv::putText(out, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1,
                 cv::LINE_AA);
   }

@@ -38,7 +38,8 @@ const std::vector<std::array<Vec3, 3>>& unit_sphere() {
     constexpr int kLat = 12, kLon = 20;
     const auto at = [](int i, int j) {
       const double theta = kPi * i / kLat, phi = 2 * kPi * j / kLon;
-      return Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      return Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                  std::cos(theta));
     };
     std::vector<std::array<Vec3, 3>> t;
     for (int i = 0; i < kLat; ++i) {
@@ -87,8 +88,10 @@ std::vector<SnapshotScene::Line> frustum_lines(const sensor::Intrinsics& k, cons
                                                double depth, const Rgb& colour) {
   const Vec3 eye = X_WC.translation();
   std::vector<Vec3> corners;
-  for (const auto& [u, v] : {std::pair{0.0, 0.0}, {k.width - 1.0, 0.0},
-                             {k.width - 1.0, k.height - 1.0}, {0.0, k.height - 1.0}}) {
+  for (const auto& [u, v] : {std::pair{0.0, 0.0},
+                             {k.width - 1.0, 0.0},
+                             {k.width - 1.0, k.height - 1.0},
+                             {0.0, k.height - 1.0}}) {
     corners.push_back(X_WC * (k.ray(u, v) * depth));
   }
   std::vector<SnapshotScene::Line> lines;
@@ -99,8 +102,8 @@ std::vector<SnapshotScene::Line> frustum_lines(const sensor::Intrinsics& k, cons
   return lines;
 }
 
-std::vector<std::uint8_t> render_snapshot(const SnapshotScene& scene,
-                                          const sensor::Intrinsics& k, const Pose& X_WC) {
+std::vector<std::uint8_t> render_snapshot(const SnapshotScene& scene, const sensor::Intrinsics& k,
+                                          const Pose& X_WC) {
   std::lock_guard<std::mutex> lock(gl_mutex());
   const int w = k.width, h = k.height;
   OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
@@ -119,10 +122,13 @@ std::vector<std::uint8_t> render_snapshot(const SnapshotScene& scene,
 
   // The pinhole as an OpenGL projection (eye coordinates: x right, y up, z backwards).
   const double n = std::max(0.01, 0.5 * k.min_range), f = std::max(n * 2, 4.0 * k.max_range);
+  // The matrix as it is printed, one row per line.
+  // clang-format off
   const double P[16] = {2 * k.fx / w, 0, 0, 0,
                         0, 2 * k.fy / h, 0, 0,
                         1 - 2 * k.cx / w, 2 * k.cy / h - 1, -(f + n) / (f - n), -1,
                         0, 0, -2 * f * n / (f - n), 0};
+  // clang-format on
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(P);
   // World to OpenGL eye: the optical frame's y and z flipped.
@@ -140,10 +146,10 @@ std::vector<std::uint8_t> render_snapshot(const SnapshotScene& scene,
     for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
       const auto& tri = mesh.triangles[t];
       const Vec3 a = mesh.vertices[tri[0]].cast<double>();
-      const Rgb base = mesh.triangle_material.size() > t &&
-                               mesh.triangle_material[t] == world::Material::kRust
-                           ? Rgb{150, 90, 60}
-                           : Rgb{170, 175, 185};
+      const Rgb base =
+          mesh.triangle_material.size() > t && mesh.triangle_material[t] == world::Material::kRust
+              ? Rgb{150, 90, 60}
+              : Rgb{170, 175, 185};
       shaded(base, mesh.triangle_normal(t), (eye - a).normalized());
       for (const auto i : tri) {
         const Vec3f& p = mesh.vertices[i];
@@ -191,7 +197,8 @@ std::vector<std::uint8_t> render_snapshot(const SnapshotScene& scene,
   for (int v = 0; v < h; ++v) {
     const std::uint8_t* row = rgba.data() + static_cast<std::size_t>(h - 1 - v) * w * 4;
     for (int u = 0; u < w; ++u) {
-      for (int c = 0; c < 3; ++c) rgb[(static_cast<std::size_t>(v) * w + u) * 3 + c] = row[u * 4 + c];
+      for (int c = 0; c < 3; ++c)
+        rgb[(static_cast<std::size_t>(v) * w + u) * 3 + c] = row[u * 4 + c];
     }
   }
   return rgb;
@@ -218,9 +225,10 @@ void write_filmstrip_png(const std::vector<FilmstripFrame>& frames, double near,
     for (int v = 0; v < image.height(); ++v) {
       for (int u = 0; u < image.width(); ++u) {
         const float d = image.at(u, v);
-        depth.at<std::uint8_t>(v, u) = d > 0 ? cv::saturate_cast<std::uint8_t>(
-                                                   255.0 * (1.0 - std::clamp((d - near) / span, 0.0, 1.0)))
-                                             : 0;
+        depth.at<std::uint8_t>(v, u) =
+            d > 0 ? cv::saturate_cast<std::uint8_t>(255.0 *
+                                                    (1.0 - std::clamp((d - near) / span, 0.0, 1.0)))
+                  : 0;
         valid.at<std::uint8_t>(v, u) = d > 0 ? 255 : 0;
       }
     }

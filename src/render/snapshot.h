@@ -50,8 +50,8 @@ std::vector<SnapshotScene::Line> frustum_lines(const sensor::Intrinsics& intrins
 // Renders `scene` from the camera at X_WC (optical frame: z forward, x right, y down) with the
 // pinhole `intrinsics` (its range is the near and far clipping plane). Returns rows top-down,
 // RGB, 3 bytes a pixel. Throws std::runtime_error when OSMesa cannot make a context.
-std::vector<std::uint8_t> render_snapshot(const SnapshotScene& scene, const sensor::Intrinsics& intrinsics,
-                                          const Pose& X_WC);
+std::vector<std::uint8_t> render_snapshot(const SnapshotScene& scene,
+                                          const sensor::Intrinsics& intrinsics, const Pose& X_WC);
 
 // Writes an RGB image (as render_snapshot returns it) as PNG, with `caption` lines at the top
 // left; throws IoError naming the file.

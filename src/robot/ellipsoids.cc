@@ -197,8 +197,8 @@ std::optional<std::pair<int, int>> SelfCollisionCheck::first_overlap(
     const std::vector<Pose>& X_WL) const {
   // Does a surface point of `from` lie inside `into` grown?
   const auto pierces = [&](int from, int into) {
-    const Pose X = X_WL[static_cast<std::size_t>(into)].inverse() *
-                   X_WL[static_cast<std::size_t>(from)];
+    const Pose X =
+        X_WL[static_cast<std::size_t>(into)].inverse() * X_WL[static_cast<std::size_t>(from)];
     const Ellipsoid& e = ellipsoids_[static_cast<std::size_t>(into)];
     const Vec3 inverse = grown_[static_cast<std::size_t>(into)].cwiseInverse();
     // Cheap rejection: the two bounding spheres apart.

@@ -117,7 +117,7 @@ class SelfCollisionCheck {
 
  private:
   std::vector<Ellipsoid> ellipsoids_;
-  std::vector<Vec3> grown_;  // semi-axes plus the margin
+  std::vector<Vec3> grown_;                 // semi-axes plus the margin
   std::vector<std::vector<Vec3>> surface_;  // per link, points on its ellipsoid, link frame
   std::vector<std::pair<int, int>> pairs_;
 };

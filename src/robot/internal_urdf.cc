@@ -64,10 +64,14 @@ void check_nesting(const std::string& xml, const std::string& source) {
       ++i;
       continue;
     }
-    if (xml.compare(i, 4, "<!--") == 0) skip_past("-->");
-    else if (xml.compare(i, 9, "<![CDATA[") == 0) skip_past("]]>");
-    else if (xml.compare(i, 2, "<?") == 0) skip_past("?>");
-    else if (xml.compare(i, 2, "<!") == 0) skip_past(">");
+    if (xml.compare(i, 4, "<!--") == 0)
+      skip_past("-->");
+    else if (xml.compare(i, 9, "<![CDATA[") == 0)
+      skip_past("]]>");
+    else if (xml.compare(i, 2, "<?") == 0)
+      skip_past("?>");
+    else if (xml.compare(i, 2, "<!") == 0)
+      skip_past(">");
     else if (xml.compare(i, 2, "</") == 0) {
       --depth;
       skip_past(">");
@@ -101,8 +105,9 @@ void check_xml(const std::string& xml, const std::string& source) {
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
     if (doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY) {
-      throw DataError(source + ": not XML: expected a URDF, an XML file whose first element is "
-                               "<robot name=\"...\">");
+      throw DataError(source +
+                      ": not XML: expected a URDF, an XML file whose first element is "
+                      "<robot name=\"...\">");
     }
     throw DataError(source + ":" + std::to_string(doc.ErrorRow()) + ":" +
                     std::to_string(doc.ErrorCol()) + ": malformed XML: " + doc.ErrorDesc());
@@ -114,8 +119,9 @@ void check_xml(const std::string& xml, const std::string& source) {
     const bool content = element || node->Type() == TiXmlNode::TINYXML_TEXT ||
                          node->Type() == TiXmlNode::TINYXML_UNKNOWN;
     if (after_root && content) {
-      throw DataError(at_line(source, node->Row()) + "content after the <robot> element; a URDF "
-                                                     "holds one <robot> and nothing after it");
+      throw DataError(at_line(source, node->Row()) +
+                      "content after the <robot> element; a URDF "
+                      "holds one <robot> and nothing after it");
     }
     after_root = after_root || element;
   }
@@ -128,7 +134,8 @@ void check_xml(const std::string& xml, const std::string& source) {
     throw DataError(at_line(source, robot->Row()) + "<robot> has no 'name'");
   }
   int joint_count = 0;
-  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+       e = e->NextSiblingElement("joint")) {
     if (++joint_count > kMaxUrdfJoints) {
       throw DataError(at_line(source, e->Row()) + "more than " + std::to_string(kMaxUrdfJoints) +
                       " joints (the limit; the climber has 7)");
@@ -376,8 +383,9 @@ UrdfRobot parse_urdf(const std::string& xml, const std::string& source) {
       }
       const std::string where = at_line(source, out.line) + "link '" + name + "': collision ";
       if (!(solid.size.minCoeff() > 0) || !solid.size.allFinite()) {
-        throw DataError(where + "geometry needs positive finite sizes (box size, cylinder radius "
-                                "and length, sphere radius)");
+        throw DataError(where +
+                        "geometry needs positive finite sizes (box size, cylinder radius "
+                        "and length, sphere radius)");
       }
       check_origin(solid.X_LS, where + "origin");
       out.collision.push_back(solid);

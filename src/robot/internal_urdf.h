@@ -13,8 +13,8 @@
 
 namespace sfnn::robot::internal {
 
-// What a URDF may hold (README "Limits"). A URDF is 5 elements deep (robot, link, collision, geometry, box); the
-// climber has 7 joints, links of at most half a metre.
+// What a URDF may hold (README "Limits"). A URDF is 5 elements deep (robot, link, collision,
+// geometry, box); the climber has 7 joints, links of at most half a metre.
 constexpr int kMaxUrdfDepth = 32;
 constexpr int kMaxUrdfJoints = 64;
 constexpr double kMaxUrdfOffset = 100.0;  // m, a joint origin or collision solid from its parent

@@ -423,8 +423,6 @@ RobotModel load_robot(const std::string& urdf_path, const std::string& config_pa
   return RobotModel::load(urdf_path, load_robot_config(path));
 }
 
-std::string urdfdom_version() {
-  return SFNN_URDFDOM_VERSION;
-}
+std::string urdfdom_version() { return SFNN_URDFDOM_VERSION; }
 
 }  // namespace sfnn::robot

@@ -6,8 +6,8 @@
 
 namespace sfnn::sensor {
 
-Intrinsics Intrinsics::from_horizontal_fov(int width, int height, double hfov_rad,
-                                           double min_range, double max_range) {
+Intrinsics Intrinsics::from_horizontal_fov(int width, int height, double hfov_rad, double min_range,
+                                           double max_range) {
   Intrinsics k;
   k.width = width;
   k.height = height;
@@ -42,13 +42,13 @@ Intrinsics read_intrinsics(const ConfigNode& camera_node) {
   const auto K = map.find("K");
   const auto fov = map.find("horizontal_fov_deg");
   if (K.has_value() == fov.has_value()) {
-    camera_node.fail("expected exactly one of 'K' (9 numbers, row-major) or "
-                     "'horizontal_fov_deg'");
+    camera_node.fail(
+        "expected exactly one of 'K' (9 numbers, row-major) or "
+        "'horizontal_fov_deg'");
   }
   if (K) {
     const auto m = read_numbers(*K, NumberRule::any(), 9);
-    if (!(m[0] > 0 && m[4] > 0) || m[1] != 0 || m[3] != 0 || m[6] != 0 || m[7] != 0 ||
-        m[8] != 1) {
+    if (!(m[0] > 0 && m[4] > 0) || m[1] != 0 || m[3] != 0 || m[6] != 0 || m[7] != 0 || m[8] != 1) {
       K->fail("expected [fx, 0, cx, 0, fy, cy, 0, 0, 1] with fx, fy > 0");
     }
     k.fx = m[0];
@@ -82,8 +82,8 @@ std::string camera_yaml(const Intrinsics& k, const Pose& X_WC) {
   const Vec3 t = X_WC.translation();
   const Mat3 R = X_WC.rotation();
   out.key("translation").numbers({t.x(), t.y(), t.z()});
-  out.key("rotation").numbers(
-      {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
+  out.key("rotation")
+      .numbers({R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)});
   out.end_map();
   out.end_map();
   return out.str();

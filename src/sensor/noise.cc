@@ -73,12 +73,12 @@ StructuredLightNoise::Params StructuredLightNoise::read_params(const MapReader& 
   Params p;
   if (const auto sigma = map.find("axial_sigma")) {
     const MapReader s(*sigma);
-    p.sigma_constant = s.number_or("constant", NumberRule::non_negative("metres"), p.sigma_constant);
-    p.sigma_quadratic =
-        s.number_or("quadratic", NumberRule::non_negative("metres per square metre"),
-                    p.sigma_quadratic);
-    p.sigma_reference_depth = s.number_or("reference_depth", NumberRule::non_negative("metres"),
-                                          p.sigma_reference_depth);
+    p.sigma_constant =
+        s.number_or("constant", NumberRule::non_negative("metres"), p.sigma_constant);
+    p.sigma_quadratic = s.number_or(
+        "quadratic", NumberRule::non_negative("metres per square metre"), p.sigma_quadratic);
+    p.sigma_reference_depth =
+        s.number_or("reference_depth", NumberRule::non_negative("metres"), p.sigma_reference_depth);
     p.sigma_angular = s.number_or("angular", NumberRule::non_negative("metres"), p.sigma_angular);
     s.finish();
   }
@@ -93,10 +93,10 @@ StructuredLightNoise::Params StructuredLightNoise::read_params(const MapReader& 
     }
     g.finish();
   }
-  p.rust_dropout = map.number_or("rust_dropout", NumberRule::between(0, 1, "probability"),
-                                 p.rust_dropout);
-  p.random_dropout = map.number_or("random_dropout", NumberRule::between(0, 1, "probability"),
-                                   p.random_dropout);
+  p.rust_dropout =
+      map.number_or("rust_dropout", NumberRule::between(0, 1, "probability"), p.rust_dropout);
+  p.random_dropout =
+      map.number_or("random_dropout", NumberRule::between(0, 1, "probability"), p.random_dropout);
   if (const auto q = map.find("quantisation")) {
     const MapReader m(*q);
     p.focal_px = m.number_or("focal_px", NumberRule::positive("pixels"), p.focal_px);

@@ -54,12 +54,12 @@ RayCaster::RayCaster(const world::TriangleMesh& mesh) : impl_(std::make_unique<I
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
 
   RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-      mesh.vertices.size()));
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-      mesh.triangles.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                               mesh.vertices.size()));
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(unsigned), mesh.triangles.size()));
   if (!vertices || !indices) embree_failed(impl_->device, "rtcSetNewGeometryBuffer");
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     for (int c = 0; c < 3; ++c) vertices[3 * i + c] = mesh.vertices[i][c];
@@ -117,7 +117,8 @@ void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int th
   const float max_range = static_cast<float>(k.max_range);
   const int thread_count = thread_team(threads);
   // Camera-frame ray (x[u], y[v], 1) of every pixel, from per-column and per-row tables.
-  std::vector<float> ray_x(static_cast<std::size_t>(tiles_x) * kTile), ray_y(static_cast<std::size_t>(tiles_y) * kTile);
+  std::vector<float> ray_x(static_cast<std::size_t>(tiles_x) * kTile),
+      ray_y(static_cast<std::size_t>(tiles_y) * kTile);
   for (std::size_t u = 0; u < ray_x.size(); ++u) ray_x[u] = static_cast<float>((u - k.cx) / k.fx);
   for (std::size_t v = 0; v < ray_y.size(); ++v) ray_y[v] = static_cast<float>((v - k.cy) / k.fy);
   float* const depth_out = scan.image.depth.data();
@@ -177,9 +178,8 @@ void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int th
       const float dx = packet.ray.dir_x[i], dy = packet.ray.dir_y[i], dz = packet.ray.dir_z[i];
       const float dot = std::abs(nx * dx + ny * dy + nz * dz);
       // x / 0 = NaN for a miss survives min(x, 1), which returns its first argument on NaN.
-      cos16[i] = std::min(dot / std::sqrt((nx * nx + ny * ny + nz * nz) *
-                                          (dx * dx + dy * dy + dz * dz)),
-                          1.0f);
+      cos16[i] = std::min(
+          dot / std::sqrt((nx * nx + ny * ny + nz * nz) * (dx * dx + dy * dy + dz * dz)), 1.0f);
     }
     // A missed lane reads the entry past the last triangle: no part, no material. (Its depth is
     // already 0, and its cosine 0 / 0 = NaN, from the zeroed normal.)
@@ -242,8 +242,6 @@ std::optional<RayHit> RayCaster::cast(const Vec3& origin, const Vec3& direction,
   return hit;
 }
 
-std::string embree_version() {
-  return RTC_VERSION_STRING;
-}
+std::string embree_version() { return RTC_VERSION_STRING; }
 
 }  // namespace sfnn::sensor

@@ -1,8 +1,8 @@
 #pragma once
 
-#include <string>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "core/types.h"
 #include "sensor/camera.h"

@@ -20,9 +20,9 @@ constexpr int kEllipseSegments = 96;
 
 struct Wall {
   std::string name;
-  Vec3 normal;       // inward, towards the tunnel's inside
-  Vec3 point;        // on the wall at x = 0, mid-way across
-  double across;     // inside extent across the tunnel (width or height)
+  Vec3 normal;    // inward, towards the tunnel's inside
+  Vec3 point;     // on the wall at x = 0, mid-way across
+  double across;  // inside extent across the tunnel (width or height)
 };
 
 std::vector<Wall> walls_of(const BoxGirderParams& p) {
@@ -96,8 +96,8 @@ void add_rect(MeshBuilder& builder, const Rect& r, std::uint16_t part, double ce
       for (const RustPatch& patch : rust) {
         if ((mid - patch.centre).norm() <= patch.radius) material = Material::kRust;
       }
-      builder.add_quad(r.at(u0, v0), r.at(u0 + du, v0), r.at(u0 + du, v0 + dv),
-                       r.at(u0, v0 + dv), part, material);
+      builder.add_quad(r.at(u0, v0), r.at(u0 + du, v0), r.at(u0 + du, v0 + dv), r.at(u0, v0 + dv),
+                       part, material);
     }
   }
 }
@@ -133,8 +133,7 @@ std::vector<Plate> make_wall_plates(const BoxGirderParams& p) {
     double start_height = rng.uniform(-w.max_offset, w.max_offset);
     for (int k = 0; k < w.plates_per_wall; ++k) {
       const double x0 = std::max(0.0, p.length * k / w.plates_per_wall - w.lap / 2);
-      const double x1 =
-          std::min(p.length, p.length * (k + 1) / w.plates_per_wall + w.lap / 2);
+      const double x1 = std::min(p.length, p.length * (k + 1) / w.plates_per_wall + w.lap / 2);
       const double end_height = rng.uniform(-w.max_offset, w.max_offset);
       const double roll = rng.uniform(-max_tilt, max_tilt);
       const Vec3 start = wall.point + x0 * u0 + start_height * wall.normal;
@@ -180,8 +179,8 @@ void add_rust(const BoxGirderParams::Rust& rust, std::vector<Plate>& plates) {
     Plate& plate = plates[rng.uniform_index(plates.size())];
     const double inside_v = plate.rect.half_v - kCornerOverlap;
     RustPatch patch;
-    patch.centre = Vec2(rng.uniform(-plate.rect.half_u, plate.rect.half_u),
-                        rng.uniform(-inside_v, inside_v));
+    patch.centre =
+        Vec2(rng.uniform(-plate.rect.half_u, plate.rect.half_u), rng.uniform(-inside_v, inside_v));
     patch.radius = rng.uniform(rust.min_radius, rust.max_radius);
     plate.rust.push_back(patch);
   }
@@ -266,8 +265,8 @@ void add_joint_rivets(const BoxGirderParams& p, const std::vector<Plate>& plates
   }
 }
 
-void add_manhole_plate(const BoxGirderParams& p, const BoxGirderParams::ManholePlate& m,
-                       int index, MeshBuilder& builder, GroundTruth& truth) {
+void add_manhole_plate(const BoxGirderParams& p, const BoxGirderParams::ManholePlate& m, int index,
+                       MeshBuilder& builder, GroundTruth& truth) {
   const double e = kCornerOverlap;
   const double y_lo = -p.width / 2 - e, y_hi = p.width / 2 + e;
   const double z_lo = -e, z_hi = p.height + e;
@@ -305,8 +304,8 @@ void add_manhole_plate(const BoxGirderParams& p, const BoxGirderParams::ManholeP
   const Vec3 y = Vec3::UnitY();
   const Rect front = make_rect(Vec3(front_x, 0.5 * (y_lo + y_hi), 0.5 * (z_lo + z_hi)), y,
                                -Vec3::UnitX(), 0.5 * (y_hi - y_lo), 0.5 * (z_hi - z_lo));
-  const Rect back = make_rect(Vec3(back_x, front.centre.y(), front.centre.z()), y,
-                              Vec3::UnitX(), front.half_u, front.half_v);
+  const Rect back = make_rect(Vec3(back_x, front.centre.y(), front.centre.z()), y, Vec3::UnitX(),
+                              front.half_u, front.half_v);
   const int front_id =
       truth.add_part(name + ".front", PartKind::kManholePlate, plane_of(front, inside_area));
   const int back_id =
@@ -348,8 +347,8 @@ GeneratedScene generate_box_girder(const BoxGirderParams& p) {
   if (p.rust) add_rust(*p.rust, plates);
   const double cell = p.rust ? p.rust->cell : 0.0;
   for (const Plate& plate : plates) {
-    const int id = truth.add_part(plate.name, PartKind::kWallPlate,
-                                  plane_of(plate.rect, plate.visible_area));
+    const int id =
+        truth.add_part(plate.name, PartKind::kWallPlate, plane_of(plate.rect, plate.visible_area));
     add_rect(builder, plate.rect, static_cast<std::uint16_t>(id), cell, plate.rust);
   }
   add_backing(p, builder, truth);
@@ -389,7 +388,8 @@ BoxGirderParams read_box_girder_params(const ConfigNode& node) {
   }
   if (const auto walls = map.find("walls")) {
     const MapReader w(*walls);
-    p.walls.plates_per_wall = w.int_value_or("plates_per_wall", NumberRule::between(1, 100, "plates"), 1);
+    p.walls.plates_per_wall =
+        w.int_value_or("plates_per_wall", NumberRule::between(1, 100, "plates"), 1);
     p.walls.max_tilt_deg = w.number_or("max_tilt_deg", NumberRule::between(0, 5, "degrees"), 0);
     p.walls.max_offset = w.number_or("max_offset", NumberRule::between(0, 0.05, "metres"), 0);
     p.walls.lap = w.number_or("lap", NumberRule::between(0, 0.5, "metres"), 0.03);
@@ -419,8 +419,8 @@ BoxGirderParams read_box_girder_params(const ConfigNode& node) {
     if (2 * rv.radius >= rv.pitch) r.get("radius").fail_expected("a radius below half the pitch");
     // Counted before generation (a 1e-6 m pitch asked for 10^13 rivets), as the generator lays
     // them: a row across every wall on each side of every lap joint, and one along each L-beam.
-    const double joint_rivets = 2.0 * (p.walls.plates_per_wall - 1) *
-                                (2 * (p.width + p.height) / rv.pitch + 4);
+    const double joint_rivets =
+        2.0 * (p.walls.plates_per_wall - 1) * (2 * (p.width + p.height) / rv.pitch + 4);
     const double beam_rivets = rv.l_beam_pitch > 0 ? 4 * p.length / rv.l_beam_pitch : 0.0;
     if (joint_rivets + beam_rivets > kMaxRivets) {
       r.get(beam_rivets > joint_rivets ? "l_beam_pitch" : "pitch")

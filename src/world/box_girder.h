@@ -53,10 +53,10 @@ struct BoxGirderParams {
   std::optional<Rust> rust;
 
   struct ManholePlate {
-    double x = 5.0;            // position along the tunnel of its mid-plane, m
-    double thickness = 0.012;  // m
-    double hole_width = 0.5;   // full width of the oval hole, across the tunnel, m
-    double hole_height = 0.7;  // full height, m
+    double x = 5.0;                   // position along the tunnel of its mid-plane, m
+    double thickness = 0.012;         // m
+    double hole_width = 0.5;          // full width of the oval hole, across the tunnel, m
+    double hole_height = 0.7;         // full height, m
     Vec2 hole_offset = Vec2::Zero();  // hole centre relative to the tunnel centre line (y, z), m
   };
   std::vector<ManholePlate> manhole_plates;

@@ -19,8 +19,8 @@ Vec3 lowest_point(const Vec3& c, const Mat3& L, const Vec3& n) {
 
 // The point of the ellipsoid's cut by the plane a . x = level that minimises n . x, or nothing
 // when the plane misses the ellipsoid. In u-coordinates the cut is the disc h . u = t, |u| <= 1.
-std::optional<Vec3> lowest_point_on_cut(const Vec3& c, const Mat3& L, const Vec3& n,
-                                        const Vec3& a, double level) {
+std::optional<Vec3> lowest_point_on_cut(const Vec3& c, const Mat3& L, const Vec3& n, const Vec3& a,
+                                        double level) {
   const Vec3 g = L.transpose() * n;
   const Vec3 h = L.transpose() * a;
   const double hh = h.squaredNorm();

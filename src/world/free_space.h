@@ -35,7 +35,7 @@ struct SurfaceDepth {
   // Signed, along the plane's normal, m: the clearance (> 0) between the body and the plane, or
   // minus the depth (< 0) by which it reaches past the plane to its steel side. +inf: no plane.
   double depth = std::numeric_limits<double>::infinity();
-  int plane_id = -1;           // GtPlane::id
+  int plane_id = -1;            // GtPlane::id
   Vec3 deepest = Vec3::Zero();  // the body's point nearest to (or farthest past) the plane
 
   bool beyond() const { return depth < 0.0; }

@@ -15,9 +15,9 @@ struct KindName {
   const char* name;
 };
 constexpr KindName kKindNames[] = {
-    {PartKind::kWallPlate, "wall_plate"},     {PartKind::kLBeam, "l_beam"},
-    {PartKind::kRivets, "rivets"},            {PartKind::kManholePlate, "manhole_plate"},
-    {PartKind::kManholeRim, "manhole_rim"},   {PartKind::kOther, "other"},
+    {PartKind::kWallPlate, "wall_plate"},   {PartKind::kLBeam, "l_beam"},
+    {PartKind::kRivets, "rivets"},          {PartKind::kManholePlate, "manhole_plate"},
+    {PartKind::kManholeRim, "manhole_rim"}, {PartKind::kOther, "other"},
 };
 
 std::vector<double> to_list(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -156,8 +156,7 @@ GroundTruth read_ground_truth(const ConfigNode& root) {
       gt.v_axis = gt.normal.cross(gt.u_axis).normalized();
       const auto half = p.numbers("half_size", NumberRule::positive("metres"), 2);
       gt.half_size = Vec2(half[0], half[1]);
-      gt.area = p.number_or("area", NumberRule::positive("square metres"),
-                            4.0 * half[0] * half[1]);
+      gt.area = p.number_or("area", NumberRule::positive("square metres"), 4.0 * half[0] * half[1]);
       if (std::abs(gt.signed_distance(gt.centre)) > 1e-3) {
         p.get("centre").fail("expected a point on the plane (normal . centre = offset)");
       }
@@ -183,8 +182,7 @@ GroundTruth read_ground_truth(const ConfigNode& root) {
     for (const ConfigNode& node : manholes->elements()) {
       const MapReader m(node);
       GtManhole manhole;
-      manhole.plate_plane_id =
-          m.int_value("plate", NumberRule::positive_integer("plane id"));
+      manhole.plate_plane_id = m.int_value("plate", NumberRule::positive_integer("plane id"));
       if (!truth.plane(manhole.plate_plane_id)) {
         m.get("plate").fail("expected the id of a part with a plane");
       }
@@ -194,7 +192,8 @@ GroundTruth read_ground_truth(const ConfigNode& root) {
       const auto axes = m.numbers("semi_axes", NumberRule::positive("metres"), 2);
       manhole.semi_major = axes[0];
       manhole.semi_minor = axes[1];
-      if (axes[1] > axes[0]) m.get("semi_axes").fail("expected [semi_major, semi_minor], major first");
+      if (axes[1] > axes[0])
+        m.get("semi_axes").fail("expected [semi_major, semi_minor], major first");
       m.finish();
       truth.manholes.push_back(manhole);
     }

@@ -20,14 +20,14 @@ std::vector<std::string> part_kind_names();
 
 // A planar rectangle of the scene (a hole, if any, is recorded in its manhole).
 struct GtPlane {
-  int id = 0;                          // equals the part id of its triangles
-  Vec3 normal = Vec3::UnitZ();         // unit, pointing to the side the camera can be on
-  double offset = 0.0;                 // the plane is {x : normal . x = offset}
-  Vec3 centre = Vec3::Zero();          // centre of the rectangle
-  Vec3 u_axis = Vec3::UnitX();         // unit, in the plane
-  Vec3 v_axis = Vec3::UnitY();         // unit, in the plane, normal x u
-  Vec2 half_size = Vec2::Zero();       // half extents along u and v
-  double area = 0.0;                   // of the surface, holes excluded
+  int id = 0;                     // equals the part id of its triangles
+  Vec3 normal = Vec3::UnitZ();    // unit, pointing to the side the camera can be on
+  double offset = 0.0;            // the plane is {x : normal . x = offset}
+  Vec3 centre = Vec3::Zero();     // centre of the rectangle
+  Vec3 u_axis = Vec3::UnitX();    // unit, in the plane
+  Vec3 v_axis = Vec3::UnitY();    // unit, in the plane, normal x u
+  Vec2 half_size = Vec2::Zero();  // half extents along u and v
+  double area = 0.0;              // of the surface, holes excluded
 
   double signed_distance(const Vec3& p) const { return normal.dot(p) - offset; }
   // True if p is within `tolerance` of the plane and inside its rectangle grown by `tolerance`.
@@ -43,11 +43,11 @@ struct Part {
 
 // The tunnel: a rectangular cross-section swept along an axis.
 struct GtTunnel {
-  Vec3 axis = Vec3::UnitX();         // unit, along the tunnel
-  Vec3 centre = Vec3::Zero();        // a point on the centre line
-  Vec3 width_axis = Vec3::UnitY();   // unit, across the tunnel, horizontal
-  double width = 0.0;                // wall to wall along width_axis
-  double height = 0.0;               // floor to roof
+  Vec3 axis = Vec3::UnitX();        // unit, along the tunnel
+  Vec3 centre = Vec3::Zero();       // a point on the centre line
+  Vec3 width_axis = Vec3::UnitY();  // unit, across the tunnel, horizontal
+  double width = 0.0;               // wall to wall along width_axis
+  double height = 0.0;              // floor to roof
   double length = 0.0;
 };
 
@@ -66,7 +66,7 @@ struct GtManhole {
 bool is_face_of(const GtPlane& plane, const GtManhole& manhole);
 
 struct GroundTruth {
-  std::vector<Part> parts;          // parts[i].id == i + 1
+  std::vector<Part> parts;  // parts[i].id == i + 1
   std::vector<GtPlane> planes;
   std::optional<GtTunnel> tunnel;
   std::vector<GtManhole> manholes;

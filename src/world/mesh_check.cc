@@ -95,16 +95,22 @@ struct PlyType {
 };
 
 const PlyType* ply_type(std::string_view name) {
-  static const PlyType kTypes[] = {
-      {"char", 1, false, -128, 127},           {"int8", 1, false, -128, 127},
-      {"uchar", 1, false, 0, 255},             {"uint8", 1, false, 0, 255},
-      {"short", 2, false, -32768, 32767},      {"int16", 2, false, -32768, 32767},
-      {"ushort", 2, false, 0, 65535},          {"uint16", 2, false, 0, 65535},
-      {"int", 4, false, -2147483648.0, 2147483647.0},
-      {"int32", 4, false, -2147483648.0, 2147483647.0},
-      {"uint", 4, false, 0, 4294967295.0},     {"uint32", 4, false, 0, 4294967295.0},
-      {"float", 4, true, 0, 0},                {"float32", 4, true, 0, 0},
-      {"double", 8, true, 0, 0},               {"float64", 8, true, 0, 0}};
+  static const PlyType kTypes[] = {{"char", 1, false, -128, 127},
+                                   {"int8", 1, false, -128, 127},
+                                   {"uchar", 1, false, 0, 255},
+                                   {"uint8", 1, false, 0, 255},
+                                   {"short", 2, false, -32768, 32767},
+                                   {"int16", 2, false, -32768, 32767},
+                                   {"ushort", 2, false, 0, 65535},
+                                   {"uint16", 2, false, 0, 65535},
+                                   {"int", 4, false, -2147483648.0, 2147483647.0},
+                                   {"int32", 4, false, -2147483648.0, 2147483647.0},
+                                   {"uint", 4, false, 0, 4294967295.0},
+                                   {"uint32", 4, false, 0, 4294967295.0},
+                                   {"float", 4, true, 0, 0},
+                                   {"float32", 4, true, 0, 0},
+                                   {"double", 8, true, 0, 0},
+                                   {"float64", 8, true, 0, 0}};
   for (const PlyType& type : kTypes) {
     if (name == type.name) return &type;
   }
@@ -138,7 +144,8 @@ PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
   PlyHeader header;
   Lines lines(bytes);
   std::string_view line;
-  if (!lines.next(line) || line != "ply") fail_at_line(path, 1, "a PLY file starts with a line 'ply'");
+  if (!lines.next(line) || line != "ply")
+    fail_at_line(path, 1, "a PLY file starts with a line 'ply'");
   bool have_format = false, ended = false;
   while (lines.next(line)) {
     const int at = lines.number();
@@ -152,20 +159,27 @@ PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
     }
     if (keyword == "format") {
       if (words.size() != 3 || words[2] != "1.0") {
-        fail_at_line(path, at, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+        fail_at_line(path, at,
+                     "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
       }
-      if (words[1] == "ascii") header.format = PlyFormat::kAscii;
-      else if (words[1] == "binary_little_endian") header.format = PlyFormat::kLittleEndian;
-      else if (words[1] == "binary_big_endian") header.format = PlyFormat::kBigEndian;
-      else fail_at_line(path, at, "unknown PLY format " + quoted(words[1]));
+      if (words[1] == "ascii")
+        header.format = PlyFormat::kAscii;
+      else if (words[1] == "binary_little_endian")
+        header.format = PlyFormat::kLittleEndian;
+      else if (words[1] == "binary_big_endian")
+        header.format = PlyFormat::kBigEndian;
+      else
+        fail_at_line(path, at, "unknown PLY format " + quoted(words[1]));
       have_format = true;
     } else if (keyword == "element") {
       const auto count = words.size() == 3 ? parse_integer(words[2]) : std::nullopt;
-      if (!count || *count < 0) fail_at_line(path, at, "expected 'element <name> <count>', count >= 0");
-      header.elements.push_back({std::string(words[1]), static_cast<std::uint64_t>(*count), {}, at});
+      if (!count || *count < 0)
+        fail_at_line(path, at, "expected 'element <name> <count>', count >= 0");
+      header.elements.push_back(
+          {std::string(words[1]), static_cast<std::uint64_t>(*count), {}, at});
       // Any element, not only vertices and faces: each entry is walked, so its count is bounded.
-      check_count(path, at, ("element " + std::string(words[1])).c_str(), header.elements.back().count,
-                  std::max(limits.max_vertices, limits.max_faces));
+      check_count(path, at, ("element " + std::string(words[1])).c_str(),
+                  header.elements.back().count, std::max(limits.max_vertices, limits.max_faces));
     } else if (keyword == "property") {
       if (header.elements.empty()) fail_at_line(path, at, "a property before any element");
       PlyProperty property;
@@ -203,7 +217,8 @@ PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
   for (const char* axis : {"x", "y", "z"}) {
     bool found = false;
     for (const PlyProperty& p : vertex->properties) found |= p.name == axis && !p.count_type;
-    if (!found) fail_at_line(path, vertex->line, std::string("element vertex has no property ") + axis);
+    if (!found)
+      fail_at_line(path, vertex->line, std::string("element vertex has no property ") + axis);
   }
   if (!face || face->count == 0) {
     fail_at_line(path, face ? face->line : lines.number(),
@@ -212,7 +227,8 @@ PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
   bool has_indices = false;
   for (const PlyProperty& p : face->properties) {
     if (p.count_type && (p.name == "vertex_indices" || p.name == "vertex_index")) {
-      if (p.type->real) fail_at_line(path, face->line, "face vertex indices must be an integer type");
+      if (p.type->real)
+        fail_at_line(path, face->line, "face vertex indices must be an integer type");
       has_indices = true;
     }
   }
@@ -303,27 +319,32 @@ void check_ply_ascii(const std::string& path, std::string_view bytes, const PlyH
         const std::string_view word = words[w++];
         if (type.real) {
           if (!parse_real(word)) {
-            fail_at_line(path, at, instance_name(element, i) + ": " + quoted(word) +
-                                       " is not a finite number");
+            fail_at_line(
+                path, at,
+                instance_name(element, i) + ": " + quoted(word) + " is not a finite number");
           }
           return 0.0;
         }
         const auto value = parse_integer(word);
         if (!value || *value < type.min || *value > type.max) {
-          fail_at_line(path, at, instance_name(element, i) + ": " + quoted(word) +
-                                     " is not an integer of type " + type.name);
+          fail_at_line(path, at,
+                       instance_name(element, i) + ": " + quoted(word) +
+                           " is not an integer of type " + type.name);
         }
-        if (role == Role::kVertexIndex && (*value < 0 || static_cast<std::uint64_t>(*value) >= vertices)) {
-          fail_at_line(path, at, instance_name(element, i) + " refers to vertex " + quoted(word) +
-                                     "; " + vertex_range(vertices));
+        if (role == Role::kVertexIndex &&
+            (*value < 0 || static_cast<std::uint64_t>(*value) >= vertices)) {
+          fail_at_line(path, at,
+                       instance_name(element, i) + " refers to vertex " + quoted(word) + "; " +
+                           vertex_range(vertices));
         }
         return static_cast<double>(*value);
       };
       walk_entry(element, i, limits, take,
                  [&](const std::string& what) { fail_at_line(path, at, what); });
       if (w != words.size()) {
-        fail_at_line(path, at, instance_name(element, i) + " has " + std::to_string(words.size()) +
-                                   " values; the header's properties give " + std::to_string(w));
+        fail_at_line(path, at,
+                     instance_name(element, i) + " has " + std::to_string(words.size()) +
+                         " values; the header's properties give " + std::to_string(w));
       }
     }
   }
@@ -391,12 +412,14 @@ void check_ply_binary(const std::string& path, std::string_view bytes, const Ply
         }
         const double value = read_binary(bytes, position, type, big_endian);
         if (type.real && !std::isfinite(value)) {
-          fail_at_byte(path, position, instance_name(element, i) + " holds a value that is not finite");
+          fail_at_byte(path, position,
+                       instance_name(element, i) + " holds a value that is not finite");
         }
         if (role == Role::kVertexIndex && !(value >= 0 && value < static_cast<double>(vertices))) {
           fail_at_byte(path, position,
                        instance_name(element, i) + " refers to vertex " +
-                           std::to_string(static_cast<long long>(value)) + "; " + vertex_range(vertices));
+                           std::to_string(static_cast<long long>(value)) + "; " +
+                           vertex_range(vertices));
         }
         position += type.bytes;
         return value;
@@ -417,8 +440,10 @@ void check_ply_binary(const std::string& path, std::string_view bytes, const Ply
 
 void check_ply(const std::string& path, std::string_view bytes, const MeshFileLimits& limits) {
   const PlyHeader header = read_ply_header(path, bytes, limits);
-  if (header.format == PlyFormat::kAscii) check_ply_ascii(path, bytes, header, limits);
-  else check_ply_binary(path, bytes, header, limits);
+  if (header.format == PlyFormat::kAscii)
+    check_ply_ascii(path, bytes, header, limits);
+  else
+    check_ply_binary(path, bytes, header, limits);
 }
 
 // ---------------------------------------------------------------------------------------- OBJ
@@ -435,8 +460,9 @@ void check_obj_reference(const std::string& path, int at, std::string_view word,
     std::string expected = total == 0 ? std::string("the file defines none")
                                       : "expected 1 to " + std::to_string(total);
     if (so_far > 0) expected += " or -1 to -" + std::to_string(so_far);
-    fail_at_line(path, at, "face corner " + quoted(word) + ": " + what + " index " + quoted(index) +
-                               " is out of range; " + expected);
+    fail_at_line(path, at,
+                 "face corner " + quoted(word) + ": " + what + " index " + quoted(index) +
+                     " is out of range; " + expected);
   }
 }
 
@@ -450,10 +476,14 @@ void check_obj(const std::string& path, std::string_view bytes, const MeshFileLi
     while (lines.next(line)) {
       const auto words = split_words(line);
       if (words.empty()) continue;
-      if (words[0] == "v") ++total[0];
-      else if (words[0] == "vt") ++total[1];
-      else if (words[0] == "vn") ++total[2];
-      else if (words[0] == "f") ++faces;
+      if (words[0] == "v")
+        ++total[0];
+      else if (words[0] == "vt")
+        ++total[1];
+      else if (words[0] == "vn")
+        ++total[2];
+      else if (words[0] == "f")
+        ++faces;
     }
   }
   check_count(path, 1, "vertex", total[0], limits.max_vertices);
@@ -471,8 +501,9 @@ void check_obj(const std::string& path, std::string_view bytes, const MeshFileLi
     if (kind >= 0) {
       const std::size_t needed = kind == 1 ? 2 : 4;  // the keyword and the coordinates read
       if (words.size() < needed) {
-        fail_at_line(path, at, std::string("'") + std::string(keyword) + "' needs " +
-                                   std::to_string(needed - 1) + " numbers");
+        fail_at_line(path, at,
+                     std::string("'") + std::string(keyword) + "' needs " +
+                         std::to_string(needed - 1) + " numbers");
       }
       for (std::size_t k = 1; k < words.size(); ++k) {
         if (!parse_real(words[k])) {
@@ -484,8 +515,9 @@ void check_obj(const std::string& path, std::string_view bytes, const MeshFileLi
       const std::size_t corners = words.size() - 1;
       if (keyword == "f" && corners < 3) fail_at_line(path, at, "a face needs at least 3 corners");
       if (corners > limits.max_face_corners) {
-        fail_at_line(path, at, "a face of " + std::to_string(corners) + " corners; expected at most " +
-                                   std::to_string(limits.max_face_corners));
+        fail_at_line(path, at,
+                     "a face of " + std::to_string(corners) + " corners; expected at most " +
+                         std::to_string(limits.max_face_corners));
       }
       for (std::size_t k = 1; k < words.size(); ++k) {
         // v, v/vt, v//vn or v/vt/vn
@@ -499,7 +531,8 @@ void check_obj(const std::string& path, std::string_view bytes, const MeshFileLi
           }
           if (slash == std::string_view::npos) break;
           rest = rest.substr(slash + 1);
-          if (part == 2) fail_at_line(path, at, "face corner " + quoted(words[k]) + " has too many '/'");
+          if (part == 2)
+            fail_at_line(path, at, "face corner " + quoted(words[k]) + " has too many '/'");
         }
       }
     }
@@ -523,9 +556,9 @@ void check_stl(const std::string& path, std::string_view bytes, const MeshFileLi
           float value;
           std::memcpy(&value, bytes.data() + start + 4 * k, 4);
           if (!std::isfinite(value)) {
-            fail_at_byte(path, start + 4 * k, "triangle " + std::to_string(f) + " of " +
-                                                   std::to_string(facets) +
-                                                   " holds a value that is not finite");
+            fail_at_byte(path, start + 4 * k,
+                         "triangle " + std::to_string(f) + " of " + std::to_string(facets) +
+                             " holds a value that is not finite");
           }
         }
       }
@@ -549,8 +582,8 @@ void check_stl(const std::string& path, std::string_view bytes, const MeshFileLi
           std::uint32_t promised = 0;
           std::memcpy(&promised, bytes.data() + 80, 4);
           expectation += " (its header promises " + std::to_string(promised) +
-                         " triangles: 84 + 50 x " + std::to_string(promised) + " bytes; the file has " +
-                         std::to_string(bytes.size()) + ")";
+                         " triangles: 84 + 50 x " + std::to_string(promised) +
+                         " bytes; the file has " + std::to_string(bytes.size()) + ")";
         }
         fail_at_line(path, at, expectation + " nor an ASCII STL (starting with 'solid')");
       }
@@ -558,12 +591,14 @@ void check_stl(const std::string& path, std::string_view bytes, const MeshFileLi
     } else if (ended) {
       fail_at_line(path, at, "text after 'endsolid'");
     } else if (keyword == "facet") {
-      if (facet_line) fail_at_line(path, at, "'facet' inside the facet of line " + std::to_string(facet_line));
+      if (facet_line)
+        fail_at_line(path, at, "'facet' inside the facet of line " + std::to_string(facet_line));
       if (words.size() != 5 || words[1] != "normal") {
         fail_at_line(path, at, "expected 'facet normal <nx> <ny> <nz>'");
       }
       for (std::size_t k = 2; k < words.size(); ++k) {
-        if (!parse_real(words[k])) fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
+        if (!parse_real(words[k]))
+          fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
       }
       facet_line = at;
       corners = 0;
@@ -571,28 +606,36 @@ void check_stl(const std::string& path, std::string_view bytes, const MeshFileLi
       if (!facet_line) fail_at_line(path, at, "'vertex' outside a facet");
       if (words.size() != 4) fail_at_line(path, at, "expected 'vertex <x> <y> <z>'");
       for (std::size_t k = 1; k < 4; ++k) {
-        if (!parse_real(words[k])) fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
+        if (!parse_real(words[k]))
+          fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
       }
       ++corners;
     } else if (keyword == "endfacet") {
       if (!facet_line || corners != 3) {
-        fail_at_line(path, at, "a facet needs exactly 3 vertices; it has " + std::to_string(corners));
+        fail_at_line(path, at,
+                     "a facet needs exactly 3 vertices; it has " + std::to_string(corners));
       }
       facet_line = 0;
       check_count(path, at, "face", ++facets, limits.max_faces);
     } else if (keyword == "endsolid") {
-      if (facet_line) fail_at_line(path, at, "'endsolid' inside the facet of line " + std::to_string(facet_line));
+      if (facet_line)
+        fail_at_line(path, at, "'endsolid' inside the facet of line " + std::to_string(facet_line));
       ended = true;
     } else if (keyword == "outer" || keyword == "endloop") {
-      const bool whole = keyword == "outer" ? words.size() == 2 && words[1] == "loop" : words.size() == 1;
-      if (!whole) fail_at_line(path, at, keyword == "outer" ? "expected 'outer loop'" : "expected 'endloop' alone");
+      const bool whole =
+          keyword == "outer" ? words.size() == 2 && words[1] == "loop" : words.size() == 1;
+      if (!whole)
+        fail_at_line(path, at,
+                     keyword == "outer" ? "expected 'outer loop'" : "expected 'endloop' alone");
       if (!facet_line) fail_at_line(path, at, quoted(keyword) + " outside a facet");
     } else {
       fail_at_line(path, at, "unknown ASCII STL line " + quoted(keyword));
     }
   }
   if (!started) fail_at_line(path, 1, "the file is empty");
-  if (facet_line) fail_at_line(path, lines.number(), "the file ends inside the facet of line " + std::to_string(facet_line));
+  if (facet_line)
+    fail_at_line(path, lines.number(),
+                 "the file ends inside the facet of line " + std::to_string(facet_line));
   if (facets == 0) fail_at_line(path, lines.number(), "the ASCII STL holds no facets");
 }
 
@@ -604,10 +647,14 @@ void check_mesh_file(const std::string& path, std::string_view bytes, const std:
     throw DataError(path + ": " + std::to_string(bytes.size()) + " bytes is over the limit of " +
                     std::to_string(limits.max_bytes) + " for a mesh file");
   }
-  if (format == "ply") check_ply(path, bytes, limits);
-  else if (format == "obj") check_obj(path, bytes, limits);
-  else if (format == "stl") check_stl(path, bytes, limits);
-  else throw DataError(path + ": expected a mesh file ending in .ply, .obj or .stl");
+  if (format == "ply")
+    check_ply(path, bytes, limits);
+  else if (format == "obj")
+    check_obj(path, bytes, limits);
+  else if (format == "stl")
+    check_stl(path, bytes, limits);
+  else
+    throw DataError(path + ": expected a mesh file ending in .ply, .obj or .stl");
 }
 
 }  // namespace sfnn::world

@@ -1,10 +1,10 @@
 #include "world/mesh_io.h"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <assimp/version.h>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include <algorithm>
 #include <cctype>
@@ -43,12 +43,13 @@ TriangleMesh read_mesh_bytes(const std::string& bytes, const std::string& format
   check_mesh_file(source, bytes, format);
   Assimp::Importer importer;
   // Keep only triangles; points and lines of a mixed file are dropped.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFileFromMemory(
-      bytes.data(), bytes.size(),
-      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-          aiProcess_PreTransformVertices,
-      format.c_str());
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFileFromMemory(bytes.data(), bytes.size(),
+                                  aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                      aiProcess_SortByPType | aiProcess_PreTransformVertices,
+                                  format.c_str());
   if (scene == nullptr) {
     throw DataError(source + ": cannot read mesh: " + importer.GetErrorString());
   }
@@ -85,10 +86,14 @@ TriangleMesh read_mesh_bytes(const std::string& bytes, const std::string& format
 void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   const std::string ext = lower_extension(path);
   std::string format;
-  if (ext == ".ply") format = "plyb";
-  else if (ext == ".obj") format = "objnomtl";  // one file: no .mtl beside it
-  else if (ext == ".stl") format = "stlb";
-  else throw IoError(path + ": expected a mesh file name ending in .ply, .obj or .stl");
+  if (ext == ".ply")
+    format = "plyb";
+  else if (ext == ".obj")
+    format = "objnomtl";  // one file: no .mtl beside it
+  else if (ext == ".stl")
+    format = "stlb";
+  else
+    throw IoError(path + ": expected a mesh file name ending in .ply, .obj or .stl");
 
   // aiScene owns and frees every array below (its destructor lives in libassimp).
   aiScene scene;
@@ -96,9 +101,9 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   scene.mRootNode->mNumMeshes = 1;
   scene.mRootNode->mMeshes = new unsigned[1]{0};
   scene.mNumMaterials = 1;
-  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene.mNumMeshes = 1;
-  scene.mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene.mMeshes = new aiMesh* [1] { new aiMesh() };
   aiMesh* out = scene.mMeshes[0];
   out->mMaterialIndex = 0;
   out->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
@@ -120,7 +125,8 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   Assimp::Exporter exporter;
   const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, format);
   if (blob == nullptr) throw IoError(path + ": cannot write mesh: " + exporter.GetErrorString());
-  if (blob->next != nullptr) throw IoError(path + ": cannot write mesh: Assimp made more than one file");
+  if (blob->next != nullptr)
+    throw IoError(path + ": cannot write mesh: Assimp made more than one file");
   write_text_file(path, std::string(static_cast<const char*>(blob->data), blob->size));
 }
 

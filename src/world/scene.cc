@@ -40,8 +40,8 @@ const BaseSite& Scene::base(const std::string& base_name) const {
     if (site.name == base_name) return site;
     known += (known.empty() ? "" : ", ") + site.name;
   }
-  throw UsageError("scene '" + name + "' has no base '" + base_name + "' (known: " +
-                   (known.empty() ? "none" : known) + ")");
+  throw UsageError("scene '" + name + "' has no base '" + base_name +
+                   "' (known: " + (known.empty() ? "none" : known) + ")");
 }
 
 Eigen::AlignedBox3d Scene::reach_bounds() const {
@@ -67,7 +67,8 @@ BaseSite read_base_site(const ConfigNode& node) {
   site.name = map.string("name");
   site.point = map.vec3("point", NumberRule::any("metres"));
   site.normal = map.unit_vec3("normal");
-  site.heading = deg_to_rad(map.number_or("heading_deg", NumberRule::between(-360, 360, "degrees"), 0.0));
+  site.heading =
+      deg_to_rad(map.number_or("heading_deg", NumberRule::between(-360, 360, "degrees"), 0.0));
   map.finish();
   return site;
 }
@@ -80,8 +81,7 @@ Scene read_scene(const ConfigNode& root) {
   scene.source = root.file();
   scene.name = map.string("name");
   // The name becomes file names (`scene` writes <name>.ply): one plain component, no path.
-  const bool plain = !scene.name.empty() && scene.name.front() != '.' &&
-                     scene.name.size() <= 100 &&
+  const bool plain = !scene.name.empty() && scene.name.front() != '.' && scene.name.size() <= 100 &&
                      std::all_of(scene.name.begin(), scene.name.end(), [](unsigned char c) {
                        return std::isalnum(c) || c == '_' || c == '-' || c == '.';
                      });
@@ -96,7 +96,8 @@ Scene read_scene(const ConfigNode& root) {
       scene.bases.push_back(read_base_site(node));
       for (std::size_t i = 0; i + 1 < scene.bases.size(); ++i) {
         if (scene.bases[i].name == scene.bases.back().name) {
-          node.fail("expected a base name not used before, got \"" + scene.bases.back().name + "\"");
+          node.fail("expected a base name not used before, got \"" + scene.bases.back().name +
+                    "\"");
         }
       }
     }
@@ -105,8 +106,9 @@ Scene read_scene(const ConfigNode& root) {
   const auto girder = map.find("box_girder");
   const auto mesh = map.find("mesh");
   if (girder.has_value() == mesh.has_value()) {
-    scene_node.fail("expected exactly one of 'box_girder' (a generated scene) or 'mesh' "
-                    "(a mesh file with ground truth)");
+    scene_node.fail(
+        "expected exactly one of 'box_girder' (a generated scene) or 'mesh' "
+        "(a mesh file with ground truth)");
   }
   if (girder) {
     GeneratedScene generated = generate_box_girder(read_box_girder_params(*girder));

@@ -19,7 +19,8 @@ const std::string kLab = " --scenario " + source_path("configs/scenarios/lab_c.y
 
 TEST(ExploreCli, WritesTheTrialsFilesTheSameForAnyThreadCount) {
   const std::string dir = test::fresh_temp_dir();
-  const auto a = run_cli("explore" + kLab + " --strategy sfnn --start 1 --threads 1 --out " + dir + "/a");
+  const auto a =
+      run_cli("explore" + kLab + " --strategy sfnn --start 1 --threads 1 --out " + dir + "/a");
   ASSERT_EQ(a.exit_code, 0) << a.output;
   EXPECT_NE(a.output.find("lab_c sfnn from start 1: "), std::string::npos) << a.output;
   ASSERT_EQ(run_cli("explore" + kLab + " --strategy sfnn --start 1 --threads 2 --out " + dir + "/b")
@@ -40,17 +41,19 @@ TEST(ExploreCli, WritesTheTrialsFilesTheSameForAnyThreadCount) {
   const std::string q = yaml.substr(yaml.find("q_start_deg: [") + 14);
   std::string degrees = q.substr(0, q.find(']'));
   degrees.erase(std::remove(degrees.begin(), degrees.end(), ' '), degrees.end());
-  const auto c = run_cli("explore" + kLab + " --strategy sfnn --q " + degrees + " --out " + dir + "/c");
+  const auto c =
+      run_cli("explore" + kLab + " --strategy sfnn --q " + degrees + " --out " + dir + "/c");
   ASSERT_EQ(c.exit_code, 0) << c.output;
   EXPECT_EQ(read_file(dir + "/a/steps.csv"), read_file(dir + "/c/steps.csv"));
 }
 
 TEST(ExploreCli, KeepsScansAndSavesTheMap) {
   const std::string dir = test::fresh_temp_dir();
-  const auto r = run_cli("explore" + kLab + " --strategy nn --start 0 --keep-scans --save-map --out " + dir);
+  const auto r =
+      run_cli("explore" + kLab + " --strategy nn --start 0 --keep-scans --save-map --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"scan_00_depth.png", "scan_00_depth_preview.png", "scan_00_planes.png",
-                           "map.ply"}) {
+  for (const char* name :
+       {"scan_00_depth.png", "scan_00_depth_preview.png", "scan_00_planes.png", "map.ply"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + name)) << name;
   }
   EXPECT_EQ(read_file(dir + "/map.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
@@ -72,10 +75,10 @@ TEST(ExploreCli, ErrorsGiveTheirExitCodeAndMessage) {
       << r.output;
   r = run_cli("explore" + kLab + " --strategy sfnn --q 0,0,0 --out " + dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  test::write_file(dir + "/bad.yaml", "scenario:\n  name: bad\n  scene: " +
-                                          source_path("scenes/lab_c.yaml") + "\n  robot: " +
-                                          source_path("robots/climber.urdf") +
-                                          "\n  c_max: many\n  start_poses: [[0, 0, 0, 45, 50, 0, 0]]\n");
+  test::write_file(dir + "/bad.yaml",
+                   "scenario:\n  name: bad\n  scene: " + source_path("scenes/lab_c.yaml") +
+                       "\n  robot: " + source_path("robots/climber.urdf") +
+                       "\n  c_max: many\n  start_poses: [[0, 0, 0, 45, 50, 0, 0]]\n");
   r = run_cli("explore --scenario " + dir + "/bad.yaml --strategy sfnn --start 0 --out " + dir);
   EXPECT_EQ(r.exit_code, 65) << r.output;
   EXPECT_NE(r.output.find("bad.yaml:5:10: key 'scenario.c_max': expected"), std::string::npos)

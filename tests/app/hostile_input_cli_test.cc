@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <regex>
 #include <string>
 #include <vector>
@@ -52,30 +52,32 @@ std::string edited_copy(const std::string& source, const std::string& dir, const
 }
 
 TEST(HostileInputCli, ThreadCountsAndSeedsOutOfRangeAreUsageErrors) {
-  const std::string scan = "scan --scene " + source_path("scenes/lab_c.yaml") + " --out " +
-                           test::fresh_temp_dir();
+  const std::string scan =
+      "scan --scene " + source_path("scenes/lab_c.yaml") + " --out " + test::fresh_temp_dir();
   // --threads 100000 segfaulted in libgomp; 10000 failed with exit 1.
   for (const char* threads : {"100000", "10000", "-1"}) {
-    expect_refused(scan + " --threads " + threads,
-                   {2, std::string("--threads: expected a thread count from 0 (every core) to 256, got ") +
-                           threads});
+    expect_refused(
+        scan + " --threads " + threads,
+        {2, std::string("--threads: expected a thread count from 0 (every core) to 256, got ") +
+                threads});
   }
   // -1 and 2^64 were accepted as 2^64 - 1 and recorded as "seed: -1".
   for (const char* seed : {"-1", "18446744073709551616", "+3", "1e3"}) {
-    expect_refused(scan + " --seed " + seed,
-                   {2, std::string("--seed: expected a seed from 0 to 18446744073709551615, got \"") +
-                           seed + "\""});
+    expect_refused(
+        scan + " --seed " + seed,
+        {2, std::string("--seed: expected a seed from 0 to 18446744073709551615, got \"") + seed +
+                "\""});
   }
   // An explicit --noise none was silently overridden by --noise-config.
-  expect_refused(scan + " --noise none --noise-config " +
-                     source_path("configs/noise/structured_light.yaml"),
-                 {2, "--noise excludes --noise-config"});
+  expect_refused(
+      scan + " --noise none --noise-config " + source_path("configs/noise/structured_light.yaml"),
+      {2, "--noise excludes --noise-config"});
   // CLI11's NonNegativeNumber printed a 309-digit bound for --start -1.
   expect_refused("explore --scenario " + source_path("configs/scenarios/lab_c.yaml") +
                      " --strategy sfnn --start -1 --out " + test::fresh_temp_dir(),
                  {2, "--start: expected a whole number from 0, got \"-1\""});
-  const std::string run = "run " + source_path("configs/table2_ci.yaml") + " --out " +
-                          test::fresh_temp_dir() + "/run";
+  const std::string run =
+      "run " + source_path("configs/table2_ci.yaml") + " --out " + test::fresh_temp_dir() + "/run";
   expect_refused(run + " --threads 100000",
                  {2, "--threads: expected a thread count from 0 (every core) to 256, got 100000"});
 }
@@ -85,8 +87,9 @@ TEST(HostileInputCli, PosesThatAreNotFiniteOrFarOutsideTheSceneAreRefused) {
   const std::string lab = source_path("scenes/lab_c.yaml");
   // Embree aborted (exit 134) on these.
   expect_refused("scan --scene " + lab + " --eye 1e20,0,0.5 --target 1,0,0.5 --out " + dir,
-                 {2, "--eye: expected a point within 5 m of scene 'lab_c' (x -5 to 9, y -5.65 to "
-                     "5.65, z -5.05 to 6.05)"});
+                 {2,
+                  "--eye: expected a point within 5 m of scene 'lab_c' (x -5 to 9, y -5.65 to "
+                  "5.65, z -5.05 to 6.05)"});
   expect_refused("scan --scene " + lab + " --eye 1,0,0.5 --target nan,0,0.5 --out " + dir,
                  {2, "--target: expected X,Y,Z (three numbers in metres), got \"nan,0,0.5\""});
   const std::string eye = edited_copy("scenes/lab_c.yaml", dir, "eye.yaml", "eye: [0.5, 0.0, 0.5]",
@@ -94,8 +97,8 @@ TEST(HostileInputCli, PosesThatAreNotFiniteOrFarOutsideTheSceneAreRefused) {
   expect_refused("validate " + eye,
                  {65, eye + ":8:10: key 'scene.default_view.eye': expected a point within 5 m of "
                             "scene 'lab_c' (x -5 to 9, y -5.65 to 5.65, z -5.05 to 6.05)"});
-  const std::string base = edited_copy("scenes/lab_c.yaml", dir, "base.yaml", "point: [0.6, 0.0, 0.0]",
-                                       "point: [0.6, 1e308, 0.0]");
+  const std::string base = edited_copy("scenes/lab_c.yaml", dir, "base.yaml",
+                                       "point: [0.6, 0.0, 0.0]", "point: [0.6, 1e308, 0.0]");
   expect_refused("validate " + base,
                  {65, base + ":12:14: key 'scene.bases[0].point': expected a point within 5 m of "
                              "scene 'lab_c' (x -5 to 9, y -5.65 to 5.65, z -5.05 to 6.05)"});
@@ -114,17 +117,18 @@ TEST(HostileInputCli, GeneratedDetailAndMapsAreBoundedBeforeWorkStarts) {
   const std::string big = edited_copy("scenes/girder_b.yaml", dir, "big.yaml",
                                       "width: 1.8\n      height: 1.5\n      length: 12.0",
                                       "width: 20\n      height: 20\n      length: 500");
-  const std::string rust = edited_copy("scenes/girder_b.yaml", dir, "rust.yaml", "cell: 0.05", "cell: 0.005");
+  const std::string rust =
+      edited_copy("scenes/girder_b.yaml", dir, "rust.yaml", "cell: 0.05", "cell: 0.005");
   std::string text = test::read_file(rust);
   text.replace(text.find("width: 1.8\n      height: 1.5\n      length: 12.0"), 45,
                "width: 20\n      height: 20\n      length: 500");
   test::write_file(rust, text);
   const test::CommandResult r = run_cli("validate " + rust);
   EXPECT_EQ(r.exit_code, 65) << r.output;
-  EXPECT_TRUE(std::regex_search(first_line(r.output),
-                                std::regex(":[0-9]+:[0-9]+: key 'scene.box_girder.rust.cell': expected "
-                                           "a cell of at least 0.0447 m \\(at most 2e\\+07 rust "
-                                           "cells over these walls\\), got 0.005$")))
+  EXPECT_TRUE(std::regex_search(
+      first_line(r.output), std::regex(":[0-9]+:[0-9]+: key 'scene.box_girder.rust.cell': expected "
+                                       "a cell of at least 0.0447 m \\(at most 2e\\+07 rust "
+                                       "cells over these walls\\), got 0.005$")))
       << r.output;
   const std::string rivets = dir + "/rivets.yaml";
   text = test::read_file(big);
@@ -148,7 +152,8 @@ TEST(HostileInputCli, GeneratedDetailAndMapsAreBoundedBeforeWorkStarts) {
   const test::CommandResult map = run_cli("validate " + scenario);
   EXPECT_EQ(map.exit_code, 65) << map.output;
   EXPECT_TRUE(std::regex_search(first_line(map.output),
-                                std::regex("^" + scenario + ": key 'scenario.map.resolution': a 0.0[0-9]+ "
+                                std::regex("^" + scenario +
+                                           ": key 'scenario.map.resolution': a 0.0[0-9]+ "
                                            "m grid over .* cells, more than the limit of 2\\^28")))
       << map.output;
 }
@@ -159,8 +164,9 @@ TEST(HostileInputCli, ASceneNameCannotWriteOutsideTheOutputFolder) {
     const std::string scene = edited_copy("scenes/lab_c.yaml", dir, "named.yaml", "name: lab_c",
                                           std::string("name: \"") + name + "\"");
     expect_refused("scene --scene " + scene + " --out " + dir + "/out",
-                   {65, scene + ":5:9: key 'scene.name': expected a name of letters, digits, '_', "
-                                "'-' and '.' (not first), at most 100 characters, got \"" +
+                   {65, scene +
+                            ":5:9: key 'scene.name': expected a name of letters, digits, '_', "
+                            "'-' and '.' (not first), at most 100 characters, got \"" +
                             name + "\""});
   }
   EXPECT_FALSE(std::filesystem::exists(dir + "/escaped.ply"));
@@ -173,8 +179,9 @@ TEST(HostileInputCli, FilesThatAreNotRegularFilesAreMissingInput) {
                  {66, "config file '/dev/zero' is not a regular file (a device, FIFO or socket)"});
   ASSERT_EQ(mkfifo((dir + "/fifo.yaml").c_str(), 0600), 0) << std::strerror(errno);
   expect_refused("validate " + dir + "/fifo.yaml",
-                 {66, "config file '" + dir + "/fifo.yaml' is not a regular file (a device, FIFO "
-                      "or socket)"});
+                 {66, "config file '" + dir +
+                          "/fifo.yaml' is not a regular file (a device, FIFO "
+                          "or socket)"});
   expect_refused("validate " + dir, {66, "config file '" + dir + "' is a folder, not a file"});
 }
 
@@ -221,10 +228,11 @@ TEST(HostileInputCli, UrdfsThatOverflowedOrWereWronglyAcceptedAreRefused) {
   for (int i = 0; i < 100000; ++i) deep += "</a>";
   expect_refused(robot("deep.urdf", deep + "</robot>"),
                  {65, dir + "/deep.urdf:1: elements nested more than 32 deep; a URDF needs 5"});
-  expect_refused(robot("junk.urdf", urdf + "<junk/>\n"),
-                 {65, dir + "/junk.urdf:" + std::to_string(std::count(urdf.begin(), urdf.end(), '\n') + 1) +
-                          ": content after the <robot> element; a URDF holds one <robot> and "
-                          "nothing after it"});
+  expect_refused(
+      robot("junk.urdf", urdf + "<junk/>\n"),
+      {65, dir + "/junk.urdf:" + std::to_string(std::count(urdf.begin(), urdf.end(), '\n') + 1) +
+               ": content after the <robot> element; a URDF holds one <robot> and "
+               "nothing after it"});
   // "document empty" before.
   expect_refused(robot("text.urdf", "not xml at all\n"),
                  {65, dir + "/text.urdf: not XML: expected a URDF, an XML file whose first element "
@@ -232,7 +240,8 @@ TEST(HostileInputCli, UrdfsThatOverflowedOrWereWronglyAcceptedAreRefused) {
   // Passed urdfdom and made Embree abort later.
   const std::size_t origin = urdf.find("<joint");
   const std::size_t origin_xyz = urdf.find("<origin xyz=\"", origin);
-  const std::string joint_origin = urdf.substr(origin_xyz, urdf.find('"', origin_xyz + 13) + 1 - origin_xyz);
+  const std::string joint_origin =
+      urdf.substr(origin_xyz, urdf.find('"', origin_xyz + 13) + 1 - origin_xyz);
   const std::string far = replaced(joint_origin, "<origin xyz=\"1e308 0 0\"");
   const int far_line = static_cast<int>(std::count(urdf.begin(), urdf.begin() + origin, '\n')) + 1;
   const test::CommandResult r = run_cli(robot("far.urdf", far));
@@ -246,9 +255,9 @@ TEST(HostileInputCli, UrdfsThatOverflowedOrWereWronglyAcceptedAreRefused) {
   const std::string radius = urdf.substr(cylinder, urdf.find('"', cylinder + 8) + 1 - cylinder);
   for (const auto& [name, text] :
        {std::pair{"negative.urdf", replaced(radius, "radius=\"-0.05\"")},
-        std::pair{"zero_box.urdf", std::regex_replace(urdf, std::regex("<cylinder [^/]*/>"),
-                                                      "<box size=\"0 0 0\"/>",
-                                                      std::regex_constants::format_first_only)}}) {
+        std::pair{"zero_box.urdf",
+                  std::regex_replace(urdf, std::regex("<cylinder [^/]*/>"), "<box size=\"0 0 0\"/>",
+                                     std::regex_constants::format_first_only)}}) {
     const test::CommandResult bad = run_cli(robot(name, text));
     EXPECT_EQ(bad.exit_code, 65) << bad.output;
     EXPECT_TRUE(std::regex_search(
@@ -263,7 +272,8 @@ TEST(HostileInputCli, ABrokenMeshInASceneIsBadDataNotACrash) {
   const std::string dir = test::fresh_temp_dir();
   const std::string ply = test::read_file(source_path("scenes/meshes/lab_c.ply"));
   test::write_file(dir + "/lab_c.ply", ply.substr(0, ply.size() - 7));
-  test::write_file(dir + "/lab_c.gt.yaml", test::read_file(source_path("scenes/meshes/lab_c.gt.yaml")));
+  test::write_file(dir + "/lab_c.gt.yaml",
+                   test::read_file(source_path("scenes/meshes/lab_c.gt.yaml")));
   const std::string scene = edited_copy("scenes/lab_c_mesh.yaml", dir, "scene.yaml",
                                         "file: meshes/lab_c.ply", "file: lab_c.ply");
   std::string text = test::read_file(scene);
@@ -283,9 +293,11 @@ TEST(HostileInputCli, AFailedWriteIsExit74AndLeavesNoFileOfTheEarlierRun) {
   // 1000 KiB: room for the PNGs (under 130 KB each), not for the 3.7 MB cloud.
   const test::CommandResult r = test::run_cli_with_file_size_limit(scan + " --seed 10", 1000);
   EXPECT_EQ(r.exit_code, 74) << r.output;
-  EXPECT_EQ(first_line(r.output).rfind(dir + "/cloud.pcd: cannot write PCD file: ", 0), 0u) << r.output;
+  EXPECT_EQ(first_line(r.output).rfind(dir + "/cloud.pcd: cannot write PCD file: ", 0), 0u)
+      << r.output;
   std::vector<std::string> left;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) left.push_back(entry.path().filename());
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    left.push_back(entry.path().filename());
   std::sort(left.begin(), left.end());
   EXPECT_EQ(left, (std::vector<std::string>{"depth.png", "depth_preview.png", "labels.png",
                                             "labels_preview.png"}));

@@ -78,7 +78,8 @@ TEST(RunCli, AKilledRunResumesToTheSameFiles) {
   for (const auto& [path, time] : finished) EXPECT_EQ(fs::last_write_time(path), time) << path;
   // Plain progress lines when the output is not a terminal, one per trial run now.
   EXPECT_NE(resumed.output.find("trial 1/" + std::to_string(4 - finished_before)),
-            std::string::npos) << resumed.output;
+            std::string::npos)
+      << resumed.output;
 }
 
 TEST(RunCli, ShardsRunApartAndMerge) {
@@ -120,12 +121,14 @@ TEST(RunCli, CheckPrintsEveryThresholdAndFailsWithExitOne) {
   test::write_file(dir + "/timed.yaml",
                    "thresholds:\n  - {name: impossible, metric: mean_scans, max: 0.5}\n"
                    "  - {name: no collisions, metric: collisions, max: 0}\n");
-  r = test::run_cli("check " + dir + "/run --thresholds " + dir + "/timed.yaml --skip-metric mean_scans");
+  r = test::run_cli("check " + dir + "/run --thresholds " + dir +
+                    "/timed.yaml --skip-metric mean_scans");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("SKIP impossible (metric mean_scans left out)"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("PASS no collisions"), std::string::npos) << r.output;
-  r = test::run_cli("check " + dir + "/run --thresholds " + dir + "/timed.yaml --skip-metric speed");
+  r = test::run_cli("check " + dir + "/run --thresholds " + dir +
+                    "/timed.yaml --skip-metric speed");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   // A map the run does not hold is a data error, not a pass.
   test::write_file(dir + "/typo.yaml",

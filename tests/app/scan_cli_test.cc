@@ -24,8 +24,8 @@ using test::source_path;
 TEST(ScanCli, AScanKilledAtAnyMomentLeavesWholeFilesAndItsManifestOnlyWhenDone) {
   const std::string dir = test::fresh_temp_dir();
   const std::string scene = source_path("scenes/girder_b.yaml");
-  const char* const outputs[] = {"depth.png", "depth_preview.png", "labels.png",
-                                 "labels_preview.png", "cloud.pcd", "camera.yaml"};
+  const char* const outputs[] = {"depth.png",          "depth_preview.png", "labels.png",
+                                 "labels_preview.png", "cloud.pcd",         "camera.yaml"};
   ASSERT_EQ(run_cli("-q scan --scene " + scene + " --out " + dir + "/reference").exit_code, 0);
   std::map<std::string, std::string> reference;
   for (const char* name : outputs) reference[name] = test::read_file(dir + "/reference/" + name);
@@ -102,12 +102,14 @@ TEST(ScanCli, EyeAndTargetOverrideTheDefaultView) {
 
 TEST(ScanCli, SameSeedGivesTheSameBytesForAnyThreadCount) {
   const std::string dir = test::fresh_temp_dir();
-  const std::string common = "scan --scene " + source_path("scenes/girder_b.yaml") +
-                             " --noise structured_light --seed 5";
+  const std::string common =
+      "scan --scene " + source_path("scenes/girder_b.yaml") + " --noise structured_light --seed 5";
   ASSERT_EQ(run_cli(common + " --threads 1 --out " + dir + "/a").exit_code, 0);
   ASSERT_EQ(run_cli(common + " --threads 2 --out " + dir + "/b").exit_code, 0);
   ASSERT_EQ(run_cli("scan --scene " + source_path("scenes/girder_b.yaml") +
-                    " --noise structured_light --seed 6 --out " + dir + "/c").exit_code, 0);
+                    " --noise structured_light --seed 6 --out " + dir + "/c")
+                .exit_code,
+            0);
   for (const char* name : {"depth.png", "labels.png", "cloud.pcd", "camera.yaml", "scan.yaml"}) {
     EXPECT_EQ(test::read_file(dir + "/a/" + name), test::read_file(dir + "/b/" + name)) << name;
   }
@@ -116,12 +118,16 @@ TEST(ScanCli, SameSeedGivesTheSameBytesForAnyThreadCount) {
 
 TEST(ScanCli, PlyMeshSceneRendersLikeTheGeneratedOne) {
   const std::string dir = test::fresh_temp_dir();
-  ASSERT_EQ(run_cli("scene --scene " + source_path("scenes/tunnel_a.yaml") + " --out " + dir +
-                    "/mesh").exit_code, 0);
+  ASSERT_EQ(
+      run_cli("scene --scene " + source_path("scenes/tunnel_a.yaml") + " --out " + dir + "/mesh")
+          .exit_code,
+      0);
   const auto a = run_cli("scan --scene " + dir + "/mesh/tunnel_a.yaml --out " + dir + "/ply");
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  ASSERT_EQ(run_cli("scan --scene " + source_path("scenes/tunnel_a.yaml") + " --out " + dir +
-                    "/gen").exit_code, 0);
+  ASSERT_EQ(
+      run_cli("scan --scene " + source_path("scenes/tunnel_a.yaml") + " --out " + dir + "/gen")
+          .exit_code,
+      0);
   int w = 0, h = 0;
   const auto ply = render::read_depth_png(dir + "/ply/depth.png", &w, &h);
   const auto gen = render::read_depth_png(dir + "/gen/depth.png", &w, &h);
@@ -148,9 +154,10 @@ TEST(ScanCli, MissingSceneIsExit66) {
 TEST(ScanCli, BadSceneIsExit65WithTheKey) {
   const std::string dir = test::fresh_temp_dir();
   const std::string scene = dir + "/bad.yaml";
-  test::write_file(scene,
-                   "scene:\n  name: bad\n  default_view: {eye: [0.5, 0, 0.5], target: [3, 0, 0.5]}\n"
-                   "  box_girder:\n    tunnel: {width: 1.2, height: 1.0, length: four}\n");
+  test::write_file(
+      scene,
+      "scene:\n  name: bad\n  default_view: {eye: [0.5, 0, 0.5], target: [3, 0, 0.5]}\n"
+      "  box_girder:\n    tunnel: {width: 1.2, height: 1.0, length: four}\n");
   const auto r = run_cli("scan --scene " + scene + " --out " + dir + "/out");
   EXPECT_EQ(r.exit_code, 65);
   EXPECT_NE(r.output.find(scene + ":5:47: key 'scene.box_girder.tunnel.length': expected a "
@@ -171,11 +178,13 @@ TEST(ScanCli, UsageErrorsAreExit2) {
   r = run_cli("scan --scene " + scene + " --eye 1,0 --target 2,0,0 --out " + out);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--eye: expected X,Y,Z (three numbers in metres), got \"1,0\""),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   r = run_cli("scan --scene " + scene + " --noise kinect --out " + out);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown noise model 'kinect' (known: none, structured_light)"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   r = run_cli("frobnicate");
   EXPECT_EQ(r.exit_code, 2);
 }
@@ -183,8 +192,8 @@ TEST(ScanCli, UsageErrorsAreExit2) {
 TEST(ScanCli, UnwritableOutputIsExit74) {
   const std::string dir = test::fresh_temp_dir();
   test::write_file(dir + "/file", "not a folder");
-  const auto r = run_cli("scan --scene " + source_path("scenes/lab_c.yaml") + " --out " + dir +
-                         "/file/out");
+  const auto r =
+      run_cli("scan --scene " + source_path("scenes/lab_c.yaml") + " --out " + dir + "/file/out");
   EXPECT_EQ(r.exit_code, 74);
   EXPECT_NE(r.output.find(dir + "/file/out: cannot create output folder"), std::string::npos)
       << r.output;

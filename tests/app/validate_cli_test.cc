@@ -9,16 +9,17 @@ using test::run_cli;
 using test::source_path;
 
 TEST(ValidateCli, ShippedConfigsAreValid) {
-  const auto r = run_cli("validate " + source_path("scenes/tunnel_a.yaml") + " " +
-                         source_path("scenes/girder_b.yaml") + " " + source_path("scenes/lab_c.yaml") +
-                         " " + source_path("scenes/replica_d.yaml") + " " +
-                         source_path("scenes/lab_c_mesh.yaml") + " " +
-                         source_path("configs/cameras/structure_sensor.yaml") + " " +
-                         source_path("configs/noise/structured_light.yaml"));
+  const auto r =
+      run_cli("validate " + source_path("scenes/tunnel_a.yaml") + " " +
+              source_path("scenes/girder_b.yaml") + " " + source_path("scenes/lab_c.yaml") + " " +
+              source_path("scenes/replica_d.yaml") + " " + source_path("scenes/lab_c_mesh.yaml") +
+              " " + source_path("configs/cameras/structure_sensor.yaml") + " " +
+              source_path("configs/noise/structured_light.yaml"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("girder_b.yaml: ok, scene 'girder_b'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("structured_light.yaml: ok, noise model structured_light"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 }
 
 TEST(ValidateCli, ShippedExperimentsAndThresholdsAreValid) {
@@ -30,10 +31,12 @@ TEST(ValidateCli, ShippedExperimentsAndThresholdsAreValid) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("table2.yaml: ok, experiment 'Table II': 4 maps, 5 strategies or "
                           "variants, 300 trials"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("ablation_dq.yaml: ok, experiment 'SFNN joint step ablation': 4 maps, 3 "
                           "strategies or variants, 180 trials"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 }
 
 TEST(ValidateCli, AWeightedVariantWithoutTermsNamesTheVariant) {
@@ -45,18 +48,21 @@ TEST(ValidateCli, AWeightedVariantWithoutTermsNamesTheVariant) {
   const auto r = run_cli("validate " + path);
   EXPECT_EQ(r.exit_code, 65) << r.output;
   EXPECT_NE(r.output.find(path + ": variant 'sfnn_w' uses objective 'weighted' with no terms"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 }
 
 TEST(ValidateCli, UnknownKeyIsExit65) {
   const std::string path = test::fresh_temp_dir() + "/camera.yaml";
-  test::write_file(path, "camera:\n  width: 640\n  height: 480\n  horizontal_fov_deg: 58\n"
-                         "  min_range: 0.4\n  max_range: 3.5\n  focal: 3\n");
+  test::write_file(path,
+                   "camera:\n  width: 640\n  height: 480\n  horizontal_fov_deg: 58\n"
+                   "  min_range: 0.4\n  max_range: 3.5\n  focal: 3\n");
   const auto r = run_cli("validate " + path);
   EXPECT_EQ(r.exit_code, 65);
   EXPECT_NE(r.output.find(path + ":7:3: unknown key 'camera.focal' (expected one of: K, "
                                  "height, horizontal_fov_deg, max_range, min_range, width)"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 }
 
 TEST(ValidateCli, UnknownKindOfFile) {
@@ -65,7 +71,8 @@ TEST(ValidateCli, UnknownKindOfFile) {
   const auto r = run_cli("validate " + path);
   EXPECT_EQ(r.exit_code, 65);
   EXPECT_NE(r.output.find(path + ":1:1: expected a config file with one of the top-level keys"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
 }
 
 TEST(ValidateCli, MissingFileIsExit66) {

@@ -91,7 +91,9 @@ TEST(Config, DuplicateKeyIsAnError) {
 
 TEST(Config, ChoiceListsOptions) {
   const MapReader map(parse("model: fancy\n"));
-  EXPECT_EQ(error_of([&] { map.choice("model", {"none", "structured_light"}); }),
+  EXPECT_EQ(error_of([&] {
+              map.choice("model", {"none", "structured_light"});
+            }),
             "test.yaml:1:8: key 'model': expected one of none, structured_light, got \"fancy\"");
 }
 
@@ -114,8 +116,7 @@ TEST(Config, MissingFileIsMissingInput) {
     ConfigNode::parse_file("/nonexistent/scene.yaml");
     FAIL() << "expected an error";
   } catch (const MissingInputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "config file '/nonexistent/scene.yaml' does not exist");
+    EXPECT_EQ(std::string(e.what()), "config file '/nonexistent/scene.yaml' does not exist");
     EXPECT_EQ(e.code(), ExitCode::kNoInput);
   }
 }
@@ -124,14 +125,15 @@ TEST(Config, FileNamedByAKeyIsResolvedAgainstTheConfigAndMustExist) {
   const std::string scene = std::string(SFNN_SOURCE_DIR) + "/scenes/lab_c_mesh.yaml";
   const MapReader map(ConfigNode::parse_string(
       "mesh: meshes/lab_c.ply\nmissing: meshes/nope.ply\nfolder: meshes\n", scene));
-  EXPECT_EQ(map.file("mesh", "mesh file"), std::string(SFNN_SOURCE_DIR) + "/scenes/meshes/lab_c.ply");
+  EXPECT_EQ(map.file("mesh", "mesh file"),
+            std::string(SFNN_SOURCE_DIR) + "/scenes/meshes/lab_c.ply");
   EXPECT_EQ(map.file_or("absent", "mesh file"), "");
   try {
     map.file("missing", "mesh file");
     FAIL() << "expected an error";
   } catch (const MissingInputError& e) {
-    EXPECT_EQ(std::string(e.what()), scene + ":2:10: key 'missing': mesh file '" +
-                                         SFNN_SOURCE_DIR + "/scenes/meshes/nope.ply' does not exist");
+    EXPECT_EQ(std::string(e.what()), scene + ":2:10: key 'missing': mesh file '" + SFNN_SOURCE_DIR +
+                                         "/scenes/meshes/nope.ply' does not exist");
   }
   EXPECT_EQ(error_of([&] { map.file_or("folder", "mesh file"); }),
             scene + ":3:9: key 'folder': mesh file '" + SFNN_SOURCE_DIR +
@@ -141,7 +143,8 @@ TEST(Config, FileNamedByAKeyIsResolvedAgainstTheConfigAndMustExist) {
 TEST(Config, OneDocumentPerFileToldByItsMarkers) {
   EXPECT_EQ(error_of([] { parse("a: 1\n---\nb: 2\n"); }),
             "test.yaml:2: a second YAML document; a config file holds one (no '---' after it)");
-  EXPECT_EQ(error_of([] { parse("a: 1\n...\n# done\nb: 2\n"); }).rfind("test.yaml:4: a second", 0), 0u);
+  EXPECT_EQ(error_of([] { parse("a: 1\n...\n# done\nb: 2\n"); }).rfind("test.yaml:4: a second", 0),
+            0u);
   // A leading marker, a directive, comments, a closing '...' and an indented '---' in a block
   // scalar are all one document.
   EXPECT_EQ(MapReader(parse("%YAML 1.2\n# c\n---\na: 1\n...\n")).string("a"), "1");

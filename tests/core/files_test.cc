@@ -68,7 +68,8 @@ TEST(Files, AWriteOverTheFileSizeLimitIsAnIoErrorNamingTheFile) {
   struct rlimit limit = old_limit;
   limit.rlim_cur = 4096;
   setrlimit(RLIMIT_FSIZE, &limit);
-  const std::string message = error_of([&] { write_text_file(dir + "/big.csv", std::string(1 << 20, 'x')); });
+  const std::string message =
+      error_of([&] { write_text_file(dir + "/big.csv", std::string(1 << 20, 'x')); });
   setrlimit(RLIMIT_FSIZE, &old_limit);
   std::signal(SIGXFSZ, old_handler);
   EXPECT_EQ(message, dir + "/big.csv: write failed: File too large");
@@ -96,7 +97,8 @@ TEST(Files, OnlyRegularFilesWithinTheSizeLimitAreRead) {
   ASSERT_EQ(mkfifo((dir + "/fifo").c_str(), 0600), 0);
   EXPECT_EQ(error_of([&] { read_text_file(dir + "/fifo", "URDF"); }),
             "URDF '" + dir + "/fifo' is not a regular file (a device, FIFO or socket)");
-  EXPECT_EQ(error_of([&] { read_text_file(dir, "scene"); }), "scene '" + dir + "' is a folder, not a file");
+  EXPECT_EQ(error_of([&] { read_text_file(dir, "scene"); }),
+            "scene '" + dir + "' is a folder, not a file");
   test::write_file(dir + "/big.yaml", std::string(101, '#'));
   EXPECT_EQ(error_of([&] { read_text_file(dir + "/big.yaml", "config file", 100); }),
             "config file '" + dir + "/big.yaml' has 101 bytes; the limit is 100");

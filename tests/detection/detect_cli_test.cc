@@ -191,9 +191,9 @@ std::string yaml_value(const std::string& yaml, const std::string& key, const st
 
 TEST(DetectCli, ASweepsViewIsReplayedExactlyNoiseIncluded) {
   const std::string dir = test::fresh_temp_dir();
-  const auto sweep = run_cli("detect-sweep --scene " + source_path("scenes/girder_b.yaml") +
-                             " --views 8 --seed 3 --max-yaw-deg 20 --noise structured_light --out " +
-                             dir + "/sweep");
+  const auto sweep = run_cli(
+      "detect-sweep --scene " + source_path("scenes/girder_b.yaml") +
+      " --views 8 --seed 3 --max-yaw-deg 20 --noise structured_light --out " + dir + "/sweep");
   ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
   std::stringstream rows(read_file(dir + "/sweep/views.csv"));
   std::string line;
@@ -205,7 +205,8 @@ TEST(DetectCli, ASweepsViewIsReplayedExactlyNoiseIncluded) {
   int replayed = 0, with_detections = 0;
   while (std::getline(rows, line)) {
     const std::vector<std::string> row = cells(line);
-    with_detections += row[column("tunnel_found")] == "1" || row[column("manhole_status")] != "none";
+    with_detections +=
+        row[column("tunnel_found")] == "1" || row[column("manhole_status")] != "none";
     const std::string view = row[column("view")];
     const auto r = run_cli("detect --sweep " + dir + "/sweep --view " + view + " --out " + dir +
                            "/view" + view);
@@ -214,7 +215,8 @@ TEST(DetectCli, ASweepsViewIsReplayedExactlyNoiseIncluded) {
     EXPECT_EQ(yaml_value(yaml, "noise", ""), "structured_light");
     EXPECT_EQ(yaml_value(yaml, "view", ""), view);
     EXPECT_EQ(yaml_value(yaml, "planes", ""), row[column("planes")]) << "view " << view;
-    EXPECT_EQ(yaml_value(yaml, "found", "tunnel:"), row[column("tunnel_found")] == "1" ? "true" : "false");
+    EXPECT_EQ(yaml_value(yaml, "found", "tunnel:"),
+              row[column("tunnel_found")] == "1" ? "true" : "false");
     if (row[column("tunnel_found")] == "1") {
       EXPECT_NEAR(std::stod(yaml_value(yaml, "width", "tunnel:")),
                   std::stod(row[column("tunnel_width")]), 1e-5);

@@ -84,8 +84,7 @@ TEST(Scoring, ATiltedPlateNormalIsNotCorrect) {
 
 // A made-up 100 x 60 image: the first `floor` pixels see the floor, the rest each of the other
 // three walls in turn, every pixel at depth 2 m head-on (footprint 4 / (fx fy) m^2).
-sensor::Scan synthetic_scan(const world::GroundTruth& truth, std::size_t floor_pixels,
-                            double fx) {
+sensor::Scan synthetic_scan(const world::GroundTruth& truth, std::size_t floor_pixels, double fx) {
   sensor::Scan scan;
   auto& k = scan.image.intrinsics;
   k.width = 100;
@@ -98,8 +97,8 @@ sensor::Scan synthetic_scan(const world::GroundTruth& truth, std::size_t floor_p
   std::vector<int> walls;
   for (const world::Part& part : truth.parts) walls.push_back(part.id);
   for (std::size_t i = 0; i < scan.labels.size(); ++i) {
-    scan.labels[i] = static_cast<std::uint16_t>(
-        i < floor_pixels ? walls[0] : walls[1 + (i - floor_pixels) % 3]);
+    scan.labels[i] =
+        static_cast<std::uint16_t>(i < floor_pixels ? walls[0] : walls[1 + (i - floor_pixels) % 3]);
   }
   return scan;
 }

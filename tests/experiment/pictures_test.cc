@@ -11,7 +11,8 @@ namespace sfnn::experiment {
 namespace {
 
 TEST(Pictures, TheRobotAppearsWhereItsLinksAre) {
-  const LoadedScenario l = load_all(load_scenario(test::source_path("configs/scenarios/girder_b.yaml")));
+  const LoadedScenario l =
+      load_all(load_scenario(test::source_path("configs/scenarios/girder_b.yaml")));
   const sensor::RayCaster caster(l.scene.mesh);
   const robot::JointVector q = l.model.default_q();
   const sensor::Intrinsics k = snapshot_intrinsics();

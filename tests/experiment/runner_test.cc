@@ -65,8 +65,8 @@ TEST(Runner, RunYamlRecordsTheLibrariesAndTheInputsAsRead) {
   const std::string config_path = small_config(dir);
   run_experiment(load_run_config(config_path), options(dir + "/run", 1));
   const std::string run = test::read_file(dir + "/run/run.yaml");
-  for (const char* library : {"embree", "bullet", "pcl", "opencv", "urdfdom", "yaml-cpp", "eigen",
-                              "assimp", "osmesa"}) {
+  for (const char* library :
+       {"embree", "bullet", "pcl", "opencv", "urdfdom", "yaml-cpp", "eigen", "assimp", "osmesa"}) {
     // Each is "name: <major>.<minor>...", never empty or unknown.
     const std::size_t at = run.find(std::string("\n    ") + library + ": ");
     ASSERT_NE(at, std::string::npos) << library;
@@ -107,12 +107,14 @@ TEST(Runner, AFolderHoldsOneRun) {
   const RunConfig other = load_run_config(dir + "/other.yaml");
   RunOptions resume = options(dir + "/run", 2);
   resume.resume = true;
-  EXPECT_EQ(test::error_of([&] { run_experiment(other, resume); }),
-            dir + "/run holds a run of another config (its config.yaml differs); give another --out");
+  EXPECT_EQ(
+      test::error_of([&] { run_experiment(other, resume); }),
+      dir + "/run holds a run of another config (its config.yaml differs); give another --out");
   EXPECT_EQ(test::error_of([&] { merge_runs({dir + "/run"}, dir + "/run"); }), "");
 }
 
-TrialRecord record(const std::string& variant, int start, int scans_table2, const std::string& end) {
+TrialRecord record(const std::string& variant, int start, int scans_table2,
+                   const std::string& end) {
   TrialRecord r;
   r.map = "tunnel_a";
   r.paper_map = "a";
@@ -137,14 +139,14 @@ TEST(Runner, TablesFromKnownRecords) {
   config.paper_table = test::source_path("results/paper_table2.csv");
   // sfnn needs 2, 4, 6; rand 20 (c_max), 20 (no candidate, recorded as c_max), 7.
   const std::vector<TrialRecord> records = {
-      record("sfnn", 0, 2, "found"),  record("rand", 0, 20, "c_max"),
-      record("sfnn_dq5", 0, 3, "found"),
-      record("sfnn", 1, 4, "found"),  record("rand", 1, 20, "no_candidate"),
-      record("sfnn_dq5", 1, 3, "found"),
-      record("sfnn", 2, 6, "found"),  record("rand", 2, 7, "found"),
+      record("sfnn", 0, 2, "found"),         record("rand", 0, 20, "c_max"),
+      record("sfnn_dq5", 0, 3, "found"),     record("sfnn", 1, 4, "found"),
+      record("rand", 1, 20, "no_candidate"), record("sfnn_dq5", 1, 3, "found"),
+      record("sfnn", 2, 6, "found"),         record("rand", 2, 7, "found"),
       record("sfnn_dq5", 2, 3, "found")};
   const std::string summary = summary_csv(config, records);
-  EXPECT_NE(summary.find("tunnel_a,a,sfnn,3,4,2,4,3,5,2,3,1,0,0,0,0\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("tunnel_a,a,sfnn,3,4,2,4,3,5,2,3,1,0,0,0,0\n"), std::string::npos)
+      << summary;
   EXPECT_NE(summary.find("tunnel_a,a,rand,3,15.6667,7.50555,20,13.5,20,6.5,1,0.333333,1,1,0,0\n"),
             std::string::npos)
       << summary;
@@ -170,8 +172,8 @@ TEST(Runner, ConfigsAreReadStrictly) {
     test::write_file(dir + "/c.yaml", "experiment:\n  name: x\n" + body);
     return test::error_of([&] { load_run_config(dir + "/c.yaml"); });
   };
-  const std::string maps = "  maps:\n    - {scenario: " +
-                           test::source_path("configs/scenarios/lab_c.yaml") + "}\n";
+  const std::string maps =
+      "  maps:\n    - {scenario: " + test::source_path("configs/scenarios/lab_c.yaml") + "}\n";
   EXPECT_EQ(error(maps + "  strategies: [sfnn]\n"), "");
   EXPECT_NE(error(maps + "  strategies: [best]\n").find("key 'experiment.strategies[0]'"),
             std::string::npos);
@@ -180,8 +182,9 @@ TEST(Runner, ConfigsAreReadStrictly) {
   EXPECT_NE(error(maps + "  variants: [{name: v, strategy: sfnn, delta_q_deg: 0}]\n")
                 .find("key 'experiment.variants[0].delta_q_deg'"),
             std::string::npos);
-  EXPECT_NE(error(maps + "  strategies: [sfnn]\n  baseline: nn\n").find("key 'experiment.baseline'"),
-            std::string::npos);
+  EXPECT_NE(
+      error(maps + "  strategies: [sfnn]\n  baseline: nn\n").find("key 'experiment.baseline'"),
+      std::string::npos);
   EXPECT_NE(error("  strategies: [sfnn]\n").find("experiment.maps"), std::string::npos);
 }
 

@@ -91,8 +91,8 @@ TEST(ViewScoring, WallAreaOfAHeadOnWallIsTheImagesFootprint) {
 }
 
 // Looking down at the floor from 0.5 m up and 0.18 m from a side wall, the wall's foot shows
-// along the image's edge: many pixels (the old 1 % rule called it visible), little area (under the detector's
-// 0.15 m^2), so it is not a wall the detector could have used.
+// along the image's edge: many pixels (the old 1 % rule called it visible), little area (under the
+// detector's 0.15 m^2), so it is not a wall the detector could have used.
 TEST(ViewScoring, ASliverOfWallAtTheImageEdgeIsNotVisible) {
   const world::Scene scene = world::load_scene(test::source_path("scenes/lab_c.yaml"));
   Harness h(scene);
@@ -108,7 +108,7 @@ TEST(ViewScoring, ASliverOfWallAtTheImageEdgeIsNotVisible) {
     right_wall_pixels += r.ideal.labels[i] == right->id && r.ideal.image.depth[i] > 0;
   }
   EXPECT_GT(right_wall_pixels, r.ideal.labels.size() / 100);  // over 1 % of the image
-  const double area = r.score.visibility.wall_area[0];          // the wall facing +y
+  const double area = r.score.visibility.wall_area[0];        // the wall facing +y
   EXPECT_GT(area, 0.0);
   EXPECT_LT(area, h.detection.tunnel.min_wall_area);
 }
@@ -121,7 +121,8 @@ TEST(ViewScoring, DropoutDoesNotTakeAViewOutOfTheDenominator) {
   blind.random_dropout = 1.0;
   const sensor::StructuredLightNoise noise(blind);
   Harness h(scene, &noise);
-  const ViewResult& r = h.pipeline.run(look_at(scene.default_view.eye, scene.default_view.target), 3);
+  const ViewResult& r =
+      h.pipeline.run(look_at(scene.default_view.eye, scene.default_view.target), 3);
   EXPECT_EQ(r.measured.image.valid_count(), 0u);
   EXPECT_GT(r.ideal.image.valid_count(), r.ideal.image.depth.size() / 2);
   EXPECT_TRUE(r.score.visibility.tunnel);

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "planes_fixture.h"
 #include "exploration/objective.h"
+#include "planes_fixture.h"
 
 namespace sfnn::exploration {
 namespace {
@@ -37,9 +37,9 @@ TEST(TunnelObjective, Eq3To5OnePlane) {
 
 TEST(TunnelObjective, Eq6SumsThePlanes) {
   const std::vector<perception::Plane> planes = {
-      plane(Vec3(2, 0, 0), Vec3::UnitZ(), 2.0),            // s = 2 / sqrt(4.5625)
-      plane(Vec3(2, -0.9, 0.75), Vec3::UnitY(), 1.5),       // s = 1.5 / sqrt(4.81)
-      plane(Vec3(3, 0, 0.75), -Vec3::UnitX(), 1.0)};        // faced: s = 0
+      plane(Vec3(2, 0, 0), Vec3::UnitZ(), 2.0),        // s = 2 / sqrt(4.5625)
+      plane(Vec3(2, -0.9, 0.75), Vec3::UnitY(), 1.5),  // s = 1.5 / sqrt(4.81)
+      plane(Vec3(3, 0, 0.75), -Vec3::UnitX(), 1.0)};   // faced: s = 0
   const TunnelObjective g;
   EXPECT_NEAR(g.score(kDown, {planes, std::nullopt}),
               2.0 / std::sqrt(4.5625) + 1.5 / std::sqrt(4.81), 1e-12);
@@ -88,7 +88,8 @@ TEST(ManholeObjective, Eq11And12WithTheFilters) {
   EXPECT_FALSE(g.kept(kDown, floor));
   EXPECT_EQ(g.plane_score(kDown, floor, p_mc), 0.0);
   // Seen at 60 degrees it stays: angle 0 (60 > 45), distance 1 - |0.75 - 1.4| = 0.35, centre 0.7.
-  const perception::Plane slanted = plane(Vec3(1.4, 0, 0.75 - 0.75), Vec3(-0.5, 0, std::sqrt(0.75)), 1.0);
+  const perception::Plane slanted =
+      plane(Vec3(1.4, 0, 0.75 - 0.75), Vec3(-0.5, 0, std::sqrt(0.75)), 1.0);
   EXPECT_TRUE(g.kept(kDown, slanted));
   const double d2 = std::abs(slanted.normal.dot(kDown.centre - slanted.point));
   EXPECT_NEAR(g.plane_score(kDown, slanted, p_mc), 1.0 * (0.0 + (1.0 - std::abs(d2 - 1.4)) + 0.7),

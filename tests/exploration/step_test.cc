@@ -12,9 +12,7 @@
 namespace sfnn::exploration {
 namespace {
 
-robot::RobotModel climber() {
-  return robot::load_robot(test::source_path("robots/climber.urdf"));
-}
+robot::RobotModel climber() { return robot::load_robot(test::source_path("robots/climber.urdf")); }
 
 mapping::MapParams coarse() {
   mapping::MapParams p;
@@ -88,7 +86,7 @@ TEST(Step, CandidatesPastTheJointLimitsAreRejected) {
 TEST(Visited, PosesAreRoundedToWholeDegreesPerBase) {
   VisitedSet v;
   v.add("floor", deg({10.4, 0, 0, 0, 0, 0, 0}));
-  EXPECT_TRUE(v.contains("floor", deg({9.6, 0, 0, 0, 0, 0, 0})));  // both round to 10
+  EXPECT_TRUE(v.contains("floor", deg({9.6, 0, 0, 0, 0, 0, 0})));    // both round to 10
   EXPECT_FALSE(v.contains("floor", deg({10.6, 0, 0, 0, 0, 0, 0})));  // 11
   EXPECT_FALSE(v.contains("wall", deg({10.4, 0, 0, 0, 0, 0, 0})));   // another base
   EXPECT_EQ(VisitedSet::key_of(deg({-0.4, -0.6, 0, 0, 0, 0, 179.5})),
@@ -141,15 +139,16 @@ TEST(Step, Eq13RejectsOccupiedAndUnknownCellsInsideAnEllipsoid) {
 TEST(Step, AnOccupiedCellOutweighsAnUnknownOne) {
   const robot::JointVector q = deg({0, 0, 0, 45, 50, 0, 0});
   const robot::RobotModel model = climber();
-  const auto X_WL = robot::link_poses(model, Pose::Identity(), q + robot::JointVector::Unit(7, 0) *
-                                                                          deg_to_rad(10.0));
+  const auto X_WL = robot::link_poses(model, Pose::Identity(),
+                                      q + robot::JointVector::Unit(7, 0) * deg_to_rad(10.0));
   const Vec3 hand = X_WL[7] * model.ellipsoids()[7].centre;
   const Vec3 shank = X_WL[2] * model.ellipsoids()[2].centre;
   Harness h(q);
   h.map = std::make_unique<mapping::OccupancyMap>(kBounds, coarse());
   h.map->mark_free(kBounds, [&](const Vec3& p) { return (p - shank).norm() > 0.05; });
-  h.map->mark_occupied(Eigen::AlignedBox3d(hand - Vec3::Constant(0.06), hand + Vec3::Constant(0.06)),
-                       [&](const Vec3& p) { return (p - hand).norm() < 0.05; });
+  h.map->mark_occupied(
+      Eigen::AlignedBox3d(hand - Vec3::Constant(0.06), hand + Vec3::Constant(0.06)),
+      [&](const Vec3& p) { return (p - hand).norm() < 0.05; });
   Step step = h.step();
   EXPECT_EQ(step.candidate(step.neighbours(0)[0]).verdict, Verdict::kObstacle);
 }
@@ -162,7 +161,8 @@ TEST(Step, TheRobotsOwnLinksRejectAFoldedPose) {
   robot::JointVector folded;
   for (int draw = 0; draw < 1000 && folded.size() == 0; ++draw) {
     robot::JointVector q(7);
-    for (int j = 0; j < 7; ++j) q[j] = rng.uniform(model.lower_limits()[j], model.upper_limits()[j]);
+    for (int j = 0; j < 7; ++j)
+      q[j] = rng.uniform(model.lower_limits()[j], model.upper_limits()[j]);
     // Its -10 degree neighbour on j1 collides as well: yaw does not unfold the robot.
     if (self.first_overlap(robot::link_poses(model, Pose::Identity(), q))) folded = q;
   }
@@ -183,9 +183,9 @@ TEST(Step, TheSweptCheckCatchesAnObstacleBothEndPosesMiss) {
       model.ellipsoids()[7].centre;
   Harness h(q);
   h.params.delta_q_deg = 60;
-  h.map->mark_occupied(Eigen::AlignedBox3d(hand_mid - Vec3(0.02, 0.02, 0.02),
-                                           hand_mid + Vec3(0.02, 0.02, 0.02)),
-                       [](const Vec3&) { return true; });
+  h.map->mark_occupied(
+      Eigen::AlignedBox3d(hand_mid - Vec3(0.02, 0.02, 0.02), hand_mid + Vec3(0.02, 0.02, 0.02)),
+      [](const Vec3&) { return true; });
   Step step = h.step();
   const std::vector<int> n = step.neighbours(0);
   const int turn = n[0];  // j1 +60: from -30 to +30

@@ -8,8 +8,8 @@
 #include <set>
 
 #include "core/error.h"
-#include "planes_fixture.h"
 #include "exploration/strategy.h"
+#include "planes_fixture.h"
 #include "robot/kinematics.h"
 #include "support/test_support.h"
 
@@ -37,8 +37,8 @@ sensor::Intrinsics narrow() {
 }
 
 // A ball of unknown cells `distance` ahead of the camera at pose q.
-std::function<bool(const Vec3&)> unknown_ball_ahead_of(const robot::JointVector& q,
-                                                       double distance, double radius) {
+std::function<bool(const Vec3&)> unknown_ball_ahead_of(const robot::JointVector& q, double distance,
+                                                       double radius) {
   const robot::RobotModel model = climber();
   const Pose X_WC = robot::camera_pose(model, Pose::Identity(), q);
   const Vec3 centre = X_WC.translation() + distance * X_WC.linear().col(2);
@@ -67,8 +67,8 @@ struct World {
     for (const auto& q : poses) visited.add("base", q);
   }
   Step step() {
-    return Step(Knowledge{model, Pose::Identity(), "base", path, planes, std::nullopt, map,
-                          visited, params, safety, objective, gain, rng});
+    return Step(Knowledge{model, Pose::Identity(), "base", path, planes, std::nullopt, map, visited,
+                          params, safety, objective, gain, rng});
   }
 };
 
@@ -78,7 +78,8 @@ TEST(Strategies, SfnnTakesTheSafeNeighbourWithTheHighestObjective) {
   World w;
   w.walk({yawed(0)});
   // A floor and a side wall: g_t is highest for the neighbour that looks along them most.
-  w.planes = {plane(Vec3(2, 0, 0), Vec3::UnitZ(), 2.0), plane(Vec3(2, 0.9, 0.7), -Vec3::UnitY(), 2.0)};
+  w.planes = {plane(Vec3(2, 0, 0), Vec3::UnitZ(), 2.0),
+              plane(Vec3(2, 0.9, 0.7), -Vec3::UnitY(), 2.0)};
   Step step = w.step();
   const auto d = make_strategy("sfnn", w.params)->choose(step);
   ASSERT_TRUE(d.has_value());

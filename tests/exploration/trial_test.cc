@@ -10,9 +10,9 @@
 #include "experiment/trial_run.h"
 #include "exploration/strategy.h"
 #include "exploration/visited.h"
-#include "world/free_space.h"
 #include "support/error_matchers.h"
 #include "support/test_support.h"
+#include "world/free_space.h"
 
 namespace sfnn::experiment {
 namespace {
@@ -35,7 +35,8 @@ TEST(Trial, EveryStrategyEndsOnEveryScene) {
       ASSERT_GE(run.result.scans, 1) << where;
       EXPECT_LE(run.result.scans, 4) << where;
       EXPECT_EQ(static_cast<int>(run.result.steps.size()), run.result.scans) << where;
-      EXPECT_EQ(run.result.end == exploration::TrialEnd::kFound, !run.result.found.empty()) << where;
+      EXPECT_EQ(run.result.end == exploration::TrialEnd::kFound, !run.result.found.empty())
+          << where;
       if (run.result.end == exploration::TrialEnd::kMaxScans) {
         EXPECT_EQ(run.result.scans, 4) << where;
       }
@@ -92,9 +93,10 @@ TEST(Trial, StartPosesAreFreeWithTheCameraInsideAndNothingFound) {
 }
 
 // A base on a riveted lap joint (girder_b widened to 2.4 x 2.0 m and shortened to 9 m, so its
-// plates are 3 m long and a joint lies under the floor_before_manhole base at x = 3 m): the base turret, which no joint moves, sits nearer the
-// rivet heads than the sampler's clearance in every pose. The clearance is asked of the links a
-// pose moves, so starts are still drawn; a sampler that can keep none says why.
+// plates are 3 m long and a joint lies under the floor_before_manhole base at x = 3 m): the base
+// turret, which no joint moves, sits nearer the rivet heads than the sampler's clearance in every
+// pose. The clearance is asked of the links a pose moves, so starts are still drawn; a sampler that
+// can keep none says why.
 TEST(Trial, StartsOnARivetRowAreDrawnAndAnImpossibleSamplerSaysWhy) {
   const std::string dir = test::fresh_temp_dir();
   std::string scene = test::read_file(test::source_path("scenes/girder_b.yaml"));
@@ -108,10 +110,12 @@ TEST(Trial, StartsOnARivetRowAreDrawnAndAnImpossibleSamplerSaysWhy) {
   replace("length: 12.0", "length: 9.0");
   replace("- x: 4.5", "- x: 5.0");
   test::write_file(dir + "/girder_short_plates.yaml", scene);
-  const std::string scenario = "scenario:\n  name: short_plates\n  scene: girder_short_plates.yaml\n"
-                               "  robot: " + test::source_path("robots/climber.urdf") +
-                               "\n  base: floor_before_manhole\n  c_max: 20\n"
-                               "  start_sampler: {count: 2, clearance: CLEARANCE, max_draws: 100}\n";
+  const std::string scenario =
+      "scenario:\n  name: short_plates\n  scene: girder_short_plates.yaml\n"
+      "  robot: " +
+      test::source_path("robots/climber.urdf") +
+      "\n  base: floor_before_manhole\n  c_max: 20\n"
+      "  start_sampler: {count: 2, clearance: CLEARANCE, max_draws: 100}\n";
   const auto with_clearance = [&](const std::string& clearance) {
     std::string text = scenario;
     text.replace(text.find("CLEARANCE"), 9, clearance);
@@ -140,7 +144,8 @@ TEST(Trial, StartsOnARivetRowAreDrawnAndAnImpossibleSamplerSaysWhy) {
   const LoadedScenario impossible = with_clearance("0.5");
   const std::string error = test::error_of([&] { start_pose(impossible, 0); });
   EXPECT_NE(error.find("s.yaml: start_sampler found no start pose 0 in 100 draws ("),
-            std::string::npos) << error;
+            std::string::npos)
+      << error;
   EXPECT_NE(error.find(" nearer the steel than clearance 0.5 m, "), std::string::npos) << error;
 }
 
@@ -179,32 +184,37 @@ TEST(Scenario, FilesAreReadStrictly) {
   const std::string scene = test::source_path("scenes/lab_c.yaml");
   const std::string robot = test::source_path("robots/climber.urdf");
   const auto error = [&](const std::string& body) {
-    test::write_file(dir + "/s.yaml", "scenario:\n  name: x\n  scene: " + scene + "\n  robot: " +
-                                          robot + "\n" + body);
+    test::write_file(dir + "/s.yaml", "scenario:\n  name: x\n  scene: " + scene +
+                                          "\n  robot: " + robot + "\n" + body);
     return test::error_of([&] { load_scenario(dir + "/s.yaml"); });
   };
   EXPECT_EQ(error("  start_poses: [[0, 0, 0, 45, 50, 0, 0]]\n"), "");
   EXPECT_NE(error("").find("missing required key 'scenario.start_poses' (expected a list of start "
-                          "poses (degrees) or a start_sampler)"),
+                           "poses (degrees) or a start_sampler)"),
             std::string::npos);
   EXPECT_NE(error("  start_poses: [[0]]\n  stop_on: [door]\n").find("key 'scenario.stop_on[0]'"),
             std::string::npos);
   EXPECT_NE(error("  start_poses: [[0]]\n  exploration:\n    objective: fast\n")
-                .find("key 'scenario.exploration.objective': expected one of tunnel, manhole, tunnel_then_manhole, weighted"),
+                .find("key 'scenario.exploration.objective': expected one of tunnel, manhole, "
+                      "tunnel_then_manhole, weighted"),
             std::string::npos);
-  EXPECT_NE(error("  start_poses: [[0]]\n  sensor:\n    noise: loud\n").find("key 'scenario.sensor.noise'"),
+  EXPECT_NE(error("  start_poses: [[0]]\n  sensor:\n    noise: loud\n")
+                .find("key 'scenario.sensor.noise'"),
             std::string::npos);
-  EXPECT_NE(error("  start_poses: [[0]]\n  map:\n    resolution: 0\n").find("key 'scenario.map.resolution'"),
+  EXPECT_NE(error("  start_poses: [[0]]\n  map:\n    resolution: 0\n")
+                .find("key 'scenario.map.resolution'"),
             std::string::npos);
-  EXPECT_NE(error("  start_poses: [[0]]\n  prior_free:\n    boxes: [{min: [0, 0, 0], max: [1, 0, 1]}]\n")
-                .find("a corner above 'min' on every axis"),
-            std::string::npos);
+  EXPECT_NE(
+      error("  start_poses: [[0]]\n  prior_free:\n    boxes: [{min: [0, 0, 0], max: [1, 0, 1]}]\n")
+          .find("a corner above 'min' on every axis"),
+      std::string::npos);
   EXPECT_NE(error("  start_poses: [[0]]\n  speed: 3\n").find("speed"), std::string::npos);
   // A listed start pose must fit the robot.
-  test::write_file(dir + "/s.yaml", "scenario:\n  name: x\n  scene: " + scene + "\n  robot: " +
-                                        robot + "\n  start_poses: [[0, 0, 0]]\n");
-  EXPECT_NE(test::error_of([&] { load_all(load_scenario(dir + "/s.yaml")); }).find("start_poses[0]"),
-            std::string::npos);
+  test::write_file(dir + "/s.yaml", "scenario:\n  name: x\n  scene: " + scene +
+                                        "\n  robot: " + robot + "\n  start_poses: [[0, 0, 0]]\n");
+  EXPECT_NE(
+      test::error_of([&] { load_all(load_scenario(dir + "/s.yaml")); }).find("start_poses[0]"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -38,8 +38,8 @@ void require_round_trip(const std::string& kind, const std::string& path, Read r
   } catch (const Error& e) {
     finding(kind + " written cannot be read back: " + e.what() + "\n" + first);
   }
-  require(first == again, kind + " written, read back and written again differs:\n" + first +
-                              "\n---\n" + again);
+  require(first == again,
+          kind + " written, read back and written again differs:\n" + first + "\n---\n" + again);
 }
 
 void check_scene(const std::string& path) {
@@ -63,10 +63,9 @@ const std::vector<Kind>& kinds() {
       {"scene", check_scene},
       {"camera",
        [](const std::string& path) {
-         require_round_trip("camera", path, sensor::load_intrinsics,
-                            [](const sensor::Intrinsics& k) {
-                              return sensor::camera_yaml(k, Pose::Identity());
-                            });
+         require_round_trip(
+             "camera", path, sensor::load_intrinsics,
+             [](const sensor::Intrinsics& k) { return sensor::camera_yaml(k, Pose::Identity()); });
        }},
       {"noise", [](const std::string& path) { sensor::load_noise_model(path); }},
       {"robot", [](const std::string& path) { robot::load_robot_config(path); }},
@@ -87,7 +86,9 @@ const std::vector<Kind>& kinds() {
        [](const std::string& path) {
          require_round_trip(
              "ground truth", path,
-             [](const std::string& p) { return world::read_ground_truth(ConfigNode::parse_file(p)); },
+             [](const std::string& p) {
+               return world::read_ground_truth(ConfigNode::parse_file(p));
+             },
              world::ground_truth_to_yaml);
        }},
   };

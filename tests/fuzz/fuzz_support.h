@@ -46,8 +46,7 @@ const std::string& scratch_folder();
 std::string write_scratch_file(const std::string& name, std::string_view bytes);
 
 // Implementation of expect_success_or_input_error.
-void check_error_message(const std::string& message,
-                         std::initializer_list<std::string_view> names);
+void check_error_message(const std::string& message, std::initializer_list<std::string_view> names);
 [[noreturn]] void unexpected_exception(const char* type, const char* message);
 
 }  // namespace sfnn::fuzz

@@ -50,7 +50,8 @@ void check_import(const std::string& input) {
       world::read_mesh_bytes(parts.first, format, std::string(kMeshName) + "." + format);
   check_mesh(mesh);
   if (!parts.found) return;
-  world::GroundTruth truth = world::read_ground_truth(ConfigNode::parse_string(parts.second, kTruthName));
+  world::GroundTruth truth =
+      world::read_ground_truth(ConfigNode::parse_string(parts.second, kTruthName));
   world::label_mesh_by_planes(mesh, truth, 0.005);
   world::validate_mesh(mesh, kMeshName);
   for (const std::uint16_t part : mesh.triangle_part) {

@@ -92,8 +92,9 @@ TEST(OccupancyMap, NonFreeCellsOfABoxAreVisitedAndFreeBlocksSkipped) {
   params.margin = 0.0;
   OccupancyMap map(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(2, 2, 2)), params);
   // Everything free but a 2 x 1 x 1 patch.
-  map.mark_free(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(2, 2, 2)),
-                [](const Vec3& p) { return !(p.x() > 1.0 && p.x() < 1.2 && p.y() < 0.1 && p.z() < 0.1); });
+  map.mark_free(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(2, 2, 2)), [](const Vec3& p) {
+    return !(p.x() > 1.0 && p.x() < 1.2 && p.y() < 0.1 && p.z() < 0.1);
+  });
   std::vector<Vec3> seen;
   map.for_each_non_free(Eigen::AlignedBox3d(Vec3(0.01, 0.01, 0.01), Vec3(1.99, 0.5, 0.5)),
                         [&](const Vec3& centre, CellState state) {
@@ -249,15 +250,14 @@ TEST(OccupancyMap, PlyHoldsTheOccupiedCellsAndTheFrontier) {
 }
 
 TEST(OccupancyMap, ParamsAreReadStrictly) {
-  const MapParams p = read_map_params(
-      ConfigNode::parse_string("resolution: 0.05\nray_stride: 3\n", "map.yaml"));
+  const MapParams p =
+      read_map_params(ConfigNode::parse_string("resolution: 0.05\nray_stride: 3\n", "map.yaml"));
   EXPECT_EQ(p.resolution, 0.05);
   EXPECT_EQ(p.ray_stride, 3);
   EXPECT_EQ(p.p_hit, 0.7);
-  EXPECT_EQ(test::error_of([] {
-              read_map_params(ConfigNode::parse_string("p_hit: 0.4\n", "map.yaml"));
-            }),
-            "map.yaml:1:8: key 'p_hit': p_hit must be above 0.5 (a hit is evidence of occupancy)");
+  EXPECT_EQ(
+      test::error_of([] { read_map_params(ConfigNode::parse_string("p_hit: 0.4\n", "map.yaml")); }),
+      "map.yaml:1:8: key 'p_hit': p_hit must be above 0.5 (a hit is evidence of occupancy)");
   EXPECT_NE(test::error_of([] {
               read_map_params(ConfigNode::parse_string("cells: 3\n", "map.yaml"));
             }).find("cells"),

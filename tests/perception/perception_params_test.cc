@@ -48,10 +48,10 @@ TEST(PerceptionParams, ErrorsNameFileLineKeyAndExpectation) {
   EXPECT_EQ(error_of([] { parse("perception:\n  area:\n    method: triangles\n"); }),
             "perception.yaml:3:13: key 'perception.area.method': expected one of footprint, mesh, "
             "both, got \"triangles\"");
-  EXPECT_EQ(
-      error_of([] { parse("perception:\n  normals:\n    bands: 40\n"); }),
-      "perception.yaml:3:12: key 'perception.normals.bands': expected a whole number of bands from 1 "
-      "to 16, got 40");
+  EXPECT_EQ(error_of([] { parse("perception:\n  normals:\n    bands: 40\n"); }),
+            "perception.yaml:3:12: key 'perception.normals.bands': expected a whole number of "
+            "bands from 1 "
+            "to 16, got 40");
   EXPECT_EQ(error_of([] { parse("perception:\n  normals:\n    decimation: 5\n"); }),
             "perception.yaml:3:17: key 'perception.normals.decimation': expected a number from 1 "
             "to 4 in pixels, got 5");

@@ -59,7 +59,8 @@ TEST(Snapshot, BodyWallPointAndOpenEndAppearWhereTheGeometryPutsThem) {
   ball.semi_axes = Vec3(0.15, 0.15, 0.15);
   scene.bodies.push_back(ball);
   scene.points.push_back({Vec3(1.0, -0.3, 0.3), {255, 0, 255}});
-  const sensor::Intrinsics k = sensor::Intrinsics::from_horizontal_fov(320, 240, deg_to_rad(70), 0.05, 20);
+  const sensor::Intrinsics k =
+      sensor::Intrinsics::from_horizontal_fov(320, 240, deg_to_rad(70), 0.05, 20);
   const Pose X_WC = look_at(Vec3(0.3, 0.0, 0.5), Vec3(2.0, 0.0, 0.5));
   Image image{render_snapshot(scene, k, X_WC), k.width, k.height};
   ASSERT_EQ(image.rgb.size(), 320u * 240u * 3u);
@@ -77,7 +78,8 @@ TEST(Snapshot, BodyWallPointAndOpenEndAppearWhereTheGeometryPutsThem) {
 }
 
 TEST(Snapshot, TheFrustumsLinesRunFromTheCamerasCentre) {
-  const sensor::Intrinsics k = sensor::Intrinsics::from_horizontal_fov(64, 48, deg_to_rad(60), 0.4, 3.5);
+  const sensor::Intrinsics k =
+      sensor::Intrinsics::from_horizontal_fov(64, 48, deg_to_rad(60), 0.4, 3.5);
   const Pose X_WC = look_at(Vec3(1, 2, 3), Vec3(2, 2, 3));
   const auto lines = frustum_lines(k, X_WC, 1.0, {255, 255, 0});
   ASSERT_EQ(lines.size(), 8u);

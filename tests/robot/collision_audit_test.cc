@@ -65,7 +65,8 @@ std::map<int, SampledDepth> sampled_link_depths(const RobotModel& model,
     SampledDepth& d = depths[link];
     for (int k = 0; k < 60000; ++k) {
       const Vec3 u = Vec3(rng.normal(), rng.normal(), rng.normal()).normalized();
-      const Vec3 p = X_WL[static_cast<std::size_t>(link)] * (e.centre + e.semi_axes.cwiseProduct(u));
+      const Vec3 p =
+          X_WL[static_cast<std::size_t>(link)] * (e.centre + e.semi_axes.cwiseProduct(u));
       const double depth = depth_past_walls(walls, p);
       d.deepest = std::min(d.deepest, depth);
       d.shallowest = std::max(d.shallowest, depth);
@@ -134,14 +135,14 @@ world::BaseSite site(const std::string& name, const Vec3& point, const Vec3& nor
 
 // The three surfaces of each scene: the scene's floor base, a roof base and a side-wall base.
 void expect_every_surface(const std::string& scene_name) {
-  const world::Scene scene = world::load_scene(sfnn::test::source_path("scenes/" + scene_name +
-                                                                       ".yaml"));
+  const world::Scene scene =
+      world::load_scene(sfnn::test::source_path("scenes/" + scene_name + ".yaml"));
   const auto& t = *scene.truth.tunnel;
   expect_audit_matches_planes(scene, scene.bases.front(), folded_through(), 3);
-  expect_audit_matches_planes(
-      scene, site("roof", Vec3(2.0, 0.1, t.height), -Vec3::UnitZ()), folded_through(), 3);
-  expect_audit_matches_planes(
-      scene, site("left_wall", Vec3(2.5, t.width / 2, 0.7), -Vec3::UnitY()), folded_through(), 3);
+  expect_audit_matches_planes(scene, site("roof", Vec3(2.0, 0.1, t.height), -Vec3::UnitZ()),
+                              folded_through(), 3);
+  expect_audit_matches_planes(scene, site("left_wall", Vec3(2.5, t.width / 2, 0.7), -Vec3::UnitY()),
+                              folded_through(), 3);
 }
 
 TEST(CollisionAudit, LinksBeyondThePlainTunnelsWallsAreFoundAndMeasured) {

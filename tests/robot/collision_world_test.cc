@@ -196,8 +196,8 @@ TEST(CollisionWorld, SelfCollisionCheckAgreesWithBullet) {
       EXPECT_TRUE(found.has_value()) << "Bullet: " << nearest;
       ++overlaps;
     } else if (nearest > margin + 0.005) {
-      EXPECT_FALSE(found.has_value()) << "Bullet: " << nearest << " between " << found->first
-                                      << " and " << found->second;
+      EXPECT_FALSE(found.has_value())
+          << "Bullet: " << nearest << " between " << found->first << " and " << found->second;
       ++clear;
     }
   }

@@ -87,8 +87,8 @@ TEST(RobotCli, MissingOrBadFiles) {
       << r.output;
   r = run_cli("robot --urdf robots/climber.urdf --robot-config robots/nope.yaml");
   EXPECT_EQ(r.exit_code, 66);
-  EXPECT_TRUE(contains(r.output,
-                       "sfnn-bench: error: config file 'robots/nope.yaml' does not exist"))
+  EXPECT_TRUE(
+      contains(r.output, "sfnn-bench: error: config file 'robots/nope.yaml' does not exist"))
       << r.output;
   const std::string dir = fresh_temp_dir();
   write_file(dir + "/broken.urdf", "<robot name=\"broken\">\n<link name=\"a\">\n</robot>\n");

@@ -114,7 +114,8 @@ TEST(RobotModel, CylinderHullContainsTheCylinder) {
 TEST(RobotModelErrors, MalformedXml) {
   EXPECT_EQ(error_of_xml("<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n"),
             "test.urdf:3:1: malformed XML: Error reading end tag.");
-  EXPECT_EQ(error_of_xml(""), "test.urdf: not XML: expected a URDF, an XML file whose first element is <robot "
+  EXPECT_EQ(error_of_xml(""),
+            "test.urdf: not XML: expected a URDF, an XML file whose first element is <robot "
             "name=\"...\">");
 }
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "robot/robot_model.h"
-#include "world/mesh.h"
 #include "support/error_matchers.h"
 #include "support/test_support.h"
+#include "world/mesh.h"
 
 namespace sfnn::robot::test {
 
@@ -34,8 +34,7 @@ inline std::string replace_once(const std::string& text, const std::string& from
 }
 
 // A closed box between `lo` and `hi`, its faces wound outwards.
-inline void add_box(world::MeshBuilder& build, const Vec3& lo, const Vec3& hi,
-                    std::uint16_t part) {
+inline void add_box(world::MeshBuilder& build, const Vec3& lo, const Vec3& hi, std::uint16_t part) {
   const auto corner = [&](int i) {
     return Vec3((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
   };

@@ -86,8 +86,8 @@ TEST(StructuredLightNoise, GrazingIncidenceDropsReadings) {
   world::MeshBuilder(floor).add_quad(Vec3(-50, -50, 0), Vec3(50, -50, 0), Vec3(50, 50, 0),
                                      Vec3(-50, 50, 0), 1);
   const RayCaster caster(floor);
-  const Scan ideal = caster.render(Intrinsics::structure_sensor(),
-                                   look_at(Vec3(0, 0, 0.35), Vec3(2, 0, 0.05)));
+  const Scan ideal =
+      caster.render(Intrinsics::structure_sensor(), look_at(Vec3(0, 0, 0.35), Vec3(2, 0, 0.05)));
   StructuredLightNoise::Params p = axial_only();
   p.grazing_start_deg = 70;
   p.grazing_full_deg = 85;
@@ -103,7 +103,8 @@ TEST(StructuredLightNoise, GrazingIncidenceDropsReadings) {
     if (noisy.image.depth[i] == 0.0f) observed += 1;
   }
   EXPECT_GT(expected, 1000);  // the view really has grazing pixels
-  EXPECT_NEAR(observed, expected, 5 * std::sqrt(variance) + 50);  // 50: readings pushed out of range
+  EXPECT_NEAR(observed, expected,
+              5 * std::sqrt(variance) + 50);  // 50: readings pushed out of range
   EXPECT_DOUBLE_EQ(noise.dropout_probability(deg_to_rad(77.5), false), 0.5);
   EXPECT_DOUBLE_EQ(noise.dropout_probability(deg_to_rad(60), false), 0.0);
   EXPECT_DOUBLE_EQ(noise.dropout_probability(deg_to_rad(86), false), 1.0);

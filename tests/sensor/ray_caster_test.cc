@@ -46,8 +46,8 @@ TEST(RayCaster, DepthOfAnalyticBoxTunnelWithinOneMillimetre) {
       look_at(Vec3(5, 0.4, 0.3), Vec3(8, -0.9, 1.2)),    // oblique, towards a corner
       look_at(Vec3(5, -0.5, 1.0), Vec3(5.5, 0.9, 0.5)),  // across, at a side wall
   };
-  const int pixels[][2] = {{0, 0}, {639, 0}, {0, 479}, {639, 479}, {320, 240},
-                           {100, 400}, {500, 77}, {317, 5}, {13, 250}, {600, 333}};
+  const int pixels[][2] = {{0, 0},     {639, 0},  {0, 479}, {639, 479}, {320, 240},
+                           {100, 400}, {500, 77}, {317, 5}, {13, 250},  {600, 333}};
   for (const Pose& X_WC : views) {
     const Scan scan = caster.render(k, X_WC);
     for (const auto& px : pixels) {
@@ -92,7 +92,8 @@ TEST(RayCaster, IncidenceIsTheAngleToTheSurfaceNormal) {
 TEST(RayCaster, LabelsAgreeWithGroundTruthPlanesInEveryScene) {
   const Intrinsics k = Intrinsics::structure_sensor();
   for (const char* name : {"tunnel_a", "girder_b", "lab_c", "replica_d"}) {
-    const world::Scene scene = world::load_scene(test::source_path(std::string("scenes/") + name + ".yaml"));
+    const world::Scene scene =
+        world::load_scene(test::source_path(std::string("scenes/") + name + ".yaml"));
     const RayCaster caster(scene.mesh);
     const Pose X_WC = look_at(scene.default_view.eye, scene.default_view.target);
     const Scan scan = caster.render(k, X_WC);
@@ -144,15 +145,18 @@ TEST(RayCaster, OneAndTwoThreadsGiveTheSameBytes) {
   const Scan two = caster.render(k, X_WC, 2);
   ASSERT_EQ(one.image.depth.size(), two.image.depth.size());
   EXPECT_EQ(std::memcmp(one.image.depth.data(), two.image.depth.data(),
-                        one.image.depth.size() * sizeof(float)), 0);
+                        one.image.depth.size() * sizeof(float)),
+            0);
   EXPECT_EQ(one.labels, two.labels);
   EXPECT_EQ(std::memcmp(one.incidence_cos.data(), two.incidence_cos.data(),
-                        one.incidence_cos.size() * sizeof(float)), 0);
+                        one.incidence_cos.size() * sizeof(float)),
+            0);
   // A second build of the same scene renders the same bytes too.
   const RayCaster again(scene.mesh);
   const Scan three = again.render(k, X_WC, 2);
   EXPECT_EQ(std::memcmp(one.image.depth.data(), three.image.depth.data(),
-                        one.image.depth.size() * sizeof(float)), 0);
+                        one.image.depth.size() * sizeof(float)),
+            0);
 }
 
 TEST(RayCaster, RenderingIntoAReusedScanOverwritesEveryPixel) {
@@ -170,7 +174,8 @@ TEST(RayCaster, RenderingIntoAReusedScanOverwritesEveryPixel) {
   EXPECT_EQ(reused.labels, fresh.labels);
   EXPECT_EQ(reused.material, fresh.material);
   EXPECT_EQ(std::memcmp(reused.incidence_cos.data(), fresh.incidence_cos.data(),
-                        fresh.incidence_cos.size() * sizeof(float)), 0);
+                        fresh.incidence_cos.size() * sizeof(float)),
+            0);
   EXPECT_GT(std::count(fresh.labels.begin(), fresh.labels.end(), world::kNoPart), 1000);
   // A ray that hits nothing has no depth, no part, no material and no incidence.
   for (std::size_t i = 0; i < fresh.labels.size(); ++i) {

@@ -34,16 +34,16 @@ CommandResult run_cli(const std::string& arguments) {
 }
 
 CommandResult run_cli_with_file_size_limit(const std::string& arguments, int file_size_kib) {
-  const std::string limit = file_size_kib > 0 ? "ulimit -f " + std::to_string(file_size_kib) +
-                                                    "; trap '' XFSZ; "
-                                              : "";
+  const std::string limit =
+      file_size_kib > 0 ? "ulimit -f " + std::to_string(file_size_kib) + "; trap '' XFSZ; " : "";
   const std::string command = limit + "'" + SFNN_CLI_PATH + "' " + arguments + " 2>&1";
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;

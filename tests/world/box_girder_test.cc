@@ -30,7 +30,8 @@ void expect_mesh_matches_planes(const Scene& scene) {
     if (!plane) continue;
     for (const auto v : scene.mesh.triangles[t]) {
       const Vec3 p = scene.mesh.vertices[v].cast<double>();
-      ASSERT_TRUE(plane->contains(p, 1e-5)) << scene.name << " " << part->name << " vertex " << p.transpose();
+      ASSERT_TRUE(plane->contains(p, 1e-5))
+          << scene.name << " " << part->name << " vertex " << p.transpose();
     }
     ++checked;
   }
@@ -40,7 +41,8 @@ void expect_mesh_matches_planes(const Scene& scene) {
 TEST(BoxGirder, TunnelAIsFourWallsAndFourLBeams) {
   const Scene scene = load_scene(test::source_path("scenes/tunnel_a.yaml"));
   EXPECT_EQ(count_kind(scene.truth, PartKind::kWallPlate, true), 4);
-  EXPECT_EQ(count_kind(scene.truth, PartKind::kLBeam, true), 16);  // 4 corners x 2 legs x (face, edge)
+  EXPECT_EQ(count_kind(scene.truth, PartKind::kLBeam, true),
+            16);  // 4 corners x 2 legs x (face, edge)
   EXPECT_TRUE(scene.truth.manholes.empty());
   ASSERT_TRUE(scene.truth.tunnel.has_value());
   EXPECT_DOUBLE_EQ(scene.truth.tunnel->width, 1.8);

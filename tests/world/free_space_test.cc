@@ -70,11 +70,11 @@ TEST(FreeSpace, PlainTunnelPointsInsideAndBeyondEveryWall) {
   const Scene scene = load_scene(test::source_path("scenes/tunnel_a.yaml"));  // 1.8 x 1.5 x 10
   const TunnelWalls walls(scene.truth);
   ASSERT_EQ(walls.size(), 4u);
-  EXPECT_NEAR(walls.at(Vec3(5, 0.1, 0.3)).depth, 0.3, 1e-12);         // floor nearest
-  EXPECT_NEAR(walls.at(Vec3(5, 0.1, -0.25)).depth, -0.25, 1e-12);     // under the floor
-  EXPECT_NEAR(walls.at(Vec3(5, 0.1, 1.6)).depth, -0.1, 1e-12);        // above the roof
-  EXPECT_NEAR(walls.at(Vec3(5, -1.2, 0.75)).depth, -0.3, 1e-12);      // behind the right wall
-  EXPECT_NEAR(walls.at(Vec3(5, -1.2, -0.5)).depth, -0.5, 1e-12);      // beyond two: the deeper
+  EXPECT_NEAR(walls.at(Vec3(5, 0.1, 0.3)).depth, 0.3, 1e-12);      // floor nearest
+  EXPECT_NEAR(walls.at(Vec3(5, 0.1, -0.25)).depth, -0.25, 1e-12);  // under the floor
+  EXPECT_NEAR(walls.at(Vec3(5, 0.1, 1.6)).depth, -0.1, 1e-12);     // above the roof
+  EXPECT_NEAR(walls.at(Vec3(5, -1.2, 0.75)).depth, -0.3, 1e-12);   // behind the right wall
+  EXPECT_NEAR(walls.at(Vec3(5, -1.2, -0.5)).depth, -0.5, 1e-12);   // beyond two: the deeper
   // Beyond the open ends no plate bounds the space.
   EXPECT_EQ(walls.at(Vec3(10.5, 0, -0.25)).depth, std::numeric_limits<double>::infinity());
   // The floor's plate is reported.
@@ -108,8 +108,7 @@ TEST(FreeSpace, AtALapJointTheInnermostPlateDecides) {
   }
   // Away from the lap only the plate of that stretch counts.
   EXPECT_NEAR(walls.at(Vec3(1.0, 0, 0.1)).depth, first->signed_distance(Vec3(1.0, 0, 0.1)), 1e-12);
-  EXPECT_NEAR(walls.at(Vec3(3.0, 0, 0.1)).depth, second->signed_distance(Vec3(3.0, 0, 0.1)),
-              1e-12);
+  EXPECT_NEAR(walls.at(Vec3(3.0, 0, 0.1)).depth, second->signed_distance(Vec3(3.0, 0, 0.1)), 1e-12);
 }
 
 // An ellipsoid beyond the floor that hangs over the tunnel's open end: only the part of it over

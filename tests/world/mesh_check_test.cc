@@ -51,8 +51,9 @@ TEST(MeshCheck, ValidFilesOfEachFormatLoad) {
       {"ascii.ply", kAsciiHeader + kVertices + "3 0 1 2\n"},
       {"binary.ply", binary_ply(2)},
       {"negative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 -1/1\nvt 0 0\n"},
-      {"ascii.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
-                    "vertex 0 1 0\nendloop\nendfacet\nendsolid s\n"}};
+      {"ascii.stl",
+       "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+       "vertex 0 1 0\nendloop\nendfacet\nendsolid s\n"}};
   for (const auto& [name, content] : files) {
     test::write_file(dir + "/" + name, content);
     EXPECT_EQ(read_mesh_file(dir + "/" + name).triangle_count(), 1u) << name;
@@ -83,10 +84,13 @@ TEST(MeshCheck, PlyCasesThatCrashedAssimpAreRefusedWithTheLine) {
   EXPECT_EQ((read_error("open.ply", "ply\nformat ascii 1.0\nelement vertex 3\n")),
             "open.ply:3: the header has no 'end_header' line");
   // "all meshes are orphaned" before.
-  EXPECT_EQ((read_error("nofaces.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"
-                                                  "property float x\nproperty float y\n"
-                                                  "property float z\nend_header\n" + kVertices)),
-            "nofaces.ply:7: the mesh has no faces (expected 'element face <count>' with count >= 1)");
+  EXPECT_EQ(
+      (read_error("nofaces.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 3\n"
+                  "property float x\nproperty float y\n"
+                  "property float z\nend_header\n" +
+                      kVertices)),
+      "nofaces.ply:7: the mesh has no faces (expected 'element face <count>' with count >= 1)");
 }
 
 TEST(MeshCheck, BinaryPlyIsCheckedAgainstTheBytesPresent) {
@@ -123,8 +127,7 @@ TEST(MeshCheck, ObjIndicesAndNumbersAreChecked) {
             "none");
   EXPECT_EQ((read_error("nan.obj", "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")),
             "nan.obj:1: 'nan' is not a finite number");
-  EXPECT_EQ((read_error("edge.obj", v + "f 1 2\n")),
-            "edge.obj:4: a face needs at least 3 corners");
+  EXPECT_EQ((read_error("edge.obj", v + "f 1 2\n")), "edge.obj:4: a face needs at least 3 corners");
   EXPECT_EQ((read_error("points.obj", v)),
             "points.obj:1: the mesh has no faces (no line starts with 'f')");
 }
@@ -136,19 +139,22 @@ TEST(MeshCheck, StlIsBinaryOfTheRightSizeOrAsciiFacetsOfThree) {
   EXPECT_EQ((read_error("short.stl", binary + std::string(50, '\0'))),
             "short.stl:1: neither a binary STL (its header promises 1000 triangles: 84 + 50 x 1000 "
             "bytes; the file has 134) nor an ASCII STL (starting with 'solid')");
-  EXPECT_EQ((read_error("two.stl", "solid s\nfacet normal 0 0 1\nouter loop\n"
-                                              "vertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n"
-                                              "endsolid\n")),
+  EXPECT_EQ((read_error("two.stl",
+                        "solid s\nfacet normal 0 0 1\nouter loop\n"
+                        "vertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                        "endsolid\n")),
             "two.stl:7: a facet needs exactly 3 vertices; it has 2");
-  EXPECT_EQ((read_error("inf.stl", "solid s\nfacet normal 0 0 1\nouter loop\n"
-                                              "vertex 0 0 inf\n")),
+  EXPECT_EQ((read_error("inf.stl",
+                        "solid s\nfacet normal 0 0 1\nouter loop\n"
+                        "vertex 0 0 inf\n")),
             "inf.stl:4: 'inf' is not a finite number");
   // Found by the mesh fuzzer: Assimp leaked the meshes of a facet line it could not parse.
   EXPECT_EQ((read_error("nirmal.stl", "solid s\nfacet nirmal 0 0 -1\nouter loop\n")),
             "nirmal.stl:2: expected 'facet normal <nx> <ny> <nz>'");
   EXPECT_EQ((read_error("lop.stl", "solid s\nfacet normal 0 0 1\nouter lop\n")),
             "lop.stl:3: expected 'outer loop'");
-  EXPECT_EQ((read_error("loose.stl", "solid s\nouter loop\n")), "loose.stl:2: 'outer' outside a facet");
+  EXPECT_EQ((read_error("loose.stl", "solid s\nouter loop\n")),
+            "loose.stl:2: 'outer' outside a facet");
 }
 
 TEST(MeshCheck, LimitsAreCheckedBeforeParsing) {
@@ -158,8 +164,9 @@ TEST(MeshCheck, LimitsAreCheckedBeforeParsing) {
             "big.ply: 101 bytes is over the limit of 100 for a mesh file");
   limits = {};
   limits.max_faces = 0;
-  EXPECT_EQ(error_of([&] { check_mesh_file("a.ply", kAsciiHeader + kVertices + "3 0 1 2\n", "ply",
-                                           limits); }),
+  EXPECT_EQ(error_of([&] {
+              check_mesh_file("a.ply", kAsciiHeader + kVertices + "3 0 1 2\n", "ply", limits);
+            }),
             "a.ply:7: face count 1 is over the limit of 0");
 }
 

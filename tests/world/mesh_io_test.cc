@@ -51,7 +51,8 @@ TEST(MeshIo, WrongExtension) {
 TEST(MeshIo, EmptyFileIsNotAMesh) {
   const std::string path = test::fresh_temp_dir() + "/empty.ply";
   test::write_file(path, "");
-  EXPECT_EQ(error_of([&] { read_mesh_file(path); }), path + ":1: a PLY file starts with a line 'ply'");
+  EXPECT_EQ(error_of([&] { read_mesh_file(path); }),
+            path + ":1: a PLY file starts with a line 'ply'");
 }
 
 TEST(MeshIo, MeshWithoutFacesIsEmpty) {
@@ -82,16 +83,18 @@ TEST(MeshIo, ScaleConvertsUnits) {
 TEST(MeshIo, SidecarErrorsNameTheKey) {
   const std::string dir = test::fresh_temp_dir();
   test::write_file(dir + "/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  test::write_file(dir + "/tri.gt.yaml",
-                   "ground_truth:\n  parts:\n    - id: 1\n      name: floor\n      kind: wall_plate\n"
-                   "      plane: {normal: [0, 0, 1], offset: 0, centre: [0, 0, 0], u_axis: [0, 0, 1], "
-                   "half_size: [1, 1]}\n");
+  test::write_file(
+      dir + "/tri.gt.yaml",
+      "ground_truth:\n  parts:\n    - id: 1\n      name: floor\n      kind: wall_plate\n"
+      "      plane: {normal: [0, 0, 1], offset: 0, centre: [0, 0, 0], u_axis: [0, 0, 1], "
+      "half_size: [1, 1]}\n");
   test::write_file(dir + "/scene.yaml",
                    "scene:\n  name: tri\n  default_view: {eye: [0, 0, 1], target: [0, 0, 0]}\n"
                    "  mesh: {file: tri.obj, ground_truth: tri.gt.yaml}\n");
   EXPECT_EQ(error_of([&] { load_scene(dir + "/scene.yaml"); }),
-            dir + "/tri.gt.yaml:6:72: key 'ground_truth.parts[0].plane.u_axis': expected a unit "
-                  "vector in the plane (perpendicular to 'normal')");
+            dir +
+                "/tri.gt.yaml:6:72: key 'ground_truth.parts[0].plane.u_axis': expected a unit "
+                "vector in the plane (perpendicular to 'normal')");
 }
 
 }  // namespace

@@ -59,32 +59,36 @@ TEST(Scene, NonNumericWidth) {
 }
 
 TEST(Scene, MissingDefaultView) {
-  EXPECT_EQ(error_of([] {
-              scene_from("scene:\n  name: box\n  box_girder:\n    tunnel: {width: 1, height: 1, length: 2}\n");
-            }),
-            "scene.yaml:2:3: missing required key 'scene.default_view' (expected a map with eye "
-            "and target)");
+  EXPECT_EQ(
+      error_of([] {
+        scene_from(
+            "scene:\n  name: box\n  box_girder:\n    tunnel: {width: 1, height: 1, length: 2}\n");
+      }),
+      "scene.yaml:2:3: missing required key 'scene.default_view' (expected a map with eye "
+      "and target)");
 }
 
 TEST(Scene, NeitherOrBothSources) {
-  EXPECT_EQ(error_of([] {
-              scene_from("scene:\n  name: box\n  default_view: {eye: [0, 0, 0], target: [1, 0, 0]}\n");
-            }),
-            "scene.yaml:2:3: key 'scene': expected exactly one of 'box_girder' (a generated "
-            "scene) or 'mesh' (a mesh file with ground truth)");
+  EXPECT_EQ(
+      error_of([] {
+        scene_from("scene:\n  name: box\n  default_view: {eye: [0, 0, 0], target: [1, 0, 0]}\n");
+      }),
+      "scene.yaml:2:3: key 'scene': expected exactly one of 'box_girder' (a generated "
+      "scene) or 'mesh' (a mesh file with ground truth)");
 }
 
 TEST(Scene, HoleTooBigForPlate) {
-  const std::string text = std::string(kMinimal) +
-                           "    manhole_plates:\n      - {x: 2, hole_width: 1.2, hole_height: 0.5}\n";
+  const std::string text =
+      std::string(kMinimal) +
+      "    manhole_plates:\n      - {x: 2, hole_width: 1.2, hole_height: 0.5}\n";
   EXPECT_EQ(error_of([&] { scene_from(text); }),
             "scene.yaml:7:28: key 'scene.box_girder.manhole_plates[0].hole_width': expected a "
             "hole that leaves at least 0.05 m of plate on every side inside a 1.2 m x 1 m tunnel");
 }
 
 TEST(Scene, BaseNormalMustBeUnit) {
-  const std::string text = std::string(kMinimal) +
-                           "  bases:\n    - {name: b, point: [1, 0, 0], normal: [0, 0, 2]}\n";
+  const std::string text =
+      std::string(kMinimal) + "  bases:\n    - {name: b, point: [1, 0, 0], normal: [0, 0, 2]}\n";
   EXPECT_EQ(error_of([&] { scene_from(text); }),
             "scene.yaml:7:43: key 'scene.bases[0].normal': expected a unit vector, got one of "
             "length 2");

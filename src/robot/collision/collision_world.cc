@@ -87,12 +87,9 @@ bool on_steel_of(const world::GtPlane& plane, const Vec3& p, const world::Ground
 
 const char* to_string(Measure measure) {
   switch (measure) {
-    case Measure::kMesh:
-      return "mesh";
-    case Measure::kPlane:
-      return "plane";
-    case Measure::kWall:
-      return "wall";
+    case Measure::kMesh: return "mesh";
+    case Measure::kPlane: return "plane";
+    case Measure::kWall: return "wall";
   }
   return "?";
 }
@@ -146,7 +143,7 @@ struct CollisionWorld::Impl {
   std::vector<Pose> X_LE;  // ellipsoid centre frame in its link frame
   std::vector<std::pair<int, int>> pairs;
   Eigen::VectorXd reach;
-  std::vector<Pose> X_WL;               // scratch
+  std::vector<Pose> X_WL;              // scratch
   std::vector<Proximity> scene_found;  // scratch: Bullet's scene pairs, measured on planes
 
   Impl(const RobotModel& robot, const CollisionOptions& opts) : model(robot), options(opts) {

@@ -45,8 +45,8 @@ const char* to_string(Measure measure);
 // Two bodies near each other.
 struct Proximity {
   static constexpr int kScene = -1;
-  int link_a = 0;               // index into RobotModel::links()
-  int link_b = kScene;          // another link (link_a < link_b), or kScene
+  int link_a = 0;       // index into RobotModel::links()
+  int link_b = kScene;  // another link (link_a < link_b), or kScene
   // Signed, m: the clearance, or < 0 the penetration depth. Against the scene, the depth past
   // the inner (tunnel-side) surface: the plane of a planar part, the wall plate's inner face.
   double distance = 0.0;
@@ -129,7 +129,8 @@ class CollisionWorld {
 std::string describe(const Proximity& proximity, const RobotModel& model,
                      const std::string& part_name = "");
 
-// The version of Bullet, as the library reports it (e.g. "3.24"), for the provenance of results (run.yaml).
+// The version of Bullet, as the library reports it (e.g. "3.24"), for the provenance of results
+// (run.yaml).
 std::string bullet_version();
 
 }  // namespace sfnn::robot
