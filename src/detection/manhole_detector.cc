@@ -105,14 +105,12 @@ Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plat
   const std::vector<std::int32_t> ids = merged_plate_ids(frame, plate);
   // Work inside the plate's pixel box grown by one pixel: the hull, and so every hole, is inside.
   std::vector<std::uint8_t> is_plate(frame.planes.size(), 0);
-  perception::PixelBox box{w, h, -1, -1};
+  perception::PixelBox box = perception::PixelBox::none(w, h);
   for (const std::int32_t id : ids) {
     is_plate[id] = 1;
-    const auto& b = frame.planes[id].box;
-    box = {std::min(box.u_min, b.u_min), std::min(box.v_min, b.v_min), std::max(box.u_max, b.u_max),
-           std::max(box.v_max, b.v_max)};
+    box.add(frame.planes[id].box);
   }
-  if (box.u_max < box.u_min) return best;
+  if (box.empty()) return best;
   const int ox = std::max(0, box.u_min - 1), oy = std::max(0, box.v_min - 1);
   const int rw = std::min(w - 1, box.u_max + 1) - ox + 1,
             rh = std::min(h - 1, box.v_max + 1) - oy + 1;

@@ -37,6 +37,86 @@ void back_project(const sensor::DepthImage& image, int threads, OrganizedCloud* 
   }
 }
 
+// The regions largest first, and each old index's new one.
+struct Ordered {
+  std::vector<RegionFit> regions;
+  std::vector<std::int32_t> new_id;
+};
+
+Ordered largest_first(const std::vector<RegionFit>& found) {
+  std::vector<std::int32_t> order(found.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&found](std::int32_t a, std::int32_t b) {
+    return found[a].pixels > found[b].pixels;
+  });
+  Ordered out;
+  out.new_id.resize(found.size());
+  out.regions.resize(found.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    out.new_id[order[i]] = static_cast<std::int32_t>(i);
+    out.regions[i] = found[order[i]];
+  }
+  return out;
+}
+
+// Each plane's pixel box and boundary (an inlier with a 4-neighbour outside).
+struct Outlines {
+  std::vector<PixelBox> boxes;
+  std::vector<std::vector<std::uint32_t>> boundaries;
+};
+
+// One pass in a fixed number of row blocks: the new labels into `labels_out`, and each plane's
+// box and boundary (the old labels tell the boundary, as equal stays equal). The blocks are
+// fixed, so the result does not depend on the thread count.
+Outlines relabel(const std::vector<std::int32_t>& labels, const std::vector<std::int32_t>& new_id,
+                 int w, int h, int threads, std::vector<std::int32_t>* labels_out) {
+  const std::size_t count = new_id.size();
+  constexpr int kBlocks = 8;
+  std::vector<PixelBox> boxes(kBlocks * count, PixelBox::none(w, h));
+  std::vector<std::vector<std::uint32_t>> edges(kBlocks * count);
+  std::vector<std::int32_t>& out = *labels_out;
+  out.resize(labels.size());
+  const int team = thread_team(threads);
+#pragma omp parallel for num_threads(team) schedule(static, 1)
+  for (int block = 0; block < kBlocks; ++block) {
+    // Block-local, so that threads do not share cache lines.
+    std::vector<PixelBox> box(count, PixelBox::none(w, h));
+    std::vector<std::vector<std::uint32_t>> edge(count);
+    for (int v = h * block / kBlocks; v < h * (block + 1) / kBlocks; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * w + u;
+        const std::int32_t old = labels[i];
+        if (old == kNoPlane) {
+          out[i] = kNoPlane;
+          continue;
+        }
+        const std::int32_t id = new_id[old];
+        out[i] = id;
+        box[id].add(u, v);
+        if (u == 0 || v == 0 || u + 1 == w || v + 1 == h || labels[i - 1] != old ||
+            labels[i + 1] != old || labels[i - w] != old || labels[i + w] != old) {
+          edge[id].push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+    }
+    for (std::size_t id = 0; id < count; ++id) {
+      boxes[block * count + id] = box[id];
+      edges[block * count + id] = std::move(edge[id]);
+    }
+  }
+  Outlines outlines;
+  outlines.boxes.assign(count, PixelBox::none(w, h));
+  outlines.boundaries.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    for (int block = 0; block < kBlocks; ++block) {
+      outlines.boxes[i].add(boxes[block * count + i]);
+      const auto& e = edges[block * count + i];
+      outlines.boundaries[i].insert(outlines.boundaries[i].end(), e.begin(), e.end());
+    }
+  }
+  return outlines;
+}
+
 }  // namespace
 
 struct Perception::Impl {
@@ -61,6 +141,18 @@ Perception::~Perception() = default;
 
 const PerceptionParams& Perception::params() const { return impl_->params; }
 
+const OrganizedCloud& Perception::cloud_of(const sensor::DepthImage& image) {
+  const bool fill = impl_->params.dropouts.fill;
+  if (fill) {
+    impl_->filled_image.intrinsics = image.intrinsics;
+    impl_->filled_image.X_WC = image.X_WC;
+    fill_dropouts(image, impl_->params.dropouts.radius, &impl_->filled_image.depth, &impl_->filled,
+                  impl_->threads);
+  }
+  back_project(fill ? impl_->filled_image : image, impl_->threads, &impl_->cloud);
+  return impl_->cloud;
+}
+
 PlaneFrame Perception::process(const sensor::DepthImage& image) {
   const auto& k = image.intrinsics;
   if (k.width <= 0 || k.height <= 0 || image.depth.size() != k.pixel_count()) {
@@ -73,15 +165,7 @@ PlaneFrame Perception::process(const sensor::DepthImage& image) {
   const Stopwatch total;
   Stopwatch stage;
 
-  const bool fill = impl_->params.dropouts.fill;
-  if (fill) {
-    impl_->filled_image.intrinsics = k;
-    impl_->filled_image.X_WC = image.X_WC;
-    fill_dropouts(image, impl_->params.dropouts.radius, &impl_->filled_image.depth, &impl_->filled,
-                  impl_->threads);
-  }
-  OrganizedCloud& cloud = impl_->cloud;
-  back_project(fill ? impl_->filled_image : image, impl_->threads, &cloud);
+  const OrganizedCloud& cloud = cloud_of(image);
   frame.times.cloud = stage.seconds() * 1e3;
   stage.restart();
 
@@ -89,76 +173,28 @@ PlaneFrame Perception::process(const sensor::DepthImage& image) {
   frame.times.normals = stage.seconds() * 1e3;
   stage.restart();
 
-  std::vector<std::int32_t>& labels = impl_->labels;
-  std::vector<RegionFit> found = grow_planes(cloud, impl_->normals, fill ? &impl_->filled : nullptr,
-                                             impl_->params.planes, &labels, impl_->threads);
-  // Largest first.
-  std::vector<std::int32_t> order(found.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&found](std::int32_t a, std::int32_t b) {
-    return found[a].pixels > found[b].pixels;
-  });
-  std::vector<std::int32_t> new_id(found.size());
-  std::vector<RegionFit> regions(found.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    new_id[order[i]] = static_cast<std::int32_t>(i);
-    regions[i] = found[order[i]];
-  }
-  // One pass in a fixed number of row blocks: the new labels, each plane's pixel box and its
-  // boundary (an inlier with a 4-neighbour outside; the old labels tell, as equal stays equal).
-  const int w = k.width, h = k.height;
-  const std::size_t count = regions.size();
-  constexpr int kBlocks = 8;
-  std::vector<PixelBox> boxes(kBlocks * count, PixelBox{w, h, -1, -1});
-  std::vector<std::vector<std::uint32_t>> edges(kBlocks * count);
-  frame.labels.resize(labels.size());
-  const int team = thread_team(impl_->threads);
-#pragma omp parallel for num_threads(team) schedule(static, 1)
-  for (int block = 0; block < kBlocks; ++block) {
-    // Block-local, so that threads do not share cache lines.
-    std::vector<PixelBox> box(count, PixelBox{w, h, -1, -1});
-    std::vector<std::vector<std::uint32_t>> edge(count);
-    for (int v = h * block / kBlocks; v < h * (block + 1) / kBlocks; ++v) {
-      for (int u = 0; u < w; ++u) {
-        const std::size_t i = static_cast<std::size_t>(v) * w + u;
-        const std::int32_t old = labels[i];
-        if (old == kNoPlane) {
-          frame.labels[i] = kNoPlane;
-          continue;
-        }
-        const std::int32_t id = new_id[old];
-        frame.labels[i] = id;
-        PixelBox& b = box[id];
-        b.u_min = std::min(b.u_min, u);
-        b.v_min = std::min(b.v_min, v);
-        b.u_max = std::max(b.u_max, u);
-        b.v_max = std::max(b.v_max, v);
-        if (u == 0 || v == 0 || u + 1 == w || v + 1 == h || labels[i - 1] != old ||
-            labels[i + 1] != old || labels[i - w] != old || labels[i + w] != old) {
-          edge[id].push_back(static_cast<std::uint32_t>(i));
-        }
-      }
-    }
-    for (std::size_t id = 0; id < count; ++id) {
-      boxes[block * count + id] = box[id];
-      edges[block * count + id] = std::move(edge[id]);
-    }
-  }
+  const std::vector<std::uint8_t>* filled = impl_->params.dropouts.fill ? &impl_->filled : nullptr;
+  const Ordered ordered = largest_first(grow_planes(
+      cloud, impl_->normals, filled, impl_->params.planes, &impl_->labels, impl_->threads));
+  Outlines outlines =
+      relabel(impl_->labels, ordered.new_id, k.width, k.height, impl_->threads, &frame.labels);
   frame.times.planes = stage.seconds() * 1e3;
   stage.restart();
 
   const AreaMethod method = impl_->params.area.method;
   std::vector<double> footprint, mesh;
-  if (method != AreaMethod::kMesh)
-    footprint = footprint_areas(frame.labels, k, regions, impl_->threads);
-  if (method != AreaMethod::kFootprint) mesh = impl_->mesher.areas(frame.labels, k, regions);
+  if (method != AreaMethod::kMesh) {
+    footprint = footprint_areas(frame.labels, k, ordered.regions, impl_->threads);
+  }
+  if (method != AreaMethod::kFootprint)
+    mesh = impl_->mesher.areas(frame.labels, k, ordered.regions);
   frame.times.area = stage.seconds() * 1e3;
 
   const Mat3 R_WC = image.X_WC.linear();
-  frame.planes.resize(count);
-  for (std::size_t i = 0; i < count; ++i) {
+  frame.planes.resize(ordered.regions.size());
+  for (std::size_t i = 0; i < frame.planes.size(); ++i) {
     Plane& plane = frame.planes[i];
-    const RegionFit& r = regions[i];
+    const RegionFit& r = ordered.regions[i];
     plane.id = static_cast<int>(i);
     plane.normal = (R_WC * r.normal).normalized();
     plane.point = image.X_WC * r.centroid;
@@ -168,14 +204,8 @@ PlaneFrame Perception::process(const sensor::DepthImage& image) {
     if (!footprint.empty()) plane.area_footprint = footprint[i];
     if (!mesh.empty()) plane.area_mesh = mesh[i];
     plane.area = method == AreaMethod::kMesh ? plane.area_mesh : plane.area_footprint;
-    plane.box = PixelBox{w, h, -1, -1};
-    for (int block = 0; block < kBlocks; ++block) {
-      const PixelBox& b = boxes[block * count + i];
-      plane.box = {std::min(plane.box.u_min, b.u_min), std::min(plane.box.v_min, b.v_min),
-                   std::max(plane.box.u_max, b.u_max), std::max(plane.box.v_max, b.v_max)};
-      const auto& e = edges[block * count + i];
-      plane.boundary.insert(plane.boundary.end(), e.begin(), e.end());
-    }
+    plane.box = outlines.boxes[i];
+    plane.boundary = std::move(outlines.boundaries[i]);
   }
   frame.times.total = total.seconds() * 1e3;
   return frame;

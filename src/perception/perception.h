@@ -7,6 +7,10 @@
 #include "sensor/scan.h"
 
 namespace sfnn::perception {
+struct OrganizedCloud;
+}
+
+namespace sfnn::perception {
 
 // The paper's perception step (Section II-A/B): a depth image becomes an organised cloud in the
 // camera frame, PCL integral-image normals, planes by region growing, and each plane's area; the
@@ -26,6 +30,10 @@ class Perception {
   const PerceptionParams& params() const;
 
  private:
+  // The image's organised cloud (its dropouts filled first, when the parameters say so), in a
+  // buffer kept across frames.
+  const OrganizedCloud& cloud_of(const sensor::DepthImage& image);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -18,6 +19,22 @@ struct PixelBox {
   int v_min = 0;
   int u_max = -1;
   int v_max = -1;
+
+  // The box of no pixel in a width x height image, ready to grow by add().
+  static PixelBox none(int width, int height) { return PixelBox{width, height, -1, -1}; }
+  bool empty() const { return u_max < u_min || v_max < v_min; }
+  void add(int u, int v) {
+    u_min = std::min(u_min, u);
+    v_min = std::min(v_min, v);
+    u_max = std::max(u_max, u);
+    v_max = std::max(v_max, v);
+  }
+  void add(const PixelBox& other) {
+    u_min = std::min(u_min, other.u_min);
+    v_min = std::min(v_min, other.v_min);
+    u_max = std::max(u_max, other.u_max);
+    v_max = std::max(v_max, other.v_max);
+  }
 };
 
 // One plane extracted from a depth image: the Pi_i = {p_i, n_i} of the paper plus what its
