@@ -105,15 +105,11 @@ std::string check_joint_vector(const std::vector<Joint>& joints, const std::stri
   return "";
 }
 
-std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const RobotConfig& config) {
-  auto data = std::make_shared<RobotModel::Data>();
-  data->name = urdf.name;
-  data->source = urdf.source;
-  data->frames = config.frames;
+// The joints from the base to the hand, in chain order, after checking that both are links
+// and the base is the root.
+std::vector<std::string> chain_joint_names(const UrdfRobot& urdf, const RobotConfig& config) {
   const FrameNames& frames = config.frames;
   const std::string& src = urdf.source;
-
-  // The base and the hand, and the chain between them.
   for (const auto& [role, name] :
        {std::pair<std::string, std::string>{"base", frames.base}, {"hand", frames.hand}}) {
     if (urdf.links.count(name) == 0) {
@@ -139,6 +135,13 @@ std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const Robot
   }
   std::reverse(chain_joints.begin(), chain_joints.end());
 
+  return chain_joints;
+}
+
+// The chain's revolute joints into `data`; returns the chain's links, base first.
+std::vector<std::string> add_chain_joints(const UrdfRobot& urdf, const FrameNames& frames,
+                                          const std::vector<std::string>& chain_joints,
+                                          RobotModel::Data* data) {
   std::vector<std::string> chain_links = {frames.base};
   for (const std::string& name : chain_joints) {
     const UrdfJoint& joint = urdf.joints.at(name);
@@ -171,6 +174,11 @@ std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const Robot
     chain_links.push_back(joint.child);
   }
 
+  return chain_links;
+}
+
+void refuse_branches(const UrdfRobot& urdf, const FrameNames& frames,
+                     const std::vector<std::string>& chain_joints) {
   // Off the chain only fixed frames (the cameras) may hang.
   for (const auto& [name, joint] : urdf.joints) {
     if (joint.type == UrdfJoint::Type::kFixed) continue;
@@ -180,7 +188,10 @@ std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const Robot
                     "'; only fixed frames may hang off the chain from '" + frames.base + "' to '" +
                     frames.hand + "'");
   }
+}
 
+void add_chain_links(const UrdfRobot& urdf, const std::vector<std::string>& chain_links,
+                     RobotModel::Data* data) {
   for (const std::string& name : chain_links) {
     const internal::UrdfLink& link = urdf.links.at(name);
     if (link.has_mesh_collision) {
@@ -194,7 +205,12 @@ std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const Robot
     }
     data->links.push_back(Link{name, link.collision});
   }
+}
 
+void add_cameras(const UrdfRobot& urdf, const RobotConfig& config,
+                 const std::vector<std::string>& chain_links, RobotModel::Data* data) {
+  const FrameNames& frames = config.frames;
+  const std::string& src = urdf.source;
   // The cameras, fixed to the hand.
   for (const auto& [label, name, key, X] :
        {std::tuple<std::string, std::string, std::string, Pose*>{
@@ -212,7 +228,12 @@ std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const Robot
                       "', but it hangs off link '" + stopped_at + "'");
     }
   }
+}
 
+void add_ellipsoids(const UrdfRobot& urdf, const RobotConfig& config,
+                    const std::vector<std::string>& chain_links, RobotModel::Data* data) {
+  const FrameNames& frames = config.frames;
+  const std::string& src = urdf.source;
   // Bounding ellipsoids: exactly one per link of the chain, each around its link's solids.
   const std::string config_name = config.source.empty() ? "robot config" : config.source;
   std::vector<int> entry_of(chain_links.size(), -1);
@@ -255,7 +276,11 @@ std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const Robot
     }
     data->ellipsoids.push_back(ellipsoid);
   }
+}
 
+void set_default_pose(const UrdfRobot& urdf, const RobotConfig& config, RobotModel::Data* data) {
+  const std::string& src = urdf.source;
+  const std::string config_name = config.source.empty() ? "robot config" : config.source;
   // The default pose.
   const int dof = static_cast<int>(data->joints.size());
   data->default_q = JointVector::Zero(dof);
@@ -270,6 +295,21 @@ std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const Robot
   }
   const std::string problem = check_joint_vector(data->joints, data->name, data->default_q, 1e-9);
   if (!problem.empty()) fail_at(config.default_q_node, config_name, problem);
+}
+
+std::shared_ptr<RobotModel::Data> build_model(const UrdfRobot& urdf, const RobotConfig& config) {
+  auto data = std::make_shared<RobotModel::Data>();
+  data->name = urdf.name;
+  data->source = urdf.source;
+  data->frames = config.frames;
+  const std::vector<std::string> chain_joints = chain_joint_names(urdf, config);
+  const std::vector<std::string> chain_links =
+      add_chain_joints(urdf, config.frames, chain_joints, data.get());
+  refuse_branches(urdf, config.frames, chain_joints);
+  add_chain_links(urdf, chain_links, data.get());
+  add_cameras(urdf, config, chain_links, data.get());
+  add_ellipsoids(urdf, config, chain_links, data.get());
+  set_default_pose(urdf, config, data.get());
   return data;
 }
 
