@@ -98,10 +98,10 @@ void check_nesting(const std::string& xml, const std::string& source) {
   }
 }
 
-// Structural checks on the XML: the things urdfdom refuses only on stderr, or accepts wrongly.
-void check_xml(const std::string& xml, const std::string& source) {
-  check_nesting(xml, source);
-  TiXmlDocument doc;
+// Parses the XML into `doc`: malformed XML, not XML at all, or content after the root element
+// (TinyXML stops at the end of the root element and keeps what follows as more nodes).
+void parse_document(const std::string& xml, const std::string& source, TiXmlDocument* out) {
+  TiXmlDocument& doc = *out;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
     if (doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY) {
@@ -112,7 +112,6 @@ void check_xml(const std::string& xml, const std::string& source) {
     throw DataError(source + ":" + std::to_string(doc.ErrorRow()) + ":" +
                     std::to_string(doc.ErrorCol()) + ": malformed XML: " + doc.ErrorDesc());
   }
-  // TinyXML stops at the end of the root element and keeps what follows as more nodes.
   bool after_root = false;
   for (const TiXmlNode* node = doc.FirstChild(); node; node = node->NextSibling()) {
     const bool element = node->Type() == TiXmlNode::TINYXML_ELEMENT;
@@ -125,6 +124,10 @@ void check_xml(const std::string& xml, const std::string& source) {
     }
     after_root = after_root || element;
   }
+}
+
+// The <robot> element, named, with at most kMaxUrdfJoints joints.
+const TiXmlElement* robot_element(const TiXmlDocument& doc, const std::string& source) {
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || std::string(robot->Value()) != "robot") {
     throw DataError(source + ": expected a <robot> element at the top" +
@@ -142,6 +145,11 @@ void check_xml(const std::string& xml, const std::string& source) {
     }
   }
 
+  return robot;
+}
+
+// Each link's line, refusing unnamed and repeated links.
+std::map<std::string, int> link_lines_of(const TiXmlElement* robot, const std::string& source) {
   std::map<std::string, int> link_lines;
   for (const TiXmlElement* e = robot->FirstChildElement("link"); e;
        e = e->NextSiblingElement("link")) {
@@ -154,64 +162,69 @@ void check_xml(const std::string& xml, const std::string& source) {
     }
   }
 
-  std::vector<XmlJoint> joints;
-  std::map<std::string, int> joint_lines;
-  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
-       e = e->NextSiblingElement("joint")) {
-    XmlJoint joint;
-    joint.line = e->Row();
-    const std::string where = at_line(source, joint.line);
-    const char* name = e->Attribute("name");
-    if (name == nullptr) throw DataError(where + "a <joint> has no 'name'");
-    joint.name = name;
-    const auto [it, inserted] = joint_lines.emplace(joint.name, joint.line);
-    if (!inserted) {
-      throw DataError(where + "joint '" + joint.name + "' is defined twice (first on line " +
-                      std::to_string(it->second) + ")");
-    }
-    const char* type = e->Attribute("type");
-    if (type == nullptr) throw DataError(where + "joint '" + joint.name + "' has no 'type'");
-    joint.type = type;
-    bool known = false;
-    std::string names;
-    for (const auto& [type_name, value] : joint_types()) {
-      known = known || type_name == joint.type;
-      names += (names.empty() ? "" : ", ") + type_name;
-    }
-    if (!known) {
-      throw DataError(where + "joint '" + joint.name + "' has an unknown type '" + joint.type +
-                      "' (expected one of " + names + ")");
-    }
-    for (const char* role : {"parent", "child"}) {
-      const TiXmlElement* link = e->FirstChildElement(role);
-      const char* link_name = link ? link->Attribute("link") : nullptr;
-      if (link_name == nullptr) {
-        throw DataError(where + "joint '" + joint.name + "' has no <" + role + " link=\"...\"/>");
-      }
-      if (link_lines.count(link_name) == 0) {
-        throw DataError(where + "joint '" + joint.name + "': " + role + " link '" + link_name +
-                        "' is not defined");
-      }
-      (std::string(role) == "parent" ? joint.parent : joint.child) = link_name;
-    }
-    if (joint.type == "revolute") {
-      const TiXmlElement* limit = e->FirstChildElement("limit");
-      if (limit == nullptr) {
-        throw DataError(where + "joint '" + joint.name +
-                        "' is revolute but has no <limit>; give lower and upper in radians");
-      }
-      for (const char* attribute : {"lower", "upper", "effort", "velocity"}) {
-        if (limit->Attribute(attribute) != nullptr) continue;
-        const bool defaults =
-            std::string(attribute) == "lower" || std::string(attribute) == "upper";
-        throw DataError(where + "joint '" + joint.name + "': <limit> has no '" + attribute + "'" +
-                        (defaults ? " (urdfdom would read it as 0)" : " (urdfdom requires it)"));
-      }
-    }
-    joints.push_back(joint);
-  }
+  return link_lines;
+}
 
-  // One tree: every link has at most one parent, exactly one has none, all hang off that one.
+// One <joint>: named once, of a known type, between defined links, with full limits if revolute.
+XmlJoint read_joint(const TiXmlElement* e, const std::string& source,
+                    const std::map<std::string, int>& link_lines,
+                    std::map<std::string, int>* joint_lines_out) {
+  std::map<std::string, int>& joint_lines = *joint_lines_out;
+  XmlJoint joint;
+  joint.line = e->Row();
+  const std::string where = at_line(source, joint.line);
+  const char* name = e->Attribute("name");
+  if (name == nullptr) throw DataError(where + "a <joint> has no 'name'");
+  joint.name = name;
+  const auto [it, inserted] = joint_lines.emplace(joint.name, joint.line);
+  if (!inserted) {
+    throw DataError(where + "joint '" + joint.name + "' is defined twice (first on line " +
+                    std::to_string(it->second) + ")");
+  }
+  const char* type = e->Attribute("type");
+  if (type == nullptr) throw DataError(where + "joint '" + joint.name + "' has no 'type'");
+  joint.type = type;
+  bool known = false;
+  std::string names;
+  for (const auto& [type_name, value] : joint_types()) {
+    known = known || type_name == joint.type;
+    names += (names.empty() ? "" : ", ") + type_name;
+  }
+  if (!known) {
+    throw DataError(where + "joint '" + joint.name + "' has an unknown type '" + joint.type +
+                    "' (expected one of " + names + ")");
+  }
+  for (const char* role : {"parent", "child"}) {
+    const TiXmlElement* link = e->FirstChildElement(role);
+    const char* link_name = link ? link->Attribute("link") : nullptr;
+    if (link_name == nullptr) {
+      throw DataError(where + "joint '" + joint.name + "' has no <" + role + " link=\"...\"/>");
+    }
+    if (link_lines.count(link_name) == 0) {
+      throw DataError(where + "joint '" + joint.name + "': " + role + " link '" + link_name +
+                      "' is not defined");
+    }
+    (std::string(role) == "parent" ? joint.parent : joint.child) = link_name;
+  }
+  if (joint.type == "revolute") {
+    const TiXmlElement* limit = e->FirstChildElement("limit");
+    if (limit == nullptr) {
+      throw DataError(where + "joint '" + joint.name +
+                      "' is revolute but has no <limit>; give lower and upper in radians");
+    }
+    for (const char* attribute : {"lower", "upper", "effort", "velocity"}) {
+      if (limit->Attribute(attribute) != nullptr) continue;
+      const bool defaults = std::string(attribute) == "lower" || std::string(attribute) == "upper";
+      throw DataError(where + "joint '" + joint.name + "': <limit> has no '" + attribute + "'" +
+                      (defaults ? " (urdfdom would read it as 0)" : " (urdfdom requires it)"));
+    }
+  }
+  return joint;
+}
+
+// One tree: every link has at most one parent, exactly one has none, all hang off that one.
+void check_tree(const std::vector<XmlJoint>& joints, const std::map<std::string, int>& link_lines,
+                const std::string& source) {
   std::map<std::string, const XmlJoint*> parent_of;
   for (const XmlJoint& joint : joints) {
     const auto [it, inserted] = parent_of.emplace(joint.child, &joint);
@@ -245,6 +258,22 @@ void check_xml(const std::string& xml, const std::string& source) {
       link = parent_of.at(link)->parent;
     }
   }
+}
+
+// Structural checks on the XML: the things urdfdom refuses only on stderr, or accepts wrongly.
+void check_xml(const std::string& xml, const std::string& source) {
+  check_nesting(xml, source);
+  TiXmlDocument doc;
+  parse_document(xml, source, &doc);
+  const TiXmlElement* robot = robot_element(doc, source);
+  const std::map<std::string, int> link_lines = link_lines_of(robot, source);
+  std::vector<XmlJoint> joints;
+  std::map<std::string, int> joint_lines;
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+       e = e->NextSiblingElement("joint")) {
+    joints.push_back(read_joint(e, source, link_lines, &joint_lines));
+  }
+  check_tree(joints, link_lines, source);
 }
 
 // Collects what urdfdom reports through console_bridge instead of letting it reach stderr.
