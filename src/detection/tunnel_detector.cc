@@ -64,18 +64,9 @@ std::string metres(double x) {
   return s.str();
 }
 
-}  // namespace
-
-TunnelDetection detect_tunnel(const std::vector<perception::Plane>& planes,
-                              const Vec3& view_direction, const TunnelParams& params) {
-  require_valid_params(params, "TunnelParams");
-  TunnelDetection result;
-  const std::vector<Wall> walls = group_walls(planes, params);
-  if (walls.size() < 4) {
-    result.reason = std::to_string(walls.size()) + " wall(s) of at least " +
-                    metres(params.min_wall_area) + "^2, 4 needed";
-    return result;
-  }
+// Pairs of walls facing each other (normals anti-parallel within tolerance, each on the inner
+// side of the other) at a separation within the expected bounds of width or height.
+std::vector<Pair> opposite_pairs(const std::vector<Wall>& walls, const TunnelParams& params) {
   const double lo = std::min(params.width.min, params.height.min);
   const double hi = std::max(params.width.max, params.height.max);
   const double opposite_tol = deg_to_rad(params.opposite_tolerance_deg);
@@ -98,11 +89,67 @@ TunnelDetection detect_tunnel(const std::vector<perception::Plane>& planes,
       if (p.separation >= lo && p.separation <= hi) pairs.push_back(p);
     }
   }
+  return pairs;
+}
+
+// The tunnel of a width pair `w` and a height pair `h`: axis, sizes, walls, centre, confidence.
+TunnelDetection tunnel_of(const Pair& w, const Pair& h, double perpendicular_error,
+                          const std::vector<Wall>& walls, const Vec3& view_direction,
+                          const TunnelParams& params) {
+  const double opposite_tol = deg_to_rad(params.opposite_tolerance_deg);
+  const double perpendicular_tol = deg_to_rad(params.perpendicular_tolerance_deg);
+  TunnelDetection r;
+  r.found = true;
+  r.axis = w.direction.cross(h.direction).normalized();
+  if (r.axis.dot(view_direction) < 0) r.axis = -r.axis;
+  r.width_axis = w.direction;
+  r.height_axis = r.axis.cross(r.width_axis);
+  r.width = w.separation;
+  r.height = h.separation;
+  const Wall* four[4] = {&walls[w.a], &walls[w.b], &walls[h.a], &walls[h.b]};
+  Vec3 along = Vec3::Zero();
+  double total = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    r.wall_planes[k] = four[k]->planes;
+    along += four[k]->area * four[k]->point;
+    total += four[k]->area;
+  }
+  along /= total;
+  // The centre: mid-way between each pair, level with the walls' centroid along the axis.
+  Mat3 system;
+  system.row(0) = w.direction.transpose();
+  system.row(1) = h.direction.transpose();
+  system.row(2) = r.axis.transpose();
+  const Vec3 rhs(w.direction.dot(0.5 * (four[0]->point + four[1]->point)),
+                 h.direction.dot(0.5 * (four[2]->point + four[3]->point)), r.axis.dot(along));
+  r.centre = system.colPivHouseholderQr().solve(rhs);
+  r.confidence =
+      std::clamp(std::min({1.0 - w.angle_error / std::max(opposite_tol, 1e-9),
+                           1.0 - h.angle_error / std::max(opposite_tol, 1e-9),
+                           1.0 - perpendicular_error / std::max(perpendicular_tol, 1e-9)}),
+                 0.0, 1.0);
+  return r;
+}
+
+}  // namespace
+
+TunnelDetection detect_tunnel(const std::vector<perception::Plane>& planes,
+                              const Vec3& view_direction, const TunnelParams& params) {
+  require_valid_params(params, "TunnelParams");
+  TunnelDetection result;
+  const std::vector<Wall> walls = group_walls(planes, params);
+  if (walls.size() < 4) {
+    result.reason = std::to_string(walls.size()) + " wall(s) of at least " +
+                    metres(params.min_wall_area) + "^2, 4 needed";
+    return result;
+  }
+  const std::vector<Pair> pairs = opposite_pairs(walls, params);
   if (pairs.size() < 2) {
     result.reason = pairs.empty() ? "no pair of opposite walls within the expected bounds"
                                   : "one pair of opposite walls only";
     return result;
   }
+  // Two disjoint, perpendicular pairs; of several, the one with the most wall area.
   const double perpendicular_tol = deg_to_rad(params.perpendicular_tolerance_deg);
   const Vec3 up = Vec3::UnitZ();
   double best_area = -1.0;
@@ -127,37 +174,7 @@ TunnelDetection detect_tunnel(const std::vector<perception::Plane>& planes,
       const double area = w->area + h->area;
       if (area <= best_area) continue;
       best_area = area;
-      TunnelDetection& r = result;
-      r.found = true;
-      r.reason.clear();
-      r.axis = w->direction.cross(h->direction).normalized();
-      if (r.axis.dot(view_direction) < 0) r.axis = -r.axis;
-      r.width_axis = w->direction;
-      r.height_axis = r.axis.cross(r.width_axis);
-      r.width = w->separation;
-      r.height = h->separation;
-      const Wall* four[4] = {&walls[w->a], &walls[w->b], &walls[h->a], &walls[h->b]};
-      Vec3 along = Vec3::Zero();
-      double total = 0.0;
-      for (int k = 0; k < 4; ++k) {
-        r.wall_planes[k] = four[k]->planes;
-        along += four[k]->area * four[k]->point;
-        total += four[k]->area;
-      }
-      along /= total;
-      // The centre: mid-way between each pair, level with the walls' centroid along the axis.
-      Mat3 system;
-      system.row(0) = w->direction.transpose();
-      system.row(1) = h->direction.transpose();
-      system.row(2) = r.axis.transpose();
-      const Vec3 rhs(w->direction.dot(0.5 * (four[0]->point + four[1]->point)),
-                     h->direction.dot(0.5 * (four[2]->point + four[3]->point)), r.axis.dot(along));
-      r.centre = system.colPivHouseholderQr().solve(rhs);
-      r.confidence =
-          std::clamp(std::min({1.0 - w->angle_error / std::max(opposite_tol, 1e-9),
-                               1.0 - h->angle_error / std::max(opposite_tol, 1e-9),
-                               1.0 - perpendicular_error / std::max(perpendicular_tol, 1e-9)}),
-                     0.0, 1.0);
+      result = tunnel_of(*w, *h, perpendicular_error, walls, view_direction, params);
     }
   }
   if (!result.found)
