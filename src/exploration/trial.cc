@@ -75,103 +75,124 @@ const char* to_string(TrialEnd end) {
   return "?";
 }
 
-TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
-                      std::unique_ptr<mapping::OccupancyMap>* map_out) {
+namespace {
+
+void check_setup(const TrialSetup& setup) {
   if (setup.model == nullptr) throw std::invalid_argument("run_trial: no robot model");
-  const robot::RobotModel& model = *setup.model;
   const std::string problem = setup.exploration.check();
   if (!problem.empty()) throw std::invalid_argument("ExplorationParams: " + problem);
   if (setup.c_max < 1) throw std::invalid_argument("run_trial: c_max must be at least 1");
-  const std::string limits = model.check_q(setup.start);
+  const std::string limits = setup.model->check_q(setup.start);
   if (!limits.empty()) throw std::invalid_argument("run_trial: start pose: " + limits);
+}
 
-  std::unique_ptr<mapping::OccupancyMap> map = initial_map(setup);
+perception::PerceptionParams::PlaneSetParams plane_set_params(const TrialSetup& setup) {
+  perception::PerceptionParams::PlaneSetParams params = setup.perception.plane_set;
+  params.merge = setup.exploration.merge_planes;
+  return params;
+}
 
-  std::unique_ptr<perception::Perception> own_perception;
-  if (!setup.reuse_perception) {
-    own_perception = std::make_unique<perception::Perception>(setup.perception, setup.threads);
+// Whether the scan found what ends the trial: the tunnel, the manhole.
+using Found = std::pair<bool, bool>;
+
+// One trial's state, from the start scan to its end: what the robot knows (map, planes, path,
+// visited poses, the last manhole candidate and tunnel axis) and the parts that act on it.
+class Trial {
+ public:
+  Trial(const TrialSetup& setup, RobotWorld& world)
+      : setup_(setup),
+        model_(*setup.model),
+        world_(world),
+        map_(initial_map(setup)),
+        own_perception_(setup.reuse_perception ? nullptr
+                                               : std::make_unique<perception::Perception>(
+                                                     setup.perception, setup.threads)),
+        perception_(setup.reuse_perception ? *setup.reuse_perception : *own_perception_),
+        plane_set_(plane_set_params(setup)),
+        safety_(model_, setup.X_WB, setup.exploration.safety, map_->resolution()),
+        objective_(make_objective(setup.exploration.objective, setup.exploration.objectives)),
+        strategy_(make_strategy(setup.strategy, setup.exploration)),
+        gain_(setup.intrinsics, setup.exploration.gain.ray_stride),
+        rng_(setup.strategy_seed),
+        path_{setup.start} {
+    visited_.add(setup.base, setup.start);
   }
-  perception::Perception& perception =
-      setup.reuse_perception ? *setup.reuse_perception : *own_perception;
-  perception::PerceptionParams::PlaneSetParams plane_set_params = setup.perception.plane_set;
-  plane_set_params.merge = setup.exploration.merge_planes;
-  perception::PlaneSet plane_set(plane_set_params);
-  SafetyCheck safety(model, setup.X_WB, setup.exploration.safety, map->resolution());
-  const std::unique_ptr<Objective> objective =
-      make_objective(setup.exploration.objective, setup.exploration.objectives);
-  const std::unique_ptr<Strategy> strategy = make_strategy(setup.strategy, setup.exploration);
-  const InformationGain gain(setup.intrinsics, setup.exploration.gain.ray_stride);
-  Rng rng(setup.strategy_seed);
-  VisitedSet visited;
-  std::vector<robot::JointVector> path{setup.start};
-  visited.add(setup.base, setup.start);
-  std::optional<Vec3> manhole_centre;
-  std::optional<Vec3> tunnel_axis;
 
-  // Scan from q, perceive, detect, map: true when a feature that ends the trial was found.
-  const auto observe = [&](const robot::JointVector& q, int index, StepRecord& record) {
+  TrialResult run(std::unique_ptr<mapping::OccupancyMap>* map_out) {
+    TrialResult result;
+    StepRecord first;
+    Found found = observe(setup_.start, 0, first);
+    result.steps.push_back(std::move(first));
+    result.scans = 1;
+    for (;;) {
+      if (found.first || found.second) {
+        finish(TrialEnd::kFound, found, result);
+        break;
+      }
+      if (result.scans >= setup_.c_max) {
+        finish(TrialEnd::kMaxScans, found, result);
+        break;
+      }
+      StepRecord record;
+      const std::optional<robot::JointVector> target = choose(record, result);
+      if (!target) {
+        finish(TrialEnd::kNoCandidate, found, result);
+        break;
+      }
+      found = observe(*target, result.scans, record);
+      result.steps.push_back(std::move(record));
+      ++result.scans;
+    }
+    result.map_counts = map_->counts();
+    if (map_out) *map_out = std::move(map_);
+    return result;
+  }
+
+ private:
+  // Scan from q, perceive, detect, map.
+  Found observe(const robot::JointVector& q, int index, StepRecord& record) {
     record.scan = index;
     record.q = q;
-    record.X_WC = robot::camera_pose(model, setup.X_WB, q);
+    record.X_WC = robot::camera_pose(model_, setup_.X_WB, q);
     Stopwatch clock;
-    sensor::DepthImage image = world.scan(q, index);
+    sensor::DepthImage image = world_.scan(q, index);
     image.X_WC = record.X_WC;  // the robot knows its camera by its own kinematics only
     record.times.scan = ms_since(clock);
     clock.restart();
-    const perception::PlaneFrame frame = perception.process(image);
-    plane_set.add(frame);
+    const perception::PlaneFrame frame = perception_.process(image);
+    plane_set_.add(frame);
     record.times.perception = ms_since(clock);
     clock.restart();
-    record.found = detection::detect(frame, setup.detection, tunnel_axis);
+    record.found = detection::detect(frame, setup_.detection, tunnel_axis_);
     record.times.detection = ms_since(clock);
-    world.observed(index, frame, record.found);
-    if (record.found.tunnel.found) tunnel_axis = record.found.tunnel.axis;
+    world_.observed(index, frame, record.found);
+    if (record.found.tunnel.found) tunnel_axis_ = record.found.tunnel.axis;
     if (record.found.manhole.status == detection::ManholeStatus::kCandidate) {
-      manhole_centre = record.found.manhole.centre;
+      manhole_centre_ = record.found.manhole.centre;
     }
-    record.manhole_centre = manhole_centre;
+    record.manhole_centre = manhole_centre_;
     record.planes = frame.planes.size();
     clock.restart();
-    map->integrate(image, setup.threads);
+    map_->integrate(image, setup_.threads);
     record.times.mapping = ms_since(clock);
-    const bool tunnel = setup.stop_on.tunnel && record.found.tunnel.found;
-    const bool manhole = setup.stop_on.manhole && record.found.manhole.found();
-    return std::make_pair(tunnel, manhole);
-  };
+    const bool tunnel = setup_.stop_on.tunnel && record.found.tunnel.found;
+    const bool manhole = setup_.stop_on.manhole && record.found.manhole.found();
+    return {tunnel, manhole};
+  }
 
-  TrialResult result;
-  const auto finish = [&](TrialEnd end, std::pair<bool, bool> found) {
-    result.end = end;
-    result.found = found.first && found.second ? "tunnel+manhole"
-                   : found.first               ? "tunnel"
-                   : found.second              ? "manhole"
-                                               : "";
-  };
-
-  StepRecord first;
-  auto found = observe(setup.start, 0, first);
-  result.steps.push_back(std::move(first));
-  result.scans = 1;
-  for (;;) {
-    if (found.first || found.second) {
-      finish(TrialEnd::kFound, found);
-      break;
-    }
-    if (result.scans >= setup.c_max) {
-      finish(TrialEnd::kMaxScans, found);
-      break;
-    }
-    StepRecord record;
+  // The strategy's choice, and the move there (backtracking first if it says so); none when no
+  // candidate is left, the last step's candidates then kept in `result`.
+  std::optional<robot::JointVector> choose(StepRecord& record, TrialResult& result) {
     Stopwatch clock;
-    Step step(Knowledge{model, setup.X_WB, setup.base, path, plane_set.planes(), manhole_centre,
-                        *map, visited, setup.exploration, safety, *objective, gain, rng});
-    const std::optional<Decision> decision = strategy->choose(step);
+    Step step(Knowledge{model_, setup_.X_WB, setup_.base, path_, plane_set_.planes(),
+                        manhole_centre_, *map_, visited_, setup_.exploration, safety_, *objective_,
+                        gain_, rng_});
+    const std::optional<Decision> decision = strategy_->choose(step);
     record.times.choose = ms_since(clock);
     if (!decision) {
       result.last_candidates = step.candidates();
       result.last_verdicts = count_verdicts(result.last_candidates);
-      finish(TrialEnd::kNoCandidate, found);
-      break;
+      return std::nullopt;
     }
     step.candidate(decision->candidate).verdict = Verdict::kChosen;
     record.candidates = step.candidates();
@@ -181,25 +202,51 @@ TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
 
     clock.restart();
     if (decision->backtrack_to >= 0) {
-      for (int k = static_cast<int>(path.size()) - 1; k > decision->backtrack_to; --k) {
-        world.move(path[static_cast<std::size_t>(k)], path[static_cast<std::size_t>(k) - 1]);
+      for (int k = static_cast<int>(path_.size()) - 1; k > decision->backtrack_to; --k) {
+        world_.move(path_[static_cast<std::size_t>(k)], path_[static_cast<std::size_t>(k) - 1]);
         ++record.backtracked;
       }
-      path.resize(static_cast<std::size_t>(decision->backtrack_to) + 1);
+      path_.resize(static_cast<std::size_t>(decision->backtrack_to) + 1);
     }
-    world.move(path.back(), target);
-    const double move_ms = ms_since(clock);
-    path.push_back(target);
-    visited.add(setup.base, target);
-
-    found = observe(target, result.scans, record);
-    record.times.move = move_ms;
-    result.steps.push_back(std::move(record));
-    ++result.scans;
+    world_.move(path_.back(), target);
+    record.times.move = ms_since(clock);
+    path_.push_back(target);
+    visited_.add(setup_.base, target);
+    return target;
   }
-  result.map_counts = map->counts();
-  if (map_out) *map_out = std::move(map);
-  return result;
+
+  static void finish(TrialEnd end, Found found, TrialResult& result) {
+    result.end = end;
+    result.found = found.first && found.second ? "tunnel+manhole"
+                   : found.first               ? "tunnel"
+                   : found.second              ? "manhole"
+                                               : "";
+  }
+
+  const TrialSetup& setup_;
+  const robot::RobotModel& model_;
+  RobotWorld& world_;
+  std::unique_ptr<mapping::OccupancyMap> map_;
+  std::unique_ptr<perception::Perception> own_perception_;
+  perception::Perception& perception_;
+  perception::PlaneSet plane_set_;
+  SafetyCheck safety_;
+  const std::unique_ptr<Objective> objective_;
+  const std::unique_ptr<Strategy> strategy_;
+  const InformationGain gain_;
+  Rng rng_;
+  VisitedSet visited_;
+  std::vector<robot::JointVector> path_;
+  std::optional<Vec3> manhole_centre_;
+  std::optional<Vec3> tunnel_axis_;
+};
+
+}  // namespace
+
+TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
+                      std::unique_ptr<mapping::OccupancyMap>* map_out) {
+  check_setup(setup);
+  return Trial(setup, world).run(map_out);
 }
 
 }  // namespace sfnn::exploration
