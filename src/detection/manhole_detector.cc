@@ -4,7 +4,10 @@
 #include <cmath>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
+#include <string>
 #include <tuple>
+#include <vector>
 
 namespace sfnn::detection {
 
@@ -97,150 +100,190 @@ struct Fit {
   bool valid = false;
 };
 
-Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plate,
-              const ManholeParams& params) {
-  Fit best;
-  best.detection.reason = "no hole in the plate";
+// The plate's pixels inside its pixel box grown by one pixel (so the hull, and every hole, is
+// inside), and the holes: connected regions of the plate's convex hull that are not plate.
+struct PlateMask {
+  int ox = 0, oy = 0, rw = 0, rh = 0;  // the box in the image
+  cv::Mat1b mask;                      // 255 on the plate
+  cv::Mat1i components;                // of the holes, 0 elsewhere
+  cv::Mat stats, centroids;
+  int count = 0;  // components, the background included
+};
+
+bool mask_plate(const perception::PlaneFrame& frame, const perception::Plane& plate,
+                PlateMask* out) {
   const int w = frame.width(), h = frame.height();
   const std::vector<std::int32_t> ids = merged_plate_ids(frame, plate);
-  // Work inside the plate's pixel box grown by one pixel: the hull, and so every hole, is inside.
   std::vector<std::uint8_t> is_plate(frame.planes.size(), 0);
   perception::PixelBox box = perception::PixelBox::none(w, h);
   for (const std::int32_t id : ids) {
     is_plate[id] = 1;
     box.add(frame.planes[id].box);
   }
-  if (box.empty()) return best;
-  const int ox = std::max(0, box.u_min - 1), oy = std::max(0, box.v_min - 1);
-  const int rw = std::min(w - 1, box.u_max + 1) - ox + 1,
-            rh = std::min(h - 1, box.v_max + 1) - oy + 1;
-  cv::Mat1b mask(rh, rw, static_cast<std::uint8_t>(0));
-  for (int y = 0; y < rh; ++y) {
-    auto* row = mask.ptr<std::uint8_t>(y);
-    const std::int32_t* labels = &frame.labels[static_cast<std::size_t>(y + oy) * w + ox];
-    for (int x = 0; x < rw; ++x) {
+  if (box.empty()) return false;
+  PlateMask& m = *out;
+  m.ox = std::max(0, box.u_min - 1);
+  m.oy = std::max(0, box.v_min - 1);
+  m.rw = std::min(w - 1, box.u_max + 1) - m.ox + 1;
+  m.rh = std::min(h - 1, box.v_max + 1) - m.oy + 1;
+  m.mask = cv::Mat1b(m.rh, m.rw, static_cast<std::uint8_t>(0));
+  for (int y = 0; y < m.rh; ++y) {
+    auto* row = m.mask.ptr<std::uint8_t>(y);
+    const std::int32_t* labels = &frame.labels[static_cast<std::size_t>(y + m.oy) * w + m.ox];
+    for (int x = 0; x < m.rw; ++x) {
       if (labels[x] != perception::kNoPlane && is_plate[labels[x]]) row[x] = 255;
     }
   }
   std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::findContours(m.mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   std::vector<cv::Point> outline;
   for (const auto& c : contours) outline.insert(outline.end(), c.begin(), c.end());
-  if (outline.size() < 3) return best;
+  if (outline.size() < 3) return false;
   std::vector<cv::Point> hull;
   cv::convexHull(outline, hull);
-  cv::Mat1b holes(rh, rw, static_cast<std::uint8_t>(0));
+  cv::Mat1b holes(m.rh, m.rw, static_cast<std::uint8_t>(0));
   cv::fillConvexPoly(holes, hull, cv::Scalar(255));
-  holes.setTo(0, mask);
-  cv::Mat1i components;
-  cv::Mat stats, centroids;
-  const int count =
-      cv::connectedComponentsWithStats(holes, components, stats, centroids, 4, CV_32S);
+  holes.setTo(0, m.mask);
+  m.count = cv::connectedComponentsWithStats(holes, m.components, m.stats, m.centroids, 4, CV_32S);
+  return true;
+}
 
-  const PlateFrame plane2d(plate, -(frame.X_WC.linear().col(1)));
-  for (int c = 1; c < count; ++c) {
-    if (stats.at<int>(c, cv::CC_STAT_AREA) < params.min_hole_pixels) continue;
-    const int x0 = stats.at<int>(c, cv::CC_STAT_LEFT), y0 = stats.at<int>(c, cv::CC_STAT_TOP);
-    const int x1 = x0 + stats.at<int>(c, cv::CC_STAT_WIDTH),
-              y1 = y0 + stats.at<int>(c, cv::CC_STAT_HEIGHT);
-    const bool touches_border = x0 + ox == 0 || y0 + oy == 0 || x1 + ox == w || y1 + oy == h;
-    // The hole's edge, and whether anything but plate surrounds it.
-    bool open = false;
-    std::vector<Vec2> edge;
-    for (int y = y0; y < y1 && !open; ++y) {
-      for (int x = x0; x < x1 && !open; ++x) {
-        if (components(y, x) != c) continue;
-        const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
-        for (int k = 0; k < 4; ++k) {
-          const int xx = x + dx[k], yy = y + dy[k];
-          if (xx < 0 || yy < 0 || xx >= rw || yy >= rh || components(yy, xx) == c) continue;
-          if (!mask(yy, xx)) {
-            open = true;  // a bay of the plate's outline, not a hole
-            break;
-          }
-          Vec3 p;
-          if (frame.ray_on_plane(0.5 * (x + xx) + ox, 0.5 * (y + yy) + oy, plate, &p)) {
-            edge.push_back(plane2d.to_2d(p));
-          }
+// The edge points of hole `c` on the plate's plane (mid-way between a hole pixel and its plate
+// neighbour), or none when anything but plate borders it: a bay of the outline, not a hole.
+std::optional<std::vector<Vec2>> hole_edge(const perception::PlaneFrame& frame,
+                                           const perception::Plane& plate,
+                                           const PlateFrame& plane2d, const PlateMask& m, int c) {
+  const int x0 = m.stats.at<int>(c, cv::CC_STAT_LEFT), y0 = m.stats.at<int>(c, cv::CC_STAT_TOP);
+  const int x1 = x0 + m.stats.at<int>(c, cv::CC_STAT_WIDTH),
+            y1 = y0 + m.stats.at<int>(c, cv::CC_STAT_HEIGHT);
+  std::vector<Vec2> edge;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      if (m.components(y, x) != c) continue;
+      const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
+      for (int k = 0; k < 4; ++k) {
+        const int xx = x + dx[k], yy = y + dy[k];
+        if (xx < 0 || yy < 0 || xx >= m.rw || yy >= m.rh || m.components(yy, xx) == c) continue;
+        if (!m.mask(yy, xx)) return std::nullopt;
+        Vec3 p;
+        if (frame.ray_on_plane(0.5 * (x + xx) + m.ox, 0.5 * (y + yy) + m.oy, plate, &p)) {
+          edge.push_back(plane2d.to_2d(p));
         }
       }
     }
-    if (open) continue;
+  }
+  return edge;
+}
+
+// fitEllipse on the edge, checked against fitEllipseAMS; "" and `e` set, or why not.
+std::string fit_ellipse(const std::vector<Vec2>& edge, const ManholeParams& params, Ellipse* e) {
+  std::vector<cv::Point2f> points;
+  points.reserve(edge.size());
+  for (const Vec2& q : edge) {
+    points.emplace_back(static_cast<float>(q.x() * kMillimetres),
+                        static_cast<float>(q.y() * kMillimetres));
+  }
+  Ellipse ams;
+  if (!normalise(cv::fitEllipse(points), edge, e) ||
+      !normalise(cv::fitEllipseAMS(points), edge, &ams)) {
+    return "ellipse fit failed";
+  }
+  const double tol = params.max_ams_disagreement;
+  if ((e->centre - ams.centre).norm() > tol * e->a || std::abs(e->a - ams.a) > tol * e->a ||
+      std::abs(e->b - ams.b) > tol * e->b) {
+    return "fitEllipse and fitEllipseAMS disagree";
+  }
+  return "";
+}
+
+// The confidence test on a fitted hole: size, image border, residual; coverage of the edge
+// around the ellipse in 36 bins.
+void judge(const Ellipse& e, const std::vector<Vec2>& edge, const PlateFrame& plane2d,
+           bool touches_border, const ManholeParams& params, ManholeDetection& d) {
+  d.semi_major = e.a;
+  d.semi_minor = e.b;
+  d.major_axis = (e.major.x() * plane2d.u + e.major.y() * plane2d.v).normalized();
+  d.residual = e.rms(edge);
+  constexpr int kBins = 36;
+  bool bins[kBins] = {};
+  for (const Vec2& q : edge) {
+    const Vec2 r = q - e.centre;
+    const double t = std::atan2(r.dot(e.minor()) / e.b, r.dot(e.major) / e.a);
+    bins[std::clamp(static_cast<int>((t + kPi) / (2 * kPi) * kBins), 0, kBins - 1)] = true;
+  }
+  d.coverage = static_cast<double>(std::count(bins, bins + kBins, true)) / kBins;
+  d.size_ok = params.semi_major.contains(d.semi_major) && params.semi_minor.contains(d.semi_minor);
+  d.inside_image = !touches_border;
+  d.residual_ok = d.residual <= params.max_residual;
+  d.confidence = std::clamp(d.coverage * (1.0 - d.residual / params.max_residual), 0.0, 1.0);
+  d.status = d.size_ok && d.inside_image && d.residual_ok ? ManholeStatus::kFound
+                                                          : ManholeStatus::kCandidate;
+  d.reason.clear();
+  if (!d.size_ok) d.reason += "size outside the expected range; ";
+  if (!d.inside_image) d.reason += "hole cut by the image border; ";
+  if (!d.residual_ok) d.reason += "residual above the limit; ";
+  if (!d.reason.empty()) d.reason.resize(d.reason.size() - 2);
+  for (int k = 0; k < 64; ++k) {
+    const double t = 2 * kPi * k / 64;
+    d.outline.push_back(
+        plane2d.to_3d(e.centre + e.a * std::cos(t) * e.major + e.b * std::sin(t) * e.minor()));
+  }
+}
+
+Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plate,
+              const ManholeParams& params) {
+  Fit best;
+  best.detection.reason = "no hole in the plate";
+  PlateMask m;
+  if (!mask_plate(frame, plate, &m)) return best;
+  const int w = frame.width(), h = frame.height();
+  const PlateFrame plane2d(plate, -(frame.X_WC.linear().col(1)));
+  const auto note = [&best](const std::string& reason) {
+    if (!best.valid) best.detection.reason = reason;
+  };
+  for (int c = 1; c < m.count; ++c) {
+    if (m.stats.at<int>(c, cv::CC_STAT_AREA) < params.min_hole_pixels) continue;
+    const int x0 = m.stats.at<int>(c, cv::CC_STAT_LEFT), y0 = m.stats.at<int>(c, cv::CC_STAT_TOP);
+    const int x1 = x0 + m.stats.at<int>(c, cv::CC_STAT_WIDTH),
+              y1 = y0 + m.stats.at<int>(c, cv::CC_STAT_HEIGHT);
+    const bool touches_border =
+        x0 + m.ox == 0 || y0 + m.oy == 0 || x1 + m.ox == w || y1 + m.oy == h;
+    const std::optional<std::vector<Vec2>> edge = hole_edge(frame, plate, plane2d, m, c);
+    if (!edge) continue;
     Fit fit;
     ManholeDetection& d = fit.detection;
     d.plate = plate.id;
     d.normal = plate.normal;
-    d.edge_points = static_cast<int>(edge.size());
+    d.edge_points = static_cast<int>(edge->size());
     if (d.edge_points < params.min_edge_points) {
       d.reason = "hole edge of " + std::to_string(d.edge_points) + " points, fewer than " +
                  std::to_string(params.min_edge_points);
-      if (!best.valid) best.detection.reason = d.reason;
+      note(d.reason);
       continue;
     }
-    std::vector<cv::Point2f> points;
-    points.reserve(edge.size());
-    for (const Vec2& q : edge) {
-      points.emplace_back(static_cast<float>(q.x() * kMillimetres),
-                          static_cast<float>(q.y() * kMillimetres));
-    }
-    Ellipse e, ams;
-    if (!normalise(cv::fitEllipse(points), edge, &e) ||
-        !normalise(cv::fitEllipseAMS(points), edge, &ams)) {
-      if (!best.valid) best.detection.reason = "ellipse fit failed";
-      continue;
-    }
-    const double tol = params.max_ams_disagreement;
-    if ((e.centre - ams.centre).norm() > tol * e.a || std::abs(e.a - ams.a) > tol * e.a ||
-        std::abs(e.b - ams.b) > tol * e.b) {
-      if (!best.valid) best.detection.reason = "fitEllipse and fitEllipseAMS disagree";
+    Ellipse e;
+    if (const std::string problem = fit_ellipse(*edge, params, &e); !problem.empty()) {
+      note(problem);
       continue;
     }
     d.centre = plane2d.to_3d(e.centre);
     Vec2 centre_px;
     if (!frame.project(d.centre, &centre_px)) continue;
-    const int cx = static_cast<int>(std::lround(centre_px.x())) - ox;
-    const int cy = static_cast<int>(std::lround(centre_px.y())) - oy;
-    if (cx < 0 || cy < 0 || cx >= rw || cy >= rh || components(cy, cx) != c) {
-      if (!best.valid) best.detection.reason = "ellipse centre outside the hole";
+    const int cx = static_cast<int>(std::lround(centre_px.x())) - m.ox;
+    const int cy = static_cast<int>(std::lround(centre_px.y())) - m.oy;
+    if (cx < 0 || cy < 0 || cx >= m.rw || cy >= m.rh || m.components(cy, cx) != c) {
+      note("ellipse centre outside the hole");
       continue;
     }
     // Far outside the expected sizes it is no manhole at all, not even a candidate.
     if (e.b < 0.5 * params.semi_minor.min || e.a > 2.0 * params.semi_major.max) {
-      if (!best.valid) best.detection.reason = "hole too small or too large for a manhole";
+      note("hole too small or too large for a manhole");
       continue;
     }
-    d.semi_major = e.a;
-    d.semi_minor = e.b;
-    d.major_axis = (e.major.x() * plane2d.u + e.major.y() * plane2d.v).normalized();
-    d.residual = e.rms(edge);
-    constexpr int kBins = 36;
-    bool bins[kBins] = {};
-    for (const Vec2& q : edge) {
-      const Vec2 r = q - e.centre;
-      const double t = std::atan2(r.dot(e.minor()) / e.b, r.dot(e.major) / e.a);
-      bins[std::clamp(static_cast<int>((t + kPi) / (2 * kPi) * kBins), 0, kBins - 1)] = true;
-    }
-    d.coverage = static_cast<double>(std::count(bins, bins + kBins, true)) / kBins;
-    d.size_ok =
-        params.semi_major.contains(d.semi_major) && params.semi_minor.contains(d.semi_minor);
-    d.inside_image = !touches_border;
-    d.residual_ok = d.residual <= params.max_residual;
-    d.confidence = std::clamp(d.coverage * (1.0 - d.residual / params.max_residual), 0.0, 1.0);
-    d.status = d.size_ok && d.inside_image && d.residual_ok ? ManholeStatus::kFound
-                                                            : ManholeStatus::kCandidate;
-    d.reason.clear();
-    if (!d.size_ok) d.reason += "size outside the expected range; ";
-    if (!d.inside_image) d.reason += "hole cut by the image border; ";
-    if (!d.residual_ok) d.reason += "residual above the limit; ";
-    if (!d.reason.empty()) d.reason.resize(d.reason.size() - 2);
-    for (int k = 0; k < 64; ++k) {
-      const double t = 2 * kPi * k / 64;
-      d.outline.push_back(
-          plane2d.to_3d(e.centre + e.a * std::cos(t) * e.major + e.b * std::sin(t) * e.minor()));
-    }
+    judge(e, *edge, plane2d, touches_border, params, d);
     fit.valid = true;
-    const auto rank = [](const ManholeDetection& m) {
-      return std::make_tuple(m.found(), m.coverage, m.edge_points);
+    const auto rank = [](const ManholeDetection& hole) {
+      return std::make_tuple(hole.found(), hole.coverage, hole.edge_points);
     };
     if (!best.valid || rank(d) > rank(best.detection)) best = std::move(fit);
   }
