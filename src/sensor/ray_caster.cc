@@ -97,6 +97,9 @@ Scan RayCaster::render(const Intrinsics& k, const Pose& X_WC, int threads) const
   return scan;
 }
 
+// Kept whole (the one function here over 60 lines): per 4x4 tile it fills one packet on the
+// stack, intersects it and copies the lanes out, and those three loops read best side by side,
+// as the SIMD layout they share. bench/depth_camera holds it to raw rtcIntersect16's speed.
 void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int threads) const {
   scan.image.intrinsics = k;
   scan.image.X_WC = X_WC;
