@@ -47,18 +47,24 @@ Split split_at_marker(std::string_view data, std::string_view marker) {
 }
 
 const std::string& scratch_folder() {
-  static const std::string folder = [] {
+  // Never destroyed: the exit handler that removes the folder runs after static destructors
+  // registered before it, this one included (a static std::string here was read after its
+  // destruction, found by ASan at the end of the first hour-long campaign).
+  static const std::string* const folder = [] {
     const char* tmp = std::getenv("TMPDIR");
     const std::filesystem::path dir = std::filesystem::path(tmp != nullptr ? tmp : "/tmp") /
                                       ("sfnn-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
-    std::atexit([] {
-      std::error_code ignored;
-      std::filesystem::remove_all(scratch_folder(), ignored);
-    });
-    return dir.string();
+    return new std::string(dir.string());
   }();
-  return folder;
+  static const bool removed_at_exit = [] {
+    return std::atexit([] {
+             std::error_code ignored;
+             std::filesystem::remove_all(*folder, ignored);
+           }) == 0;
+  }();
+  (void)removed_at_exit;
+  return *folder;
 }
 
 std::string write_scratch_file(const std::string& name, std::string_view bytes) {
