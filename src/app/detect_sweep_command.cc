@@ -58,7 +58,9 @@ void add_detect_sweep_command(CLI::App& app) {
                          "Detect from N random views inside a scene's tunnel; write precision, "
                          "recall, error and timing tables");
   command->add_option("--scene", s.scene_file, "Scene YAML (scenes/*.yaml)")->required();
-  command->add_option("--views", s.views, "Number of random views")->required();
+  command->add_option("--views", s.views, "Number of random views (at most 1,000,000)")
+      ->required()
+      ->check(whole_number_validator(1, experiment::kMaxSweepViews, "views"));
   command->add_option("--out", args->out_dir, "Output folder")->required();
   command->add_option("--max-yaw-deg", s.max_yaw_deg,
                       "Views turn from up or down the tunnel by at most this much (default 180: "

@@ -1,6 +1,7 @@
 #include "app/options.h"
 
 #include <charconv>
+#include <limits>
 #include <utility>
 
 #include "core/config.h"
@@ -10,17 +11,26 @@
 
 namespace sfnn::app {
 
-CLI::Validator index_validator() {
+CLI::Validator whole_number_validator(long long lo, long long hi, const std::string& unit) {
   return CLI::Validator(
-      [](const std::string& text) -> std::string {
+      [lo, hi, unit](const std::string& text) -> std::string {
         long long value = 0;
         const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (error != std::errc() || end != text.data() + text.size() || value < 0) {
-          return "expected a whole number from 0, got \"" + text + "\"";
+        if (error != std::errc() || end != text.data() + text.size() || value < lo || value > hi) {
+          const std::string range =
+              hi == std::numeric_limits<int>::max()
+                  ? "from " + std::to_string(lo)
+                  : "from " + std::to_string(lo) + " to " + std::to_string(hi);
+          return "expected a whole number " + std::string(unit.empty() ? "" : "of " + unit + " ") +
+                 range + ", got \"" + text + "\"";
         }
         return "";
       },
-      "INDEX");
+      "N");
+}
+
+CLI::Validator index_validator() {
+  return whole_number_validator(0, std::numeric_limits<int>::max(), "").name("INDEX");
 }
 
 CLI::Option* add_threads_option(CLI::App& command, int& threads, const std::string& help) {

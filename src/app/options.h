@@ -18,6 +18,8 @@ namespace sfnn::app {
 // An index option (a start pose, a sweep view): a whole number from 0. CLI11's own
 // NonNegativeNumber printed the largest double, 309 digits, as the bound.
 CLI::Validator index_validator();
+// A whole number in [lo, hi]; `unit` names it in the message ("views").
+CLI::Validator whole_number_validator(long long lo, long long hi, const std::string& unit);
 // `--threads`, checked by core's thread_count_problem (0 = every core).
 CLI::Option* add_threads_option(CLI::App& command, int& threads, const std::string& help);
 // `--seed`: a decimal integer from 0 to 2^64 - 1, nothing else (no sign, no wrap-around).

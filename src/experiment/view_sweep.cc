@@ -26,7 +26,9 @@ std::string cell(bool present, std::int64_t value) { return present ? std::to_st
 }  // namespace
 
 std::string SweepSettings::check() const {
-  if (views <= 0) return "--views must be a positive number of views";
+  if (views <= 0 || views > kMaxSweepViews) {
+    return "--views must be a whole number of views from 1 to " + std::to_string(kMaxSweepViews);
+  }
   if (!(max_yaw_deg >= 0.0 && max_yaw_deg <= 180.0)) {
     return "--max-yaw-deg must be a number of degrees from 0 to 180";
   }
@@ -309,7 +311,7 @@ SweepSettings read_sweep_settings(const std::string& dir) {
   const MapReader map(section);
   SweepSettings s;
   s.scene_file = map.string("scene_file");
-  s.views = map.int_value("views", NumberRule::positive_integer("views"));
+  s.views = map.int_value("views", NumberRule::whole_between(1, kMaxSweepViews, "views"));
   const ConfigNode seed = map.get("seed", "the run's seed");
   try {
     std::size_t used = 0;

@@ -14,6 +14,9 @@
 
 namespace sfnn::experiment {
 
+// At 20-50 ms a view, a million views is half a day of one core (README "Limits").
+constexpr int kMaxSweepViews = 1'000'000;
+
 struct SweepSettings {
   std::string scene_file;
   int views = 0;

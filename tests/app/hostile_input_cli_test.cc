@@ -104,6 +104,14 @@ TEST(HostileInputCli, PosesThatAreNotFiniteOrFarOutsideTheSceneAreRefused) {
                              "scene 'lab_c' (x -5 to 9, y -5.65 to 5.65, z -5.05 to 6.05)"});
   // The range checks of detect-sweep let NaN through before.
   const std::string sweep = "detect-sweep --scene " + lab + " --views 2 --out " + dir + "/sweep";
+  // CLI11 said "Could not convert: --views = 1e9" before.
+  const std::string sweep_views =
+      "detect-sweep --scene " + lab + " --out " + dir + "/sweep --views ";
+  expect_refused(sweep_views + "1e9",
+                 {2, "--views: expected a whole number of views from 1 to 1000000, got \"1e9\""});
+  expect_refused(
+      sweep_views + "99999999999",
+      {2, "--views: expected a whole number of views from 1 to 1000000, got \"99999999999\""});
   expect_refused(sweep + " --margin nan", {2, "--margin must be a positive number of metres"});
   expect_refused(sweep + " --max-yaw-deg nan",
                  {2, "--max-yaw-deg must be a number of degrees from 0 to 180"});

@@ -47,7 +47,7 @@ TEST(ViewSweep, SettingsAreCheckedNaNIncluded) {
   s.max_pitch_deg = 90;
   EXPECT_EQ(s.check(), "--max-pitch-deg must be a number of degrees from 0 to 89");
   s = settings_for("girder_b", 0);
-  EXPECT_EQ(s.check(), "--views must be a positive number of views");
+  EXPECT_EQ(s.check(), "--views must be a whole number of views from 1 to 1000000");
 }
 
 // The tallies are counts of the per-view verdicts: recall's denominator is every view whose
