@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,17 +31,9 @@ TEST(RunCli, AKilledRunResumesToTheSameFiles) {
   const std::string config = small_config(dir);
   ASSERT_EQ(test::run_cli("-q run " + config + " --out " + dir + "/clean").exit_code, 0);
   // SIGKILL as soon as the first trial is recorded (one thread: the others not yet); then resume.
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    dup2(null, 2);
-    const std::string out = dir + "/killed";
-    execl(SFNN_CLI_PATH, SFNN_CLI_PATH, "-q", "run", config.c_str(), "--out", out.c_str(),
-          "--threads", "1", static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t child =
+      test::spawn_cli({"-q", "run", config, "--out", dir + "/killed", "--threads", "1"});
+  ASSERT_GT(child, 0);
   const auto recorded = [&] {
     std::error_code ec;
     if (!fs::exists(dir + "/killed/trials", ec)) return 0;

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,16 +32,8 @@ TEST(ScanCli, AScanKilledAtAnyMomentLeavesWholeFilesAndItsManifestOnlyWhenDone) 
   // The same scan again and again into one folder, killed after 0 to 1.5 s (start-up, render,
   // perception of the cloud, writing): whatever is there is a whole file of that scan.
   for (int delay_ms = 0; delay_ms <= 1500; delay_ms += 100) {
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-      const int null = open("/dev/null", O_WRONLY);
-      dup2(null, 1);
-      dup2(null, 2);
-      execl(SFNN_CLI_PATH, SFNN_CLI_PATH, "-q", "scan", "--scene", scene.c_str(), "--out",
-            out.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
+    const pid_t child = test::spawn_cli({"-q", "scan", "--scene", scene, "--out", out});
+    ASSERT_GT(child, 0);
     usleep(delay_ms * 1000);
     kill(child, SIGKILL);
     waitpid(child, nullptr, 0);

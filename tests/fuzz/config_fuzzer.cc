@@ -109,9 +109,6 @@ void check_config(const std::string& text) {
 }  // namespace sfnn::fuzz
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace sfnn::fuzz;
-  sfnn::set_log_level(sfnn::LogLevel::kQuiet);
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  expect_success_or_input_error([&] { check_config(text); }, {kName, scratch_folder()});
-  return 0;
+  return sfnn::fuzz::fuzz_one(data, size, sfnn::fuzz::check_config,
+                              {sfnn::fuzz::kName, sfnn::fuzz::scratch_folder()});
 }

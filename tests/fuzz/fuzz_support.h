@@ -30,6 +30,12 @@ inline void require(bool condition, const std::string& what) {
 template <typename Load>
 void expect_success_or_input_error(Load&& load, std::initializer_list<std::string_view> names);
 
+// The body of every LLVMFuzzerTestOneInput: quiet logs, the bytes as a string, `check` run on
+// them under expect_success_or_input_error.
+template <typename Check>
+int fuzz_one(const std::uint8_t* data, std::size_t size, Check&& check,
+             std::initializer_list<std::string_view> names);
+
 // The bytes before and after the first line that is exactly `marker` (the second part empty, and
 // `found` false, when there is no such line). Targets with two inputs read them from one file.
 struct Split {
@@ -52,6 +58,7 @@ void check_error_message(const std::string& message, std::initializer_list<std::
 }  // namespace sfnn::fuzz
 
 #include "core/error.h"
+#include "core/log.h"
 
 template <typename Load>
 void sfnn::fuzz::expect_success_or_input_error(Load&& load,
@@ -65,4 +72,13 @@ void sfnn::fuzz::expect_success_or_input_error(Load&& load,
   } catch (...) {
     unexpected_exception("a non-standard exception", "");
   }
+}
+
+template <typename Check>
+int sfnn::fuzz::fuzz_one(const std::uint8_t* data, std::size_t size, Check&& check,
+                         std::initializer_list<std::string_view> names) {
+  set_log_level(LogLevel::kQuiet);
+  const std::string input(reinterpret_cast<const char*>(data), size);
+  expect_success_or_input_error([&] { check(input); }, names);
+  return 0;
 }

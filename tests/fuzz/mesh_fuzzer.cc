@@ -64,9 +64,6 @@ void check_import(const std::string& input) {
 }  // namespace sfnn::fuzz
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace sfnn::fuzz;
-  sfnn::set_log_level(sfnn::LogLevel::kQuiet);
-  const std::string input(reinterpret_cast<const char*>(data), size);
-  expect_success_or_input_error([&] { check_import(input); }, {kMeshName, kTruthName});
-  return 0;
+  return sfnn::fuzz::fuzz_one(data, size, sfnn::fuzz::check_import,
+                              {sfnn::fuzz::kMeshName, sfnn::fuzz::kTruthName});
 }

@@ -56,11 +56,8 @@ void check_robot(const std::string& input) {
 }  // namespace sfnn::fuzz
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace sfnn::fuzz;
-  sfnn::set_log_level(sfnn::LogLevel::kQuiet);
-  const std::string input(reinterpret_cast<const char*>(data), size);
   // Without a YAML part, a URDF that breaks the shipped YAML's ellipsoids is named by that file.
-  expect_success_or_input_error([&] { check_robot(input); },
-                                {kYamlName, kUrdfName, "robots/climber.yaml"});
-  return 0;
+  return sfnn::fuzz::fuzz_one(
+      data, size, sfnn::fuzz::check_robot,
+      {sfnn::fuzz::kYamlName, sfnn::fuzz::kUrdfName, "robots/climber.yaml"});
 }

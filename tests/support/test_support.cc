@@ -1,7 +1,9 @@
 #include "support/test_support.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -27,6 +29,21 @@ std::string fresh_temp_dir() {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
+}
+
+int spawn_cli(const std::vector<std::string>& arguments) {
+  std::vector<char*> argv{const_cast<char*>(SFNN_CLI_PATH)};
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t child = fork();
+  if (child == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execv(SFNN_CLI_PATH, argv.data());
+    _exit(127);
+  }
+  return child;
 }
 
 CommandResult run_cli(const std::string& arguments) {
