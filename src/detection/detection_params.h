@@ -50,7 +50,8 @@ struct DetectionParams {
   ManholeParams manhole;
 
   // "" when every field is within the range the reader accepts; else the field and the range.
-  // detect() calls it, so parameters built in code are checked too.
+  // detect_tunnel() and detect_manhole() check their parts, so parameters built in code are
+  // checked too.
   std::string check() const;
 };
 

@@ -6,7 +6,6 @@ namespace sfnn::detection {
 
 FrameDetection detect(const perception::PlaneFrame& frame, const DetectionParams& params,
                       const std::optional<Vec3>& known_tunnel_axis) {
-  require_valid_params(params, "DetectionParams");
   FrameDetection result;
   Stopwatch clock;
   result.tunnel = detect_tunnel(frame.planes, frame.X_WC.linear().col(2), params.tunnel);
