@@ -13,6 +13,8 @@ detection:
     height: [0.8, 3.0]              # m, expected floor-to-roof height
   manhole:
     min_plate_area: 0.1             # m^2
+    plate_merge_angle_deg: 3        # planes this parallel and this close to a plate are
+    plate_merge_offset: 0.03        # m; pieces of it, split off by the region growing
     across_tolerance_deg: 45        # plate normal vs the tunnel axis (or the view, before a
                                     # tunnel is known)
     min_hole_pixels: 200            # smaller holes in a plate's mask are noise

@@ -33,6 +33,10 @@ struct TunnelParams {
 
 struct ManholeParams {
   double min_plate_area = 0.1;  // m^2
+  // Planes this parallel and this close to the plate are pieces of it (the region growing may
+  // split a plate under noise); the same rule as the tunnel's walls (perception::coplanar).
+  double plate_merge_angle_deg = 3.0;
+  double plate_merge_offset = 0.03;  // m
   // The plate must lie across the tunnel: its normal within this of the tunnel axis (or of the
   // viewing direction while no tunnel is known).
   double across_tolerance_deg = 45.0;
@@ -74,6 +78,8 @@ void fields(TunnelParams& p, Fields& f) {
 template <typename Fields>
 void fields(ManholeParams& p, Fields& f) {
   f.number("min_plate_area", p.min_plate_area, NumberRule::positive("square metres"));
+  f.number("plate_merge_angle_deg", p.plate_merge_angle_deg, NumberRule::between(0, 45, "degrees"));
+  f.number("plate_merge_offset", p.plate_merge_offset, NumberRule::non_negative("metres"));
   f.number("across_tolerance_deg", p.across_tolerance_deg, NumberRule::between(0, 90, "degrees"));
   f.integer("min_hole_pixels", p.min_hole_pixels, NumberRule::positive_integer("pixels"));
   f.integer("min_edge_points", p.min_edge_points, NumberRule::positive_integer("points"));

@@ -81,17 +81,25 @@ bool normalise(const cv::RotatedRect& box, const std::vector<Vec2>& points, Elli
   return true;
 }
 
+// The plate and the pieces of it the region growing split off under noise.
 std::vector<std::int32_t> merged_plate_ids(const perception::PlaneFrame& frame,
-                                           const perception::Plane& plate) {
-  // Coplanar pieces of the same plate (the region growing may split it under noise).
+                                           const perception::Plane& plate,
+                                           const ManholeParams& params) {
   std::vector<std::int32_t> ids;
   for (const auto& p : frame.planes) {
-    if (p.normal.dot(plate.normal) >= std::cos(deg_to_rad(3.0)) &&
-        std::abs(plate.signed_distance(p.point)) <= 0.03) {
+    if (perception::coplanar(plate, p, params.plate_merge_angle_deg, params.plate_merge_offset)) {
       ids.push_back(p.id);
     }
   }
   return ids;
+}
+
+// The one order of candidates, for the holes of a plate and for the plates: a confident
+// manhole first, then the one whose edge covers more of its ellipse, then the one with more edge
+// points; on a tie the earlier stays.
+bool better(const ManholeDetection& a, const ManholeDetection& b) {
+  return std::make_tuple(a.found(), a.coverage, a.edge_points) >
+         std::make_tuple(b.found(), b.coverage, b.edge_points);
 }
 
 // What the search of one plate found.
@@ -111,9 +119,9 @@ struct PlateMask {
 };
 
 bool mask_plate(const perception::PlaneFrame& frame, const perception::Plane& plate,
-                PlateMask* out) {
+                const ManholeParams& params, PlateMask* out) {
   const int w = frame.width(), h = frame.height();
-  const std::vector<std::int32_t> ids = merged_plate_ids(frame, plate);
+  const std::vector<std::int32_t> ids = merged_plate_ids(frame, plate, params);
   std::vector<std::uint8_t> is_plate(frame.planes.size(), 0);
   perception::PixelBox box = perception::PixelBox::none(w, h);
   for (const std::int32_t id : ids) {
@@ -235,7 +243,7 @@ Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plat
   Fit best;
   best.detection.reason = "no hole in the plate";
   PlateMask m;
-  if (!mask_plate(frame, plate, &m)) return best;
+  if (!mask_plate(frame, plate, params, &m)) return best;
   const int w = frame.width(), h = frame.height();
   const PlateFrame plane2d(plate, -(frame.X_WC.linear().col(1)));
   const auto note = [&best](const std::string& reason) {
@@ -282,10 +290,7 @@ Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plat
     }
     judge(e, *edge, plane2d, touches_border, params, d);
     fit.valid = true;
-    const auto rank = [](const ManholeDetection& hole) {
-      return std::make_tuple(hole.found(), hole.coverage, hole.edge_points);
-    };
-    if (!best.valid || rank(d) > rank(best.detection)) best = std::move(fit);
+    if (!best.valid || better(d, best.detection)) best = std::move(fit);
   }
   return best;
 }
@@ -309,10 +314,7 @@ ManholeDetection detect_manhole(const perception::PlaneFrame& frame,
       if (!any) best.reason = fit.detection.reason;
       continue;
     }
-    const auto rank = [](const ManholeDetection& m) {
-      return std::make_pair(m.found(), m.coverage);
-    };
-    if (!any || rank(fit.detection) > rank(best)) best = std::move(fit.detection);
+    if (!any || better(fit.detection, best)) best = std::move(fit.detection);
     any = true;
   }
   return best;

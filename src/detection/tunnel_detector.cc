@@ -23,13 +23,12 @@ std::vector<Wall> group_walls(const std::vector<perception::Plane>& planes,
   }
   std::stable_sort(big.begin(), big.end(),
                    [](const auto* a, const auto* b) { return a->area > b->area; });
-  const double cos_merge = std::cos(deg_to_rad(params.wall_merge_angle_deg));
   std::vector<Wall> walls;
   for (const perception::Plane* p : big) {
     Wall* home = nullptr;
     for (Wall& w : walls) {
-      const double gap = std::abs(w.normal.dot(p->point - w.point));
-      if (w.normal.dot(p->normal) >= cos_merge && gap <= params.wall_merge_offset) {
+      if (perception::coplanar(w.normal, w.point, p->normal, p->point, params.wall_merge_angle_deg,
+                               params.wall_merge_offset)) {
         home = &w;
         break;
       }

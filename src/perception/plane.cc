@@ -4,6 +4,13 @@
 
 namespace sfnn::perception {
 
+bool coplanar(const Vec3& normal_a, const Vec3& point_a, const Vec3& normal_b, const Vec3& point_b,
+              double max_angle_deg, double max_offset) {
+  if (normal_a.dot(normal_b) < std::cos(deg_to_rad(max_angle_deg))) return false;
+  const Vec3 mean_normal = (normal_a + normal_b).normalized();
+  return std::abs(mean_normal.dot(point_b - point_a)) <= max_offset;
+}
+
 std::vector<std::uint8_t> PlaneFrame::mask(int id) const {
   std::vector<std::uint8_t> out(labels.size(), 0);
   for (std::size_t i = 0; i < labels.size(); ++i) out[i] = labels[i] == id ? 1 : 0;

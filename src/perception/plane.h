@@ -59,6 +59,18 @@ struct Plane {
   double signed_distance(const Vec3& p) const { return normal.dot(p) - offset; }
 };
 
+// The one rule for "two planes are one surface", used by the tunnel detector's walls, the plane
+// set's matches across scans and the manhole detector's plate pieces: unit normals within
+// max_angle_deg of each other, and the two points' separation along the mean normal within
+// max_offset. It is symmetric in a and b. Measuring along the mean normal, not along either
+// plane's own, keeps two plates of one wall that are tilted a degree about their own centres,
+// metres apart, within a few millimetres of each other, as they are.
+bool coplanar(const Vec3& normal_a, const Vec3& point_a, const Vec3& normal_b, const Vec3& point_b,
+              double max_angle_deg, double max_offset);
+inline bool coplanar(const Plane& a, const Plane& b, double max_angle_deg, double max_offset) {
+  return coplanar(a.normal, a.point, b.normal, b.point, max_angle_deg, max_offset);
+}
+
 // Wall-clock time of each perception stage for one image, milliseconds.
 struct PerceptionTimes {
   double cloud = 0.0;  // dropout filling and back-projection

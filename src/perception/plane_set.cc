@@ -17,7 +17,6 @@ void PlaneSet::clear() {
 void PlaneSet::add(const PlaneFrame& frame) {
   const int scan = scans_++;
   if (!params_.merge) planes_.clear();
-  const double cos_tolerance = std::cos(deg_to_rad(params_.merge_angle_deg));
   std::vector<std::size_t> updated;
   for (Plane plane : frame.planes) {
     plane.scan = scan;
@@ -27,9 +26,8 @@ void PlaneSet::add(const PlaneFrame& frame) {
       for (Plane& known : planes_) {
         if (known.scan == scan) continue;  // planes of one scan are distinct by construction
         const double cosine = known.normal.dot(plane.normal);
-        const double gap = std::max(std::abs(known.signed_distance(plane.point)),
-                                    std::abs(plane.signed_distance(known.point)));
-        if (cosine >= cos_tolerance && gap <= params_.merge_offset && cosine > best) {
+        if (cosine > best &&
+            coplanar(known, plane, params_.merge_angle_deg, params_.merge_offset)) {
           best = cosine;
           match = &known;
         }

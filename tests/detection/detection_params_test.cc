@@ -54,6 +54,9 @@ TEST(DetectionParams, ErrorsNameFileLineKeyAndExpectation) {
   EXPECT_EQ(error_of([] { parse("detection:\n  manhole:\n    max_residual: -1\n"); }),
             "detection.yaml:3:19: key 'detection.manhole.max_residual': expected a positive number "
             "in metres, got -1");
+  EXPECT_EQ(error_of([] { parse("detection:\n  manhole:\n    plate_merge_angle_deg: 50\n"); }),
+            "detection.yaml:3:28: key 'detection.manhole.plate_merge_angle_deg': expected a number "
+            "from 0 to 45 in degrees, got 50");
   EXPECT_EQ(error_of([] {
               parse("detection:\n  tunel: {}\n");
             }).find("detection.yaml:2:3: unknown key 'detection.tunel'"),

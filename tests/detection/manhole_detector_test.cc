@@ -92,5 +92,32 @@ TEST(ManholeDetector, GuardsRejectTooFewEdgePointsAndAPlateAlongTheTunnel) {
   EXPECT_EQ(along.status, ManholeStatus::kNone);
 }
 
+TEST(ManholeDetector, PiecesOfThePlateMergeByTheCoplanarRuleInTheParams) {
+  auto v = test::detect_default_view("girder_b");
+  const int plate = v.found.manhole.plate;
+  ASSERT_GE(plate, 0);
+  // The region growing's split under noise, made by hand: the plate's pixels left of the
+  // image's centre become a piece of their own, 1 degree off the plate and 1 cm in front of it.
+  perception::Plane piece = v.frame.planes[plate];
+  piece.id = static_cast<int>(v.frame.planes.size());
+  piece.normal = (Eigen::AngleAxisd(deg_to_rad(1.0), Vec3::UnitZ()) * piece.normal).normalized();
+  piece.point += 0.01 * piece.normal;
+  piece.offset = piece.normal.dot(piece.point);
+  const int w = v.frame.width();
+  for (std::size_t i = 0; i < v.frame.labels.size(); ++i) {
+    if (v.frame.labels[i] == plate && static_cast<int>(i % w) < w / 2) v.frame.labels[i] = piece.id;
+  }
+  v.frame.planes.push_back(piece);
+  const ManholeDetection merged = detect_manhole(v.frame, Vec3::UnitX(), ManholeParams{});
+  ASSERT_TRUE(merged.found()) << merged.reason;
+  expect_matches_truth(merged, v.scene.truth.manholes[0], 0.03);
+  ManholeParams strict;
+  strict.plate_merge_angle_deg = 0.5;
+  EXPECT_FALSE(detect_manhole(v.frame, Vec3::UnitX(), strict).found());
+  strict = ManholeParams{};
+  strict.plate_merge_offset = 0.005;
+  EXPECT_FALSE(detect_manhole(v.frame, Vec3::UnitX(), strict).found());
+}
+
 }  // namespace
 }  // namespace sfnn::detection

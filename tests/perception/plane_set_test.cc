@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace sfnn::perception {
 namespace {
 
@@ -20,6 +22,23 @@ PlaneFrame frame_of(std::vector<Plane> planes) {
   for (std::size_t i = 0; i < planes.size(); ++i) planes[i].id = static_cast<int>(i);
   f.planes = std::move(planes);
   return f;
+}
+
+TEST(Coplanar, NormalsWithinTheAngleAndPointsWithinTheOffsetAlongTheMeanNormal) {
+  const Plane floor = plane(Vec3::UnitZ(), Vec3::Zero(), 1.0);
+  const Vec3 tilted_2deg(std::sin(deg_to_rad(2.0)), 0.0, std::cos(deg_to_rad(2.0)));
+  EXPECT_TRUE(coplanar(floor, plane(tilted_2deg, Vec3(0, 0, 0.02), 1.0), 3.0, 0.03));
+  EXPECT_FALSE(coplanar(floor, plane(tilted_2deg, Vec3(0, 0, 0.02), 1.0), 1.9, 0.03));
+  EXPECT_FALSE(coplanar(floor, plane(Vec3::UnitZ(), Vec3(0, 0, 0.031), 1.0), 3.0, 0.03));
+  EXPECT_FALSE(coplanar(floor, plane(-Vec3::UnitZ(), Vec3::Zero(), 1.0), 3.0, 0.03));
+  // Two plates of one wall, 5 m apart, each tilted 1 degree about its own centre the other way:
+  // 87 mm apart measured along either plate's normal, 0 along the mean one.
+  const double t = deg_to_rad(1.0);
+  const Plane a = plane(Vec3(std::sin(t), 0, std::cos(t)), Vec3(-2.5, 0, 0), 1.0);
+  const Plane b = plane(Vec3(-std::sin(t), 0, std::cos(t)), Vec3(2.5, 0, 0), 1.0);
+  EXPECT_GT(std::abs(a.signed_distance(b.point)), 0.08);
+  EXPECT_TRUE(coplanar(a, b, 3.0, 0.03));
+  EXPECT_TRUE(coplanar(b, a, 3.0, 0.03));
 }
 
 TEST(PlaneSet, ByDefaultHoldsTheLatestScanOnly) {
