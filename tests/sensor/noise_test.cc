@@ -152,6 +152,40 @@ TEST(NoiseRegistry, NamesAndDefaults) {
             "unknown noise model 'kinect' (known: none, structured_light)");
 }
 
+// Every registered model: built by its name and from a config naming it, deterministic in its
+// seed, and a depth camera's: no reading where there was none, none outside the camera's range.
+TEST(NoiseRegistry, EveryRegisteredModelKeepsTheContract) {
+  ASSERT_FALSE(noise_models().empty());
+  for (const NoiseModelInfo& info : noise_models()) {
+    SCOPED_TRACE(info.name);
+    EXPECT_GT(std::strlen(info.summary), 0u);
+    const auto model = make_noise_model(info.name);
+    EXPECT_EQ(model->name(), info.name);
+    EXPECT_EQ(read_noise_model(
+                  ConfigNode::parse_string(std::string("model: ") + info.name + "\n", "noise.yaml"))
+                  ->name(),
+              info.name);
+    Scan ideal = render_wall(2.0, world::Material::kRust);
+    const int w = ideal.image.width();
+    for (std::size_t i = 0; i < ideal.image.depth.size(); ++i) {
+      if (static_cast<int>(i % w) < w / 2) ideal.image.depth[i] = 0.0f;  // no reading
+    }
+    Scan a = ideal, b = ideal;
+    model->apply(a, 11);
+    model->apply(b, 11);
+    EXPECT_EQ(a.image.depth, b.image.depth);
+    const Intrinsics& k = ideal.image.intrinsics;
+    for (std::size_t i = 0; i < a.image.depth.size(); ++i) {
+      const float d = a.image.depth[i];
+      if (ideal.image.depth[i] == 0.0f) {
+        ASSERT_EQ(d, 0.0f) << "a reading appeared at pixel " << i;
+      } else if (d != 0.0f) {
+        ASSERT_TRUE(d >= k.min_range && d <= k.max_range) << d << " at pixel " << i;
+      }
+    }
+  }
+}
+
 TEST(NoiseRegistry, ShippedConfigEqualsTheDefaults) {
   const auto model = load_noise_model(test::source_path("configs/noise/structured_light.yaml"));
   const auto* sl = dynamic_cast<const StructuredLightNoise*>(model.get());

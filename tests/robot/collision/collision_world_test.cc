@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "../robot_test_util.h"
 #include "core/random.h"
 #include "robot/ellipsoids.h"
 #include "robot/kinematics.h"
-#include "robot_test_util.h"
 #include "world/mesh.h"
 #include "world/scene.h"
 

@@ -8,11 +8,11 @@
 #include <limits>
 #include <map>
 
+#include "../robot_test_util.h"
 #include "core/random.h"
 #include "robot/attachment.h"
 #include "robot/collision/collision_world.h"
 #include "robot/kinematics.h"
-#include "robot_test_util.h"
 #include "world/box_girder.h"
 #include "world/scene.h"
 
