@@ -99,8 +99,8 @@ void run_detect(const DetectArgs& args, const CLI::App& command) {
                ? ""
                : ", camera of robot '" + request.provenance.robot + "'")
        << ": " << view.frame.planes.size() << " planes; tunnel "
-       << (found.tunnel.found ? "found" : "not found");
-  if (found.tunnel.found)
+       << (found.tunnel.found() ? "found" : "not found");
+  if (found.tunnel.found())
     line << " (" << found.tunnel.width << " x " << found.tunnel.height << " m)";
   line << "; manhole " << detection::to_string(found.manhole.status) << "; "
        << view.frame.times.total + found.times.tunnel + found.times.manhole << " ms -> "

@@ -45,7 +45,7 @@ void run_snapshot(const SnapshotArgs& args) {
   const sensor::Intrinsics k = experiment::snapshot_intrinsics();
   std::ostringstream pose;
   for (const double d : robot::q_to_degrees(q)) pose << (pose.tellp() > 0 ? ", " : "") << d;
-  const std::string tunnel = view.found.tunnel.found ? "found" : "not found";
+  const std::string tunnel = view.found.tunnel.found() ? "found" : "not found";
   render::write_rgb_png(
       rgb, k.width, k.height,
       {loaded.scenario.name + " at q = [" + pose.str() + "] deg",

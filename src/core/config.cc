@@ -10,12 +10,12 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <sstream>
 #include <string_view>
 #include <vector>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/format.h"
 
 namespace sfnn {
 
@@ -57,13 +57,6 @@ std::optional<double> parse_double(const std::string& text) {
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
   return value;
-}
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
 }
 
 std::string join(const std::vector<std::string>& items) {
@@ -112,7 +105,7 @@ NumberRule NumberRule::non_negative(const std::string& unit) {
 NumberRule NumberRule::between(double lo, double hi, const std::string& unit) {
   NumberRule rule;
   rule.expected =
-      with_unit("a number from " + format_number(lo) + " to " + format_number(hi), unit);
+      with_unit("a number from " + format_number(lo, 12) + " to " + format_number(hi, 12), unit);
   rule.min = lo;
   rule.max = hi;
   return rule;
@@ -128,8 +121,8 @@ NumberRule NumberRule::positive_integer(const std::string& what) {
 
 NumberRule NumberRule::whole_between(double lo, double hi, const std::string& unit) {
   NumberRule rule = between(lo, hi);
-  rule.expected =
-      "a whole number of " + unit + " from " + format_number(lo) + " to " + format_number(hi);
+  rule.expected = "a whole number of " + unit + " from " + format_number(lo, 12) + " to " +
+                  format_number(hi, 12);
   rule.integer = true;
   return rule;
 }
@@ -434,7 +427,7 @@ Vec3 MapReader::unit_vec3(const std::string& key) const {
   const auto v = read_numbers(node, NumberRule::any(), 3);
   const Vec3 result(v[0], v[1], v[2]);
   if (std::abs(result.norm() - 1.0) > 1e-3) {
-    node.fail("expected a unit vector, got one of length " + format_number(result.norm()));
+    node.fail("expected a unit vector, got one of length " + format_number(result.norm(), 12));
   }
   return result.normalized();
 }

@@ -14,12 +14,15 @@ std::string format_double(double value) {
   return std::string(buffer, result.ptr);
 }
 
-std::string format_significant(double value, int digits) {
-  if (std::isnan(value)) return "";
-  if (value == 0.0) return "0";
+std::string format_number(double value, int digits) {
+  if (value == 0.0) return "0";  // also folds -0 into 0
   char text[64];
   std::snprintf(text, sizeof text, "%.*g", digits, value);
   return text;
+}
+
+std::string format_significant(double value, int digits) {
+  return std::isnan(value) ? "" : format_number(value, digits);
 }
 
 }  // namespace sfnn

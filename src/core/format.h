@@ -11,8 +11,11 @@ namespace sfnn {
 // .inf, -.inf, .nan); -0 is written 0.
 std::string format_double(double value);
 
-// `digits` significant digits, as printf's %g (for CSV tables people read); "" for NaN, so an
-// absent value is an empty CSV cell.
+// `digits` significant digits, as printf's %g, for messages and tables people read (nan and inf
+// as printf spells them); -0 is written 0.
+std::string format_number(double value, int digits = 6);
+
+// format_number for CSV cells: "" for NaN, so an absent value is an empty cell.
 std::string format_significant(double value, int digits = 6);
 
 }  // namespace sfnn

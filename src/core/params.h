@@ -22,29 +22,10 @@
 
 #include "core/config.h"
 #include "core/format.h"
+#include "core/name_table.h"
 #include "core/yaml_writer.h"
 
 namespace sfnn {
-
-// The names of an enum's values, both ways: the one table its reader, writer and messages use.
-template <typename Enum>
-using NameTable = std::vector<std::pair<std::string, Enum>>;
-
-template <typename Enum>
-const std::string& name_of(const NameTable<Enum>& table, Enum value) {
-  for (const auto& [name, v] : table) {
-    if (v == value) return name;
-  }
-  static const std::string kUnknown = "?";
-  return kUnknown;
-}
-
-template <typename Enum>
-std::vector<std::string> names_of(const NameTable<Enum>& table) {
-  std::vector<std::string> names;
-  for (const auto& entry : table) names.push_back(entry.first);
-  return names;
-}
 
 // Reads fields from one YAML map; unknown keys are refused when the map is finished.
 class ParamsReader {
@@ -60,10 +41,9 @@ class ParamsReader {
   void boolean(const std::string& key, bool& value) { value = map_.boolean_or(key, value); }
   template <typename Enum>
   void choice(const std::string& key, Enum& value, const NameTable<Enum>& names) {
-    const std::string name = map_.choice_or(key, names_of(names), name_of(names, value));
-    for (const auto& [n, v] : names) {
-      if (n == name) value = v;
-    }
+    const auto chosen =
+        value_of(names, map_.choice_or(key, names_of(names), name_of(names, value)));
+    if (chosen) value = *chosen;
   }
   // [lo, hi] with lo <= hi, each obeying `rule`.
   void interval(const std::string& key, double& lo, double& hi, const NumberRule& rule) {

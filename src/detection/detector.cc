@@ -12,7 +12,7 @@ FrameDetection detect(const perception::PlaneFrame& frame, const DetectionParams
   result.times.tunnel = clock.seconds() * 1e3;
   clock.restart();
   std::optional<Vec3> axis = known_tunnel_axis;
-  if (result.tunnel.found) axis = result.tunnel.axis;
+  if (result.tunnel.found()) axis = result.tunnel.axis;
   result.manhole = detect_manhole(frame, axis, params.manhole);
   result.times.manhole = clock.seconds() * 1e3;
   return result;

@@ -21,7 +21,7 @@ struct FrameDetection {
   DetectionTimes times;
 
   // The paper's stopping rule: the key feature (the tunnel, or a manhole plate) is found.
-  bool key_feature_found() const { return tunnel.found || manhole.found(); }
+  bool key_feature_found() const { return tunnel.found() || manhole.found(); }
 };
 
 // Runs both detectors on one frame's planes (and their pixel masks). The manhole plate is looked

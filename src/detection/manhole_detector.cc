@@ -11,14 +11,14 @@
 
 namespace sfnn::detection {
 
-const char* to_string(ManholeStatus status) {
-  switch (status) {
-    case ManholeStatus::kNone: return "none";
-    case ManholeStatus::kCandidate: return "candidate";
-    case ManholeStatus::kFound: return "found";
-  }
-  return "?";
+const NameTable<ManholeStatus>& manhole_statuses() {
+  static const NameTable<ManholeStatus> kNames = {{"none", ManholeStatus::kNone},
+                                                  {"candidate", ManholeStatus::kCandidate},
+                                                  {"found", ManholeStatus::kFound}};
+  return kNames;
 }
+
+const char* to_string(ManholeStatus status) { return name_of(manhole_statuses(), status).c_str(); }
 
 namespace {
 

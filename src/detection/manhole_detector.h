@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.h"
 #include "core/types.h"
 #include "detection/detection_params.h"
 #include "perception/plane.h"
@@ -15,6 +16,7 @@ enum class ManholeStatus {
   kCandidate,  // an ellipse was fitted but failed the confidence test: `centre` is p_mc (eq. 10)
   kFound,      // fitted and passed the confidence test
 };
+const NameTable<ManholeStatus>& manhole_statuses();
 const char* to_string(ManholeStatus status);
 
 // The manhole found in one frame, world frame.

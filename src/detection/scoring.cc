@@ -115,7 +115,7 @@ TunnelScore score_tunnel(const TunnelDetection& d, const world::GtTunnel& truth)
   s.axis_angle_error = axis_angle(d.axis, truth.axis);
   const Vec3 offset = d.centre - truth.centre;
   s.centre_error = (offset - offset.dot(truth.axis) * truth.axis).norm();
-  s.correct = d.found && s.size_error <= kMaxSizeError && s.centre_error <= kMaxCentreError &&
+  s.correct = d.found() && s.size_error <= kMaxSizeError && s.centre_error <= kMaxCentreError &&
               s.axis_angle_error <= deg_to_rad(kMaxAxisErrorDeg);
   return s;
 }

@@ -2,9 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "core/format.h"
 
 namespace sfnn::detection {
+
+const NameTable<TunnelStatus>& tunnel_statuses() {
+  static const NameTable<TunnelStatus> kNames = {{"none", TunnelStatus::kNone},
+                                                 {"found", TunnelStatus::kFound}};
+  return kNames;
+}
+
+const char* to_string(TunnelStatus status) { return name_of(tunnel_statuses(), status).c_str(); }
+
 namespace {
 
 // Parallel, coincident planes taken as one physical wall.
@@ -56,12 +66,7 @@ struct Pair {
   double area = 0.0;
 };
 
-std::string metres(double x) {
-  std::ostringstream s;
-  s.precision(3);
-  s << x << " m";
-  return s.str();
-}
+std::string metres(double x) { return format_number(x, 3) + " m"; }
 
 // Pairs of walls facing each other (normals anti-parallel within tolerance, each on the inner
 // side of the other) at a separation within the expected bounds of width or height.
@@ -98,7 +103,7 @@ TunnelDetection tunnel_of(const Pair& w, const Pair& h, double perpendicular_err
   const double opposite_tol = deg_to_rad(params.opposite_tolerance_deg);
   const double perpendicular_tol = deg_to_rad(params.perpendicular_tolerance_deg);
   TunnelDetection r;
-  r.found = true;
+  r.status = TunnelStatus::kFound;
   r.axis = w.direction.cross(h.direction).normalized();
   if (r.axis.dot(view_direction) < 0) r.axis = -r.axis;
   r.width_axis = w.direction;
@@ -176,7 +181,7 @@ TunnelDetection detect_tunnel(const std::vector<perception::Plane>& planes,
       result = tunnel_of(*w, *h, perpendicular_error, walls, view_direction, params);
     }
   }
-  if (!result.found)
+  if (!result.found())
     result.reason = rejected.empty() ? "no two disjoint pairs of opposite walls" : rejected;
   return result;
 }

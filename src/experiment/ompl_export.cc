@@ -90,11 +90,11 @@ std::string ompl_benchmark_log(const RunConfig& config, const std::string& run_d
     log << mine.size() << " runs\n";
     for (const TrialRecord* r : mine) {
       const auto it = seconds.find(r->map + "/" + r->variant + "/" + std::to_string(r->start));
-      const int end = r->end == "found" ? 0 : r->end == "c_max" ? 1 : 2;
+      const int end = static_cast<int>(r->end);  // the ENUM's values: TrialEnd's, in order
       log << r->scans << "; " << r->scans_table2 << "; "
           << format_double(it == seconds.end() ? 0.0 : it->second) << "; "
-          << (r->end == "found" ? 1 : 0) << "; " << r->collisions << "; " << r->false_detections
-          << "; " << end << "; \n";
+          << (r->end == exploration::TrialEnd::kFound ? 1 : 0) << "; " << r->collisions << "; "
+          << r->false_detections << "; " << end << "; \n";
     }
     log << ".\n";
   }

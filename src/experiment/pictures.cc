@@ -72,7 +72,7 @@ render::SnapshotScene snapshot_scene(const LoadedScenario& loaded, const robot::
   }
   // The detected tunnel: its four corner lines over 2 m along the axis from the centre, in green.
   const auto& t = found.tunnel;
-  if (t.found) {
+  if (t.found()) {
     const Vec3 w = 0.5 * t.width * t.width_axis, h = 0.5 * t.height * t.height_axis;
     for (const Vec3& corner : {Vec3(w + h), Vec3(w - h), Vec3(-w - h), Vec3(-w + h)}) {
       scene.lines.push_back({t.centre + corner, t.centre + corner + 2.0 * t.axis, {60, 230, 90}});

@@ -43,8 +43,6 @@ namespace sfnn::experiment {
 namespace fs = std::filesystem;
 namespace {
 
-std::string g(double value) { return format_significant(value); }
-
 std::vector<std::string> split(const std::string& text, char by) {
   std::vector<std::string> parts;
   std::string part;
@@ -56,7 +54,7 @@ std::vector<std::string> split(const std::string& text, char by) {
 
 std::string join_degrees(const std::vector<double>& q) {
   std::string text;
-  for (std::size_t i = 0; i < q.size(); ++i) text += (i ? ";" : "") + g(q[i]);
+  for (std::size_t i = 0; i < q.size(); ++i) text += (i ? ";" : "") + format_significant(q[i]);
   return text;
 }
 
@@ -222,7 +220,7 @@ TrialRecord record_of(const TrialRun& run, const MapEntry& entry, const std::str
   const bool found = run.result.end == exploration::TrialEnd::kFound;
   r.scans_table2 = found ? run.result.scans : r.c_max;
   r.found = run.result.found.empty() ? "none" : run.result.found;
-  r.end = exploration::to_string(run.result.end);
+  r.end = run.result.end;
   r.false_detections = run.false_detections();
   r.collisions = run.collisions();
   r.min_distance = std::numeric_limits<double>::infinity();
@@ -368,7 +366,7 @@ class Progress {
       if (done_ == total_) std::fputs("\n", stderr);
     } else {
       std::snprintf(line, sizeof line, "trial %d/%d: %s %s start %d: %d scans, %s (%s)", done_,
-                    total_, r.map.c_str(), r.variant.c_str(), r.start, r.scans, r.end.c_str(),
+                    total_, r.map.c_str(), r.variant.c_str(), r.start, r.scans, to_string(r.end),
                     r.found.c_str());
       log_info(line);
     }
@@ -394,9 +392,10 @@ std::string TrialRecord::csv_header() {
 std::string TrialRecord::csv_row() const {
   std::ostringstream row;
   row << map << ',' << paper_map << ',' << variant << ',' << strategy << ',' << start << ',' << seed
-      << ',' << c_max << ',' << scans << ',' << scans_table2 << ',' << found << ',' << end << ','
-      << false_detections << ',' << collisions << ','
-      << (std::isfinite(min_distance) ? g(min_distance) : "") << ',' << join_degrees(q_start_deg);
+      << ',' << c_max << ',' << scans << ',' << scans_table2 << ',' << found << ','
+      << to_string(end) << ',' << false_detections << ',' << collisions << ','
+      << (std::isfinite(min_distance) ? format_significant(min_distance) : "") << ','
+      << join_degrees(q_start_deg);
   return row.str();
 }
 
@@ -416,7 +415,12 @@ TrialRecord TrialRecord::from_csv_row(const std::string& row, const std::string&
     r.scans = std::stoi(c[7]);
     r.scans_table2 = std::stoi(c[8]);
     r.found = c[9];
-    r.end = c[10];
+    const auto end = value_of(exploration::trial_ends(), c[10]);
+    if (!end) {
+      throw DataError(where + ": field 'end': expected one of " +
+                      joined_names(exploration::trial_ends()) + ", got '" + c[10] + "'");
+    }
+    r.end = *end;
     r.false_detections = std::stoi(c[11]);
     r.collisions = std::stoi(c[12]);
     r.min_distance = c[13].empty() ? std::numeric_limits<double>::infinity() : std::stod(c[13]);
@@ -530,18 +534,21 @@ std::string summary_csv(const RunConfig& config, const std::vector<TrialRecord>&
       int found = 0, censored = 0, stuck = 0, collisions = 0, false_detections = 0;
       for (const TrialRecord* r : rows) {
         scans.push_back(r->scans_table2);
-        found += r->end == "found";
-        censored += r->end == "c_max";
-        stuck += r->end == "no_candidate";
+        found += r->end == exploration::TrialEnd::kFound;
+        censored += r->end == exploration::TrialEnd::kMaxScans;
+        stuck += r->end == exploration::TrialEnd::kNoCandidate;
         collisions += r->collisions;
         false_detections += r->false_detections;
       }
       const Summary s = summarise(scans);
       csv << map << ',' << rows.front()->paper_map << ',' << v.name << ',' << s.count << ','
-          << g(s.mean) << ',' << g(s.sd) << ',' << g(s.median) << ',' << g(s.q1) << ',' << g(s.q3)
-          << ',' << g(s.q3 - s.q1) << ',' << found << ','
-          << g(static_cast<double>(found) / static_cast<double>(rows.size())) << ',' << censored
-          << ',' << stuck << ',' << collisions << ',' << false_detections << '\n';
+          << format_significant(s.mean) << ',' << format_significant(s.sd) << ','
+          << format_significant(s.median) << ',' << format_significant(s.q1) << ','
+          << format_significant(s.q3) << ',' << format_significant(s.q3 - s.q1) << ',' << found
+          << ','
+          << format_significant(static_cast<double>(found) / static_cast<double>(rows.size()))
+          << ',' << censored << ',' << stuck << ',' << collisions << ',' << false_detections
+          << '\n';
     }
   }
   return csv.str();
@@ -576,7 +583,7 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
       int found = 0;
       for (const TrialRecord* r : rows) {
         scans.push_back(r->scans_table2);
-        found += r->end == "found";
+        found += r->end == exploration::TrialEnd::kFound;
       }
       const Summary s = summarise(scans);
       md << ' ' << (rows.empty() ? std::string("-") : mean_sd(s.mean, s.sd)) << ", found " << found

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "experiment/run_config.h"
+#include "exploration/trial_end.h"
 
 namespace sfnn::experiment {
 
@@ -52,7 +53,7 @@ struct TrialRecord {
   // recorded"); a trial that ends early without it is recorded as c_max too.
   int scans_table2 = 0;
   std::string found;  // tunnel, manhole, tunnel+manhole, none
-  std::string end;    // found, c_max, no_candidate
+  exploration::TrialEnd end = exploration::TrialEnd::kMaxScans;
   int false_detections = 0;
   int collisions = 0;
   double min_distance = 0.0;  // the audit's nearest approach over the trial's moves, m

@@ -237,7 +237,7 @@ robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
       continue;
     }
     const ViewResult& r = view.run(X_WC, 0);
-    const bool found = (s.stop_on.tunnel && r.found.tunnel.found) ||
+    const bool found = (s.stop_on.tunnel && r.found.tunnel.found()) ||
                        (s.stop_on.manhole && r.found.manhole.found());
     if (found) {
       ++refused_found;

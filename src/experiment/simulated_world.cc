@@ -77,7 +77,7 @@ void SimulatedWorld::observed(int scan, const perception::PlaneFrame& frame,
   t.tunnel_correct = t.score.tunnel_correct(found);
   t.manhole_correct = t.score.manhole_correct(found);
   t.false_detection =
-      (found.tunnel.found && !t.tunnel_correct) || (found.manhole.found() && !t.manhole_correct);
+      (found.tunnel.found() && !t.tunnel_correct) || (found.manhole.found() && !t.manhole_correct);
   truths_.push_back(t);
 }
 

@@ -78,7 +78,7 @@ double metric_of(const std::string& metric, const std::vector<TrialRecord>& rows
   for (const TrialRecord* r : chosen) {
     if (metric == "collisions") sum += r->collisions;
     if (metric == "false_detections") sum += r->false_detections;
-    if (metric == "success_rate") sum += r->end == "found";
+    if (metric == "success_rate") sum += r->end == exploration::TrialEnd::kFound;
     if (metric == "mean_scans") sum += r->scans_table2;
   }
   if (metric == "success_rate" || metric == "mean_scans")

@@ -21,8 +21,6 @@
 namespace sfnn::experiment {
 namespace {
 
-std::string g(double value) { return format_significant(value); }
-
 std::string path_in(const std::string& dir, const std::string& name) {
   return (std::filesystem::path(dir) / name).string();
 }
@@ -34,7 +32,7 @@ std::string scan_name(int scan) {
 }
 
 const char* tunnel_status(const detection::FrameDetection& found) {
-  return found.tunnel.found ? "found" : "none";
+  return found.tunnel.found() ? "found" : "none";
 }
 
 }  // namespace
@@ -94,7 +92,7 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
     f.snapshot_height = snapshot_k.height;
     f.depth = measured.image;
     f.caption = "scan " + std::to_string(scan + 1) + ": tunnel " +
-                (found.tunnel.found ? "found" : "none") + ", manhole " +
+                (found.tunnel.found() ? "found" : "none") + ", manhole " +
                 detection::to_string(found.manhole.status) + ", " +
                 std::to_string(frame.planes.size()) + " planes";
     return f;
@@ -166,11 +164,13 @@ std::string steps_csv(const TrialRun& run) {
          "tunnel_visible,tunnel_correct,manhole_visible,manhole_correct\n";
   for (const exploration::StepRecord& s : run.result.steps) {
     csv << s.scan;
-    for (const double d : robot::q_to_degrees(s.q)) csv << ',' << g(d);
+    for (const double d : robot::q_to_degrees(s.q)) csv << ',' << format_significant(d);
     const Vec3 p = s.X_WC.translation();
     const Vec3 f = s.X_WC.linear().col(2);
-    csv << ',' << g(p.x()) << ',' << g(p.y()) << ',' << g(p.z()) << ',' << g(f.x()) << ','
-        << g(f.y()) << ',' << g(f.z()) << ',' << g(s.score) << ',' << s.backtracked;
+    csv << ',' << format_significant(p.x()) << ',' << format_significant(p.y()) << ','
+        << format_significant(p.z()) << ',' << format_significant(f.x()) << ','
+        << format_significant(f.y()) << ',' << format_significant(f.z()) << ','
+        << format_significant(s.score) << ',' << s.backtracked;
     for (const int n : s.verdicts) csv << ',' << n;
     csv << ',' << s.planes << ',' << tunnel_status(s.found) << ','
         << detection::to_string(s.found.manhole.status) << ',' << s.manhole_centre.has_value();
@@ -179,7 +179,7 @@ std::string steps_csv(const TrialRun& run) {
       if (m.to_scan == s.scan) move = &m;
     }
     csv << ',' << (move ? std::to_string(move->collision) : "") << ','
-        << (move ? g(move->min_distance) : "");
+        << (move ? format_significant(move->min_distance) : "");
     const ScanTruth* truth = s.scan < static_cast<int>(run.truths.size())
                                  ? &run.truths[static_cast<std::size_t>(s.scan)]
                                  : nullptr;
@@ -206,9 +206,9 @@ std::string candidates_csv(const TrialRun& run) {
       csv << scan << ',' << i << ',' << c.around << ','
           << (c.joint >= 0 ? std::to_string(c.joint + 1) : "") << ','
           << (c.joint >= 0 ? std::to_string(c.sign) : "");
-      for (const double d : robot::q_to_degrees(c.q)) csv << ',' << g(d);
-      csv << ',' << g(c.objective) << ',' << g(c.gain) << ',' << exploration::to_string(c.verdict)
-          << ',' << c.motion_checked << '\n';
+      for (const double d : robot::q_to_degrees(c.q)) csv << ',' << format_significant(d);
+      csv << ',' << format_significant(c.objective) << ',' << format_significant(c.gain) << ','
+          << exploration::to_string(c.verdict) << ',' << c.motion_checked << '\n';
     }
   };
   for (const exploration::StepRecord& s : run.result.steps) rows(s.scan, s.candidates);
@@ -222,8 +222,9 @@ std::string timing_csv(const TrialRun& run) {
   csv << "scan,choose_ms,move_ms,scan_ms,perception_ms,detection_ms,mapping_ms\n";
   for (const exploration::StepRecord& s : run.result.steps) {
     const exploration::StepTimes& t = s.times;
-    csv << s.scan << ',' << g(t.choose) << ',' << g(t.move) << ',' << g(t.scan) << ','
-        << g(t.perception) << ',' << g(t.detection) << ',' << g(t.mapping) << '\n';
+    csv << s.scan << ',' << format_significant(t.choose) << ',' << format_significant(t.move) << ','
+        << format_significant(t.scan) << ',' << format_significant(t.perception) << ','
+        << format_significant(t.detection) << ',' << format_significant(t.mapping) << '\n';
   }
   return csv.str();
 }

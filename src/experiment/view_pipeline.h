@@ -27,7 +27,7 @@ struct ViewScore {
   detection::ManholeScore manhole;
 
   bool tunnel_correct(const detection::FrameDetection& d) const {
-    return d.tunnel.found && has_tunnel && tunnel.correct;
+    return d.tunnel.found() && has_tunnel && tunnel.correct;
   }
   bool manhole_correct(const detection::FrameDetection& d) const {
     return d.manhole.found() && manhole_scored && manhole.correct;

@@ -68,7 +68,7 @@ void write_planes_png(const sensor::DepthImage& image, const perception::PlaneFr
   char text[256];
   std::vector<std::string> caption;
   const auto& t = detection.tunnel;
-  if (t.found) {
+  if (t.found()) {
     std::snprintf(text, sizeof text, "tunnel: found, %.2f x %.2f m, confidence %.2f", t.width,
                   t.height, t.confidence);
   } else {
@@ -127,8 +127,8 @@ std::string detection_yaml(const ViewProvenance& provenance, const world::Scene&
 
   const auto& t = d.tunnel;
   out.key("tunnel").begin_map();
-  out.key("found").value(t.found);
-  if (t.found) {
+  out.key("found").value(t.found());
+  if (t.found()) {
     out.key("confidence").value(t.confidence);
     out.key("axis").numbers(vec(t.axis)).key("centre").numbers(vec(t.centre));
     out.key("width_axis").numbers(vec(t.width_axis)).key("height_axis").numbers(vec(t.height_axis));
@@ -149,7 +149,7 @@ std::string detection_yaml(const ViewProvenance& provenance, const world::Scene&
       out.key(detection::wall_name(w)).value(s.visibility.wall_area[static_cast<std::size_t>(w)]);
     }
     out.end_map();
-    if (t.found) {
+    if (t.found()) {
       out.key("width_error")
           .value(s.tunnel.width_error)
           .key("height_error")

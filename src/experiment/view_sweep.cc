@@ -17,10 +17,8 @@
 namespace sfnn::experiment {
 namespace {
 
-std::string g(double value) { return format_significant(value); }
-
 // A value for a CSV cell, or "" when `present` is false.
-std::string cell(bool present, double value) { return present ? g(value) : ""; }
+std::string cell(bool present, double value) { return present ? format_significant(value) : ""; }
 std::string cell(bool present, std::int64_t value) { return present ? std::to_string(value) : ""; }
 
 }  // namespace
@@ -94,7 +92,7 @@ SweepResult run_sweep(const world::Scene& scene, const SweepSettings& settings) 
   const auto& t = *scene.truth.tunnel;
   const double m = settings.margin;
   if (t.width <= 2 * m || t.height <= 2 * m || t.length <= 2 * m) {
-    throw UsageError("--margin " + g(m) + " leaves no room inside the tunnel");
+    throw UsageError("--margin " + format_significant(m) + " leaves no room inside the tunnel");
   }
   const sensor::Intrinsics intrinsics = settings.pipeline.intrinsics();
   const auto noise = settings.pipeline.noise_model();
@@ -124,7 +122,7 @@ SweepResult run_sweep(const world::Scene& scene, const SweepSettings& settings) 
     ++result.manhole.views;
     result.tunnel.visible += s.visibility.tunnel;
     result.manhole.visible += s.visibility.manhole >= 0;
-    if (v.found.tunnel.found) {
+    if (v.found.tunnel.found()) {
       ++result.tunnel.found;
       s.tunnel_correct(v.found) ? ++result.tunnel.true_positives : ++result.tunnel.false_positives;
       if (s.tunnel_correct(v.found) && s.visibility.tunnel) ++result.tunnel.visible_found_correct;
@@ -160,14 +158,15 @@ std::string views_csv(const SweepResult& result) {
     const auto& mf = v.found.manhole;
     const Vec3& e = v.view.eye;
     const Vec3& t = v.view.target;
-    csv << i << ',' << g(e.x()) << ',' << g(e.y()) << ',' << g(e.z()) << ',' << g(t.x()) << ','
-        << g(t.y()) << ',' << g(t.z()) << ',' << v.planes;
-    for (const double area : s.visibility.wall_area) csv << ',' << g(area);
-    csv << ',' << s.visibility.tunnel << ',' << tf.found << ',' << s.tunnel_correct(v.found) << ','
-        << cell(tf.found, tf.width) << ',' << cell(tf.found, tf.height) << ','
-        << cell(tf.found, s.tunnel.size_error) << ','
-        << cell(tf.found, rad_to_deg(s.tunnel.axis_angle_error)) << ','
-        << cell(tf.found, s.tunnel.centre_error) << ','
+    csv << i << ',' << format_significant(e.x()) << ',' << format_significant(e.y()) << ','
+        << format_significant(e.z()) << ',' << format_significant(t.x()) << ','
+        << format_significant(t.y()) << ',' << format_significant(t.z()) << ',' << v.planes;
+    for (const double area : s.visibility.wall_area) csv << ',' << format_significant(area);
+    csv << ',' << s.visibility.tunnel << ',' << tf.found() << ',' << s.tunnel_correct(v.found)
+        << ',' << cell(tf.found(), tf.width) << ',' << cell(tf.found(), tf.height) << ','
+        << cell(tf.found(), s.tunnel.size_error) << ','
+        << cell(tf.found(), rad_to_deg(s.tunnel.axis_angle_error)) << ','
+        << cell(tf.found(), s.tunnel.centre_error) << ','
         << cell(s.visibility.manhole >= 0, std::int64_t{s.visibility.manhole}) << ','
         << detection::to_string(mf.status) << ','
         << cell(s.manhole_scored, std::int64_t{s.manhole.manhole}) << ','
@@ -185,8 +184,9 @@ std::string precision_recall_csv(const SweepResult& result) {
   for (const auto& [name, tally] :
        {std::pair{"tunnel", result.tunnel}, std::pair{"manhole", result.manhole}}) {
     csv << name << ',' << tally.views << ',' << tally.visible << ',' << tally.found << ','
-        << tally.true_positives << ',' << tally.false_positives << ',' << g(tally.precision())
-        << ',' << g(tally.recall()) << '\n';
+        << tally.true_positives << ',' << tally.false_positives << ','
+        << format_significant(tally.precision()) << ',' << format_significant(tally.recall())
+        << '\n';
   }
   return csv.str();
 }
@@ -195,7 +195,7 @@ std::string errors_csv(const SweepResult& result) {
   std::vector<double> t_size, t_axis, t_centre, m_size, m_axis, m_normal, m_centre, candidate;
   for (const SweepView& v : result.views) {
     const ViewScore& s = v.score;
-    if (v.found.tunnel.found) {
+    if (v.found.tunnel.found()) {
       t_size.push_back(s.tunnel.size_error);
       t_axis.push_back(rad_to_deg(s.tunnel.axis_angle_error));
       t_centre.push_back(s.tunnel.centre_error);
@@ -215,8 +215,9 @@ std::string errors_csv(const SweepResult& result) {
   const auto row = [&csv](const char* feature, const char* metric, const char* unit,
                           const std::vector<double>& values) {
     const Summary s = summarise(values);
-    csv << feature << ',' << metric << ',' << unit << ',' << s.count << ',' << g(s.mean) << ','
-        << g(s.median) << ',' << g(s.p95) << ',' << g(s.max) << '\n';
+    csv << feature << ',' << metric << ',' << unit << ',' << s.count << ','
+        << format_significant(s.mean) << ',' << format_significant(s.median) << ','
+        << format_significant(s.p95) << ',' << format_significant(s.max) << '\n';
   };
   row("tunnel", "size_error", "fraction", t_size);
   row("tunnel", "axis_angle_error", "deg", t_axis);
@@ -245,8 +246,8 @@ std::string timing_csv(const SweepResult& result) {
   csv << "stage,mean_ms,median_ms,p95_ms,max_ms\n";
   const auto row = [&csv](const char* stage, const std::vector<double>& values) {
     const Summary s = summarise(values);
-    csv << stage << ',' << g(s.mean) << ',' << g(s.median) << ',' << g(s.p95) << ',' << g(s.max)
-        << '\n';
+    csv << stage << ',' << format_significant(s.mean) << ',' << format_significant(s.median) << ','
+        << format_significant(s.p95) << ',' << format_significant(s.max) << '\n';
   };
   row("cloud", cloud);
   row("normals", normals);

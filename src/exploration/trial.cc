@@ -66,14 +66,14 @@ std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
   return map;
 }
 
-const char* to_string(TrialEnd end) {
-  switch (end) {
-    case TrialEnd::kFound: return "found";
-    case TrialEnd::kMaxScans: return "c_max";
-    case TrialEnd::kNoCandidate: return "no_candidate";
-  }
-  return "?";
+const NameTable<TrialEnd>& trial_ends() {
+  static const NameTable<TrialEnd> kNames = {{"found", TrialEnd::kFound},
+                                             {"c_max", TrialEnd::kMaxScans},
+                                             {"no_candidate", TrialEnd::kNoCandidate}};
+  return kNames;
 }
+
+const char* to_string(TrialEnd end) { return name_of(trial_ends(), end).c_str(); }
 
 namespace {
 
@@ -166,7 +166,7 @@ class Trial {
     record.found = detection::detect(frame, setup_.detection, tunnel_axis_);
     record.times.detection = ms_since(clock);
     world_.observed(index, frame, record.found);
-    if (record.found.tunnel.found) tunnel_axis_ = record.found.tunnel.axis;
+    if (record.found.tunnel.found()) tunnel_axis_ = record.found.tunnel.axis;
     if (record.found.manhole.status == detection::ManholeStatus::kCandidate) {
       manhole_centre_ = record.found.manhole.centre;
     }
@@ -175,7 +175,7 @@ class Trial {
     clock.restart();
     map_->integrate(image, setup_.threads);
     record.times.mapping = ms_since(clock);
-    const bool tunnel = setup_.stop_on.tunnel && record.found.tunnel.found;
+    const bool tunnel = setup_.stop_on.tunnel && record.found.tunnel.found();
     const bool manhole = setup_.stop_on.manhole && record.found.manhole.found();
     return {tunnel, manhole};
   }

@@ -20,6 +20,7 @@
 #include "exploration/exploration_params.h"
 #include "exploration/step.h"
 #include "exploration/strategy.h"
+#include "exploration/trial_end.h"
 #include "mapping/occupancy_map.h"
 #include "perception/perception.h"
 #include "perception/perception_params.h"
@@ -81,13 +82,6 @@ struct TrialSetup {
   // 60 ms to build); none: the trial builds its own. Its output depends on the image only.
   perception::Perception* reuse_perception = nullptr;
 };
-
-enum class TrialEnd {
-  kFound,        // a key feature the scenario names was detected
-  kMaxScans,     // c_max scans taken without it
-  kNoCandidate,  // the strategy had no pose left to go to
-};
-const char* to_string(TrialEnd end);
 
 // Wall-clock time of a step's stages, milliseconds.
 struct StepTimes {

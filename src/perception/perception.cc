@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/label_image.h"
 #include "core/threads.h"
 #include "core/timer.h"
 #include "perception/dropouts.h"
@@ -93,8 +94,7 @@ Outlines relabel(const std::vector<std::int32_t>& labels, const std::vector<std:
         const std::int32_t id = new_id[old];
         out[i] = id;
         box[id].add(u, v);
-        if (u == 0 || v == 0 || u + 1 == w || v + 1 == h || labels[i - 1] != old ||
-            labels[i + 1] != old || labels[i - w] != old || labels[i + w] != old) {
+        if (on_region_boundary(labels.data(), w, h, u, v)) {
           edge[id].push_back(static_cast<std::uint32_t>(i));
         }
       }

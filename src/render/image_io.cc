@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/label_image.h"
 #include "core/random.h"
 #include "render/internal_png_writer.h"
 
@@ -122,9 +123,8 @@ void write_planes_png(const sensor::DepthImage& image, double near, double far,
       cv::Vec3d pixel(grey, grey, grey);
       const std::int32_t id = labels[i];
       if (id >= 0) {
-        const bool edge = u == 0 || v == 0 || u + 1 == w || v + 1 == h || labels[i - 1] != id ||
-                          labels[i + 1] != id || labels[i - w] != id || labels[i + w] != id;
-        pixel = edge ? 0.5 * colour_of(id) : 0.35 * pixel + 0.65 * colour_of(id);
+        pixel = on_region_boundary(labels.data(), w, h, u, v) ? 0.5 * colour_of(id)
+                                                              : 0.35 * pixel + 0.65 * colour_of(id);
       }
       out.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<std::uint8_t>(pixel[0]),
                                           cv::saturate_cast<std::uint8_t>(pixel[1]),

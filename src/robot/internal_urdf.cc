@@ -11,12 +11,13 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/name_table.h"
 
 namespace sfnn::robot::internal {
 namespace {
 
-const std::vector<std::pair<std::string, UrdfJoint::Type>>& joint_types() {
-  static const std::vector<std::pair<std::string, UrdfJoint::Type>> kTypes = {
+const NameTable<UrdfJoint::Type>& joint_types() {
+  static const NameTable<UrdfJoint::Type> kTypes = {
       {"revolute", UrdfJoint::Type::kRevolute},   {"continuous", UrdfJoint::Type::kContinuous},
       {"prismatic", UrdfJoint::Type::kPrismatic}, {"fixed", UrdfJoint::Type::kFixed},
       {"floating", UrdfJoint::Type::kFloating},   {"planar", UrdfJoint::Type::kPlanar}};
@@ -184,15 +185,9 @@ XmlJoint read_joint(const TiXmlElement* e, const std::string& source,
   const char* type = e->Attribute("type");
   if (type == nullptr) throw DataError(where + "joint '" + joint.name + "' has no 'type'");
   joint.type = type;
-  bool known = false;
-  std::string names;
-  for (const auto& [type_name, value] : joint_types()) {
-    known = known || type_name == joint.type;
-    names += (names.empty() ? "" : ", ") + type_name;
-  }
-  if (!known) {
+  if (!value_of(joint_types(), joint.type)) {
     throw DataError(where + "joint '" + joint.name + "' has an unknown type '" + joint.type +
-                    "' (expected one of " + names + ")");
+                    "' (expected one of " + joined_names(joint_types()) + ")");
   }
   for (const char* role : {"parent", "child"}) {
     const TiXmlElement* link = e->FirstChildElement(role);
@@ -336,10 +331,7 @@ std::map<std::string, int> element_lines(const std::string& xml, const char* ele
 }  // namespace
 
 const char* to_string(UrdfJoint::Type type) {
-  for (const auto& [name, value] : joint_types()) {
-    if (value == type) return name.c_str();
-  }
-  return "unknown";
+  return type == UrdfJoint::Type::kUnknown ? "unknown" : name_of(joint_types(), type).c_str();
 }
 
 std::string UrdfRobot::where_joint(const std::string& joint_name) const {

@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <tuple>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/format.h"
 #include "robot/internal_urdf.h"
 
 namespace sfnn::robot {
@@ -31,15 +30,10 @@ namespace {
 using internal::UrdfJoint;
 using internal::UrdfRobot;
 
-std::string format_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", std::abs(value) < 5e-13 ? 0.0 : value);
-  return text;
-}
-
 std::string format_point(const Vec3& p) {
-  return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ", " + format_number(p.z()) +
-         ")";
+  // Below 5e-13 m a coordinate is the rounding of the link transforms: written 0.
+  const auto coordinate = [](double x) { return format_number(std::abs(x) < 5e-13 ? 0.0 : x); };
+  return "(" + coordinate(p.x()) + ", " + coordinate(p.y()) + ", " + coordinate(p.z()) + ")";
 }
 
 // " (<yaml>: key 'robot.frames.<key>')", naming where a frame name came from.

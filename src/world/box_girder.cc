@@ -418,8 +418,8 @@ BoxGirderParams::Rivets read_rivets(const ConfigNode& node, const BoxGirderParam
   const double beam_rivets = rv.l_beam_pitch > 0 ? 4 * p.length / rv.l_beam_pitch : 0.0;
   if (joint_rivets + beam_rivets > kMaxRivets) {
     r.get(beam_rivets > joint_rivets ? "l_beam_pitch" : "pitch")
-        .fail("expected at most " + format_significant(kMaxRivets, 3) + " rivets; these " +
-              "pitches give " + format_significant(joint_rivets + beam_rivets, 3));
+        .fail("expected at most " + format_number(kMaxRivets, 3) + " rivets; these " +
+              "pitches give " + format_number(joint_rivets + beam_rivets, 3));
   }
   if (rv.l_beam_pitch > 0 && 2 * rv.radius >= rv.l_beam_pitch) {
     r.get("l_beam_pitch").fail_expected("a pitch above the rivet diameter");
@@ -442,8 +442,8 @@ BoxGirderParams::Rust read_rust(const ConfigNode& node, const BoxGirderParams& p
   if (rust_cells > kMaxRustCells) {
     r.get("cell").fail_expected(
         "a cell of at least " +
-        format_significant(std::sqrt(2 * (p.width + p.height) * p.length / kMaxRustCells), 3) +
-        " m (at most " + format_significant(kMaxRustCells, 3) + " rust cells over these walls)");
+        format_number(std::sqrt(2 * (p.width + p.height) * p.length / kMaxRustCells), 3) +
+        " m (at most " + format_number(kMaxRustCells, 3) + " rust cells over these walls)");
   }
   rs.seed = static_cast<std::uint64_t>(
       r.integer_or("seed", NumberRule::non_negative_integer("a seed"), 1));

@@ -55,9 +55,9 @@ std::string Scene::reach_problem(const Vec3& point) const {
   const Eigen::AlignedBox3d box = reach_bounds();
   if (point.allFinite() && box.contains(point)) return "";
   auto range = [&](int axis) {
-    return format_significant(box.min()[axis]) + " to " + format_significant(box.max()[axis]);
+    return format_number(box.min()[axis]) + " to " + format_number(box.max()[axis]);
   };
-  return "expected a point within " + format_significant(kReachMargin) + " m of scene '" + name +
+  return "expected a point within " + format_number(kReachMargin) + " m of scene '" + name +
          "' (x " + range(0) + ", y " + range(1) + ", z " + range(2) + ")";
 }
 

@@ -4,6 +4,7 @@
 
 #include "detection/scoring.h"
 #include "scene_views.h"
+#include "support/name_tables.h"
 
 namespace sfnn::detection {
 namespace {
@@ -19,6 +20,11 @@ void expect_matches_truth(const ManholeDetection& d, const world::GtManhole& m, 
   EXPECT_LT((d.centre - m.centre).norm(), 0.02);
   EXPECT_LT(angle_deg(d.major_axis, m.major_axis), 2.0);
   EXPECT_LT(angle_deg(d.normal, m.normal), 1.0);
+}
+
+TEST(ManholeDetector, StatusNamesBothWays) {
+  test::expect_two_way_names(manhole_statuses(), ManholeStatus::kFound,
+                             [](ManholeStatus s) { return to_string(s); });
 }
 
 TEST(ManholeDetector, FoundInFrontOfEachManholePlate) {

@@ -20,7 +20,7 @@ world::GtTunnel truth_tunnel() {
 
 TunnelDetection detection(double width, double height, const Vec3& centre) {
   TunnelDetection d;
-  d.found = true;
+  d.status = TunnelStatus::kFound;
   d.axis = -Vec3::UnitX();
   d.width_axis = Vec3::UnitY();
   d.width = width;
@@ -49,7 +49,7 @@ TEST(Scoring, TunnelSizeAndCentreDecideCorrectness) {
   swapped.width_axis = Vec3::UnitZ();
   EXPECT_EQ(score_tunnel(swapped, t).size_error, 0.0);
   TunnelDetection not_found = detection(1.8, 1.5, Vec3(2, 0, 0.75));
-  not_found.found = false;
+  not_found.status = TunnelStatus::kNone;
   EXPECT_FALSE(score_tunnel(not_found, t).correct);
 }
 

@@ -4,6 +4,7 @@
 
 #include "detection/scoring.h"
 #include "scene_views.h"
+#include "support/name_tables.h"
 
 namespace sfnn::detection {
 namespace {
@@ -28,10 +29,15 @@ std::vector<perception::Plane> tunnel(const Vec3& axis, const Vec3& side, const 
           plane(3, up, centre - 0.5 * h * up + 0.9 * axis, 2.0)};
 }
 
+TEST(TunnelDetector, StatusNamesBothWays) {
+  test::expect_two_way_names(tunnel_statuses(), TunnelStatus::kFound,
+                             [](TunnelStatus s) { return to_string(s); });
+}
+
 TEST(TunnelDetector, FitsTheTemplateToFourAnalyticWalls) {
   const auto planes = tunnel(Vec3::UnitX(), Vec3::UnitY(), Vec3(3, 0.1, 0.8), 2.0, 1.2);
   const TunnelDetection d = detect_tunnel(planes, -Vec3::UnitX(), TunnelParams{});
-  ASSERT_TRUE(d.found) << d.reason;
+  ASSERT_TRUE(d.found()) << d.reason;
   EXPECT_NEAR(d.width, 2.0, 1e-12);
   EXPECT_NEAR(d.height, 1.2, 1e-12);
   EXPECT_NEAR(d.axis.dot(-Vec3::UnitX()), 1.0, 1e-12);  // oriented along the view
@@ -48,7 +54,7 @@ TEST(TunnelDetector, WidthIsTheMoreHorizontalPairWhateverTheOrientation) {
   const Vec3 side = Eigen::AngleAxisd(deg_to_rad(3), axis) * Vec3::UnitX();
   const TunnelDetection d =
       detect_tunnel(tunnel(axis, side, Vec3::Zero(), 1.0, 1.6), axis, TunnelParams{});
-  ASSERT_TRUE(d.found) << d.reason;
+  ASSERT_TRUE(d.found()) << d.reason;
   EXPECT_NEAR(d.width, 1.0, 1e-12);
   EXPECT_NEAR(d.height, 1.6, 1e-12);
   EXPECT_NEAR(std::abs(d.width_axis.dot(side)), 1.0, 1e-12);
@@ -63,7 +69,7 @@ TEST(TunnelDetector, SaysWhyTheTemplateDoesNotFit) {
             "3 wall(s) of at least 0.15 m^2, 4 needed");
   auto small = planes;
   small[3].area = 0.1;
-  EXPECT_FALSE(detect_tunnel(small, Vec3::UnitX(), params).found);
+  EXPECT_FALSE(detect_tunnel(small, Vec3::UnitX(), params).found());
   // 4 m wide: beyond every bound, so one pair is left.
   const auto wide = tunnel(Vec3::UnitX(), Vec3::UnitY(), Vec3::Zero(), 4.0, 1.2);
   EXPECT_EQ(detect_tunnel(wide, Vec3::UnitX(), params).reason, "one pair of opposite walls only");
@@ -91,7 +97,7 @@ TEST(TunnelDetector, CoplanarPlatesAreOneWall) {
   const Vec3 tilted = Eigen::AngleAxisd(deg_to_rad(1), Vec3::UnitY()) * planes[3].normal;
   planes.push_back(plane(4, tilted, planes[3].point + Vec3(1.0, 0, 0.003), 1.0));
   const TunnelDetection d = detect_tunnel(planes, Vec3::UnitX(), TunnelParams{});
-  ASSERT_TRUE(d.found) << d.reason;
+  ASSERT_TRUE(d.found()) << d.reason;
   EXPECT_EQ(d.wall_planes[3].size() + d.wall_planes[2].size(), 3u);
 }
 
@@ -101,7 +107,7 @@ TEST(TunnelDetector, FoundLookingDownEachScenesTunnel) {
     for (const char* name : {"tunnel_a", "girder_b", "lab_c", "replica_d"}) {
       const auto v = test::detect_default_view(name, noise);
       const TunnelDetection& d = v.found.tunnel;
-      ASSERT_TRUE(d.found) << name << " " << noise << ": " << d.reason;
+      ASSERT_TRUE(d.found()) << name << " " << noise << ": " << d.reason;
       const auto& truth = *v.scene.truth.tunnel;
       EXPECT_NEAR(d.width / truth.width, 1.0, 0.03) << name << " " << noise;
       EXPECT_NEAR(d.height / truth.height, 1.0, 0.03) << name << " " << noise;
@@ -116,11 +122,11 @@ TEST(TunnelDetector, FoundLookingDownEachScenesTunnel) {
 TEST(TunnelDetector, NotFoundLookingAtOneWall) {
   // From the centre line of girder_b straight at the left wall, 0.9 m away.
   const auto v = test::detect_view("girder_b", Vec3(2, 0, 0.75), Vec3(2, 1, 0.75));
-  EXPECT_FALSE(v.found.tunnel.found);
+  EXPECT_FALSE(v.found.tunnel.found());
   EXPECT_EQ(v.found.tunnel.reason, "1 wall(s) of at least 0.15 m^2, 4 needed");
   // And at the floor of lab_c from above.
   const auto floor = test::detect_view("lab_c", Vec3(2, 0, 0.9), Vec3(2, 0, 0));
-  EXPECT_FALSE(floor.found.tunnel.found);
+  EXPECT_FALSE(floor.found.tunnel.found());
 }
 
 }  // namespace

@@ -123,7 +123,7 @@ TrialRecord record(const std::string& variant, int start, int scans_table2,
   r.c_max = 20;
   r.scans = end == "found" ? scans_table2 : 5;
   r.scans_table2 = scans_table2;
-  r.end = end;
+  r.end = *value_of(exploration::trial_ends(), end);
   r.found = end == "found" ? "tunnel" : "none";
   r.q_start_deg = {1, 2, 3};
   return r;
@@ -164,6 +164,10 @@ TEST(Runner, TablesFromKnownRecords) {
   EXPECT_EQ(back.csv_row(), records[3].csv_row());
   EXPECT_NE(test::error_of([] { TrialRecord::from_csv_row("a,b", "x.csv:2"); }).find("x.csv:2"),
             std::string::npos);
+  std::string row = records[1].csv_row();
+  row.replace(row.find(",c_max,"), 7, ",gave_up,");
+  EXPECT_EQ(test::error_of([&] { TrialRecord::from_csv_row(row, "x.csv:3"); }),
+            "x.csv:3: field 'end': expected one of found, c_max, no_candidate, got 'gave_up'");
 }
 
 TEST(Runner, ConfigsAreReadStrictly) {

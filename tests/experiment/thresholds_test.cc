@@ -23,7 +23,7 @@ TrialRecord trial(const std::string& map, const std::string& strategy, int start
   r.scans = scans;
   r.scans_table2 = found ? scans : 20;
   r.found = found ? "tunnel" : "none";
-  r.end = found ? "found" : "c_max";
+  r.end = found ? exploration::TrialEnd::kFound : exploration::TrialEnd::kMaxScans;
   r.collisions = collisions;
   r.min_distance = 0.03;
   r.q_start_deg = {0, 0, 0, 0, 0, 0, 0};

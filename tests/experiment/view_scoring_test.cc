@@ -127,7 +127,7 @@ TEST(ViewScoring, DropoutDoesNotTakeAViewOutOfTheDenominator) {
   EXPECT_GT(r.ideal.image.valid_count(), r.ideal.image.depth.size() / 2);
   EXPECT_TRUE(r.score.visibility.tunnel);
   EXPECT_EQ(r.score.visibility.manhole, 0);
-  EXPECT_FALSE(r.found.tunnel.found);
+  EXPECT_FALSE(r.found.tunnel.found());
   EXPECT_FALSE(r.score.tunnel_correct(r.found));
 }
 

@@ -59,7 +59,7 @@ TEST(ViewSweep, TalliesCountTheViews) {
   std::size_t visible = 0, found = 0, hits = 0;
   for (const SweepView& v : r.views) {
     visible += v.score.visibility.tunnel;
-    found += v.found.tunnel.found;
+    found += v.found.tunnel.found();
     hits += v.score.visibility.tunnel && v.score.tunnel_correct(v.found);
   }
   EXPECT_EQ(r.tunnel.visible, visible);

@@ -11,6 +11,7 @@
 #include "exploration/strategy.h"
 #include "exploration/visited.h"
 #include "support/error_matchers.h"
+#include "support/name_tables.h"
 #include "support/test_support.h"
 #include "world/free_space.h"
 
@@ -21,6 +22,11 @@ LoadedScenario loaded(const std::string& name, int c_max) {
   Scenario s = load_scenario(test::source_path("configs/scenarios/" + name + ".yaml"));
   s.c_max = c_max;
   return load_all(s);
+}
+
+TEST(Trial, EndNamesBothWays) {
+  test::expect_two_way_names(exploration::trial_ends(), exploration::TrialEnd::kNoCandidate,
+                             [](exploration::TrialEnd e) { return exploration::to_string(e); });
 }
 
 TEST(Trial, EveryStrategyEndsOnEveryScene) {
