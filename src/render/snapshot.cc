@@ -53,6 +53,119 @@ const std::vector<std::array<Vec3, 3>>& unit_sphere() {
   return triangles;
 }
 
+// An OSMesa context drawing into `rgba` (width x height RGBA), current while it lives.
+class OffscreenContext {
+ public:
+  OffscreenContext(std::vector<std::uint8_t>& rgba, int width, int height)
+      : context_(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr)) {
+    if (!context_) throw std::runtime_error("OSMesa: cannot create a context");
+    if (!OSMesaMakeCurrent(context_, rgba.data(), GL_UNSIGNED_BYTE, width, height)) {
+      OSMesaDestroyContext(context_);
+      throw std::runtime_error("OSMesa: cannot make the context current");
+    }
+  }
+  ~OffscreenContext() { OSMesaDestroyContext(context_); }
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+ private:
+  OSMesaContext context_;
+};
+
+// The pinhole camera k at X_WC as OpenGL's projection and model-view matrices.
+void load_camera(const sensor::Intrinsics& k, const Pose& X_WC) {
+  const double w = k.width, h = k.height;
+  // Eye coordinates: x right, y up, z backwards.
+  const double n = std::max(0.01, 0.5 * k.min_range), f = std::max(n * 2, 4.0 * k.max_range);
+  // The matrix as it is printed, one row per line.
+  // clang-format off
+  const double P[16] = {2 * k.fx / w, 0, 0, 0,
+                        0, 2 * k.fy / h, 0, 0,
+                        1 - 2 * k.cx / w, 2 * k.cy / h - 1, -(f + n) / (f - n), -1,
+                        0, 0, -2 * f * n / (f - n), 0};
+  // clang-format on
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(P);
+  // World to OpenGL eye: the optical frame's y and z flipped.
+  Mat4 flip = Mat4::Identity();
+  flip(1, 1) = -1;
+  flip(2, 2) = -1;
+  const Mat4 view = flip * X_WC.inverse().matrix();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(view.data());  // Eigen is column-major, as OpenGL wants
+}
+
+void draw_mesh(const world::TriangleMesh& mesh, const Vec3& eye) {
+  glBegin(GL_TRIANGLES);
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Vec3 a = mesh.vertices[tri[0]].cast<double>();
+    const Rgb base =
+        mesh.triangle_material.size() > t && mesh.triangle_material[t] == world::Material::kRust
+            ? Rgb{150, 90, 60}
+            : Rgb{170, 175, 185};
+    shaded(base, mesh.triangle_normal(t), (eye - a).normalized());
+    for (const auto i : tri) {
+      const Vec3f& p = mesh.vertices[i];
+      glVertex3f(p.x(), p.y(), p.z());
+    }
+  }
+  glEnd();
+}
+
+// Each body an ellipsoid, the unit sphere scaled by its semi-axes and rotated.
+void draw_bodies(const std::vector<SnapshotScene::Body>& bodies, const Vec3& eye) {
+  glBegin(GL_TRIANGLES);
+  for (const SnapshotScene::Body& body : bodies) {
+    const Mat3 L = body.rotation * body.semi_axes.asDiagonal();
+    const Mat3 normal_map = body.rotation * body.semi_axes.cwiseInverse().asDiagonal();
+    for (const auto& tri : unit_sphere()) {
+      const Vec3 mid = (tri[0] + tri[1] + tri[2]) / 3.0;
+      const Vec3 p = body.centre + L * mid;
+      shaded(body.colour, (normal_map * mid).normalized(), (eye - p).normalized());
+      for (const Vec3& u : tri) {
+        const Vec3 q = body.centre + L * u;
+        glVertex3d(q.x(), q.y(), q.z());
+      }
+    }
+  }
+  glEnd();
+}
+
+void draw_points(const std::vector<SnapshotScene::Point>& points) {
+  glPointSize(2.0f);
+  glBegin(GL_POINTS);
+  for (const SnapshotScene::Point& point : points) {
+    glColor3ub(point.colour[0], point.colour[1], point.colour[2]);
+    glVertex3d(point.p.x(), point.p.y(), point.p.z());
+  }
+  glEnd();
+}
+
+void draw_lines(const std::vector<SnapshotScene::Line>& lines) {
+  glLineWidth(2.0f);
+  glBegin(GL_LINES);
+  for (const SnapshotScene::Line& line : lines) {
+    glColor3ub(line.colour[0], line.colour[1], line.colour[2]);
+    glVertex3d(line.a.x(), line.a.y(), line.a.z());
+    glVertex3d(line.b.x(), line.b.y(), line.b.z());
+  }
+  glEnd();
+}
+
+// OSMesa's rows run bottom-up: the image top-down, without alpha.
+std::vector<std::uint8_t> rgb_top_down(const std::vector<std::uint8_t>& rgba, int w, int h) {
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * h * 3);
+  for (int v = 0; v < h; ++v) {
+    const std::uint8_t* row = rgba.data() + static_cast<std::size_t>(h - 1 - v) * w * 4;
+    for (int u = 0; u < w; ++u) {
+      for (int c = 0; c < 3; ++c)
+        rgb[(static_cast<std::size_t>(v) * w + u) * 3 + c] = row[u * 4 + c];
+    }
+  }
+  return rgb;
+}
+
 cv::Mat to_mat(const std::vector<std::uint8_t>& rgb, int width, int height) {
   cv::Mat bgr(height, width, CV_8UC3);
   for (int v = 0; v < height; ++v) {
@@ -105,103 +218,25 @@ std::vector<SnapshotScene::Line> frustum_lines(const sensor::Intrinsics& k, cons
 std::vector<std::uint8_t> render_snapshot(const SnapshotScene& scene, const sensor::Intrinsics& k,
                                           const Pose& X_WC) {
   std::lock_guard<std::mutex> lock(gl_mutex());
-  const int w = k.width, h = k.height;
-  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (!context) throw std::runtime_error("OSMesa: cannot create a context");
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4, 0);
-  if (!OSMesaMakeCurrent(context, rgba.data(), GL_UNSIGNED_BYTE, w, h)) {
-    OSMesaDestroyContext(context);
-    throw std::runtime_error("OSMesa: cannot make the context current");
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(k.width) * k.height * 4, 0);
+  {
+    const OffscreenContext context(rgba, k.width, k.height);
+    glViewport(0, 0, k.width, k.height);
+    glClearColor(0.08f, 0.09f, 0.11f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_LIGHTING);
+    load_camera(k, X_WC);
+    const Vec3 eye = X_WC.translation();
+    if (scene.mesh) draw_mesh(*scene.mesh, eye);
+    draw_bodies(scene.bodies, eye);
+    draw_points(scene.points);
+    glDisable(GL_DEPTH_TEST);  // lines are drawn over everything
+    draw_lines(scene.lines);
+    glFinish();
   }
-  glViewport(0, 0, w, h);
-  glClearColor(0.08f, 0.09f, 0.11f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_LIGHTING);
-
-  // The pinhole as an OpenGL projection (eye coordinates: x right, y up, z backwards).
-  const double n = std::max(0.01, 0.5 * k.min_range), f = std::max(n * 2, 4.0 * k.max_range);
-  // The matrix as it is printed, one row per line.
-  // clang-format off
-  const double P[16] = {2 * k.fx / w, 0, 0, 0,
-                        0, 2 * k.fy / h, 0, 0,
-                        1 - 2 * k.cx / w, 2 * k.cy / h - 1, -(f + n) / (f - n), -1,
-                        0, 0, -2 * f * n / (f - n), 0};
-  // clang-format on
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(P);
-  // World to OpenGL eye: the optical frame's y and z flipped.
-  Mat4 flip = Mat4::Identity();
-  flip(1, 1) = -1;
-  flip(2, 2) = -1;
-  const Mat4 view = flip * X_WC.inverse().matrix();
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(view.data());  // Eigen is column-major, as OpenGL wants
-  const Vec3 eye = X_WC.translation();
-
-  if (scene.mesh) {
-    const world::TriangleMesh& mesh = *scene.mesh;
-    glBegin(GL_TRIANGLES);
-    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-      const auto& tri = mesh.triangles[t];
-      const Vec3 a = mesh.vertices[tri[0]].cast<double>();
-      const Rgb base =
-          mesh.triangle_material.size() > t && mesh.triangle_material[t] == world::Material::kRust
-              ? Rgb{150, 90, 60}
-              : Rgb{170, 175, 185};
-      shaded(base, mesh.triangle_normal(t), (eye - a).normalized());
-      for (const auto i : tri) {
-        const Vec3f& p = mesh.vertices[i];
-        glVertex3f(p.x(), p.y(), p.z());
-      }
-    }
-    glEnd();
-  }
-  glBegin(GL_TRIANGLES);
-  for (const SnapshotScene::Body& body : scene.bodies) {
-    const Mat3 L = body.rotation * body.semi_axes.asDiagonal();
-    const Mat3 normal_map = body.rotation * body.semi_axes.cwiseInverse().asDiagonal();
-    for (const auto& tri : unit_sphere()) {
-      const Vec3 mid = (tri[0] + tri[1] + tri[2]) / 3.0;
-      const Vec3 p = body.centre + L * mid;
-      shaded(body.colour, (normal_map * mid).normalized(), (eye - p).normalized());
-      for (const Vec3& u : tri) {
-        const Vec3 q = body.centre + L * u;
-        glVertex3d(q.x(), q.y(), q.z());
-      }
-    }
-  }
-  glEnd();
-  glPointSize(2.0f);
-  glBegin(GL_POINTS);
-  for (const SnapshotScene::Point& point : scene.points) {
-    glColor3ub(point.colour[0], point.colour[1], point.colour[2]);
-    glVertex3d(point.p.x(), point.p.y(), point.p.z());
-  }
-  glEnd();
-  glDisable(GL_DEPTH_TEST);
-  glLineWidth(2.0f);
-  glBegin(GL_LINES);
-  for (const SnapshotScene::Line& line : scene.lines) {
-    glColor3ub(line.colour[0], line.colour[1], line.colour[2]);
-    glVertex3d(line.a.x(), line.a.y(), line.a.z());
-    glVertex3d(line.b.x(), line.b.y(), line.b.z());
-  }
-  glEnd();
-  glFinish();
-  OSMesaDestroyContext(context);
-
-  // OSMesa's rows run bottom-up: flip, and drop alpha.
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * h * 3);
-  for (int v = 0; v < h; ++v) {
-    const std::uint8_t* row = rgba.data() + static_cast<std::size_t>(h - 1 - v) * w * 4;
-    for (int u = 0; u < w; ++u) {
-      for (int c = 0; c < 3; ++c)
-        rgb[(static_cast<std::size_t>(v) * w + u) * 3 + c] = row[u * 4 + c];
-    }
-  }
-  return rgb;
+  return rgb_top_down(rgba, k.width, k.height);
 }
 
 void write_rgb_png(const std::vector<std::uint8_t>& rgb, int width, int height,

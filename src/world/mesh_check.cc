@@ -139,15 +139,57 @@ struct PlyHeader {
   int body_first_line = 0;
 };
 
-PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
-                          const MeshFileLimits& limits) {
+PlyFormat ply_format(const std::string& path, int at, const std::vector<std::string_view>& words) {
+  if (words.size() != 3 || words[2] != "1.0") {
+    fail_at_line(path, at, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+  }
+  if (words[1] == "ascii") return PlyFormat::kAscii;
+  if (words[1] == "binary_little_endian") return PlyFormat::kLittleEndian;
+  if (words[1] == "binary_big_endian") return PlyFormat::kBigEndian;
+  fail_at_line(path, at, "unknown PLY format " + quoted(words[1]));
+}
+
+PlyElement ply_element(const std::string& path, int at, const std::vector<std::string_view>& words,
+                       const MeshFileLimits& limits) {
+  const auto count = words.size() == 3 ? parse_integer(words[2]) : std::nullopt;
+  if (!count || *count < 0) fail_at_line(path, at, "expected 'element <name> <count>', count >= 0");
+  PlyElement element{std::string(words[1]), static_cast<std::uint64_t>(*count), {}, at};
+  // Any element, not only vertices and faces: each entry is walked, so its count is bounded.
+  check_count(path, at, ("element " + element.name).c_str(), element.count,
+              std::max(limits.max_vertices, limits.max_faces));
+  return element;
+}
+
+PlyProperty ply_property(const std::string& path, int at,
+                         const std::vector<std::string_view>& words) {
+  PlyProperty property;
+  if (words.size() == 5 && words[1] == "list") {
+    property.count_type = ply_type(words[2]);
+    property.type = ply_type(words[3]);
+    property.name = std::string(words[4]);
+    if (!property.count_type || property.count_type->real || !property.type) {
+      fail_at_line(path, at, "expected 'property list <integer type> <type> <name>'");
+    }
+  } else if (words.size() == 3) {
+    property.type = ply_type(words[1]);
+    property.name = std::string(words[2]);
+    if (!property.type) fail_at_line(path, at, "unknown property type " + quoted(words[1]));
+  } else {
+    fail_at_line(path, at, "expected 'property <type> <name>' or 'property list ...'");
+  }
+  return property;
+}
+
+// The header's lines up to end_header, each checked on its own.
+PlyHeader read_ply_header_lines(const std::string& path, std::string_view bytes,
+                                const MeshFileLimits& limits) {
   PlyHeader header;
   Lines lines(bytes);
   std::string_view line;
   if (!lines.next(line) || line != "ply")
     fail_at_line(path, 1, "a PLY file starts with a line 'ply'");
   bool have_format = false, ended = false;
-  while (lines.next(line)) {
+  while (!ended && lines.next(line)) {
     const int at = lines.number();
     const std::vector<std::string_view> words = split_words(line);
     if (words.empty()) continue;
@@ -155,49 +197,14 @@ PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
     if (keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "end_header") {
       ended = true;
-      break;
-    }
-    if (keyword == "format") {
-      if (words.size() != 3 || words[2] != "1.0") {
-        fail_at_line(path, at,
-                     "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
-      }
-      if (words[1] == "ascii")
-        header.format = PlyFormat::kAscii;
-      else if (words[1] == "binary_little_endian")
-        header.format = PlyFormat::kLittleEndian;
-      else if (words[1] == "binary_big_endian")
-        header.format = PlyFormat::kBigEndian;
-      else
-        fail_at_line(path, at, "unknown PLY format " + quoted(words[1]));
+    } else if (keyword == "format") {
+      header.format = ply_format(path, at, words);
       have_format = true;
     } else if (keyword == "element") {
-      const auto count = words.size() == 3 ? parse_integer(words[2]) : std::nullopt;
-      if (!count || *count < 0)
-        fail_at_line(path, at, "expected 'element <name> <count>', count >= 0");
-      header.elements.push_back(
-          {std::string(words[1]), static_cast<std::uint64_t>(*count), {}, at});
-      // Any element, not only vertices and faces: each entry is walked, so its count is bounded.
-      check_count(path, at, ("element " + std::string(words[1])).c_str(),
-                  header.elements.back().count, std::max(limits.max_vertices, limits.max_faces));
+      header.elements.push_back(ply_element(path, at, words, limits));
     } else if (keyword == "property") {
       if (header.elements.empty()) fail_at_line(path, at, "a property before any element");
-      PlyProperty property;
-      if (words.size() == 5 && words[1] == "list") {
-        property.count_type = ply_type(words[2]);
-        property.type = ply_type(words[3]);
-        property.name = std::string(words[4]);
-        if (!property.count_type || property.count_type->real || !property.type) {
-          fail_at_line(path, at, "expected 'property list <integer type> <type> <name>'");
-        }
-      } else if (words.size() == 3) {
-        property.type = ply_type(words[1]);
-        property.name = std::string(words[2]);
-        if (!property.type) fail_at_line(path, at, "unknown property type " + quoted(words[1]));
-      } else {
-        fail_at_line(path, at, "expected 'property <type> <name>' or 'property list ...'");
-      }
-      header.elements.back().properties.push_back(property);
+      header.elements.back().properties.push_back(ply_property(path, at, words));
     } else {
       fail_at_line(path, at, "unknown PLY header line " + quoted(keyword));
     }
@@ -206,14 +213,24 @@ PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
   if (!have_format) fail_at_line(path, lines.number(), "the header has no 'format' line");
   header.body_start = lines.position();
   header.body_first_line = lines.number() + 1;
+  return header;
+}
 
-  const PlyElement* vertex = nullptr;
-  const PlyElement* face = nullptr;
+const PlyElement* find_element(const PlyHeader& header, const char* name) {
+  const PlyElement* found = nullptr;
   for (const PlyElement& element : header.elements) {
-    if (element.name == "vertex") vertex = &element;
-    if (element.name == "face") face = &element;
+    if (element.name == name) found = &element;  // of two with one name, the last
   }
-  if (!vertex) fail_at_line(path, lines.number(), "the header declares no 'element vertex'");
+  return found;
+}
+
+// A mesh's two elements: vertices with x, y, z and at least one face with integer indices.
+void check_mesh_elements(const std::string& path, const PlyHeader& header,
+                         const MeshFileLimits& limits) {
+  const int end_line = header.body_first_line - 1;
+  const PlyElement* vertex = find_element(header, "vertex");
+  const PlyElement* face = find_element(header, "face");
+  if (!vertex) fail_at_line(path, end_line, "the header declares no 'element vertex'");
   for (const char* axis : {"x", "y", "z"}) {
     bool found = false;
     for (const PlyProperty& p : vertex->properties) found |= p.name == axis && !p.count_type;
@@ -221,7 +238,7 @@ PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
       fail_at_line(path, vertex->line, std::string("element vertex has no property ") + axis);
   }
   if (!face || face->count == 0) {
-    fail_at_line(path, face ? face->line : lines.number(),
+    fail_at_line(path, face ? face->line : end_line,
                  "the mesh has no faces (expected 'element face <count>' with count >= 1)");
   }
   bool has_indices = false;
@@ -237,6 +254,12 @@ PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
   }
   check_count(path, vertex->line, "vertex", vertex->count, limits.max_vertices);
   check_count(path, face->line, "face", face->count, limits.max_faces);
+}
+
+PlyHeader read_ply_header(const std::string& path, std::string_view bytes,
+                          const MeshFileLimits& limits) {
+  PlyHeader header = read_ply_header_lines(path, bytes, limits);
+  check_mesh_elements(path, header, limits);
   return header;
 }
 
@@ -466,29 +489,75 @@ void check_obj_reference(const std::string& path, int at, std::string_view word,
   }
 }
 
-void check_obj(const std::string& path, std::string_view bytes, const MeshFileLimits& limits) {
-  // First pass: how many of each are defined, so that a face may refer forwards.
-  std::uint64_t total[3] = {0, 0, 0};  // v, vt, vn
+// Every word from `first` on is a finite number.
+void require_finite_numbers(const std::string& path, int at,
+                            const std::vector<std::string_view>& words, std::size_t first) {
+  for (std::size_t k = first; k < words.size(); ++k) {
+    if (!parse_real(words[k])) fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
+  }
+}
+
+// How many of each an OBJ defines (v, vt, vn) and how many faces, so that a face may refer
+// forwards.
+struct ObjCounts {
+  std::uint64_t defined[3] = {0, 0, 0};  // v, vt, vn
   std::uint64_t faces = 0;
-  {
-    Lines lines(bytes);
-    std::string_view line;
-    while (lines.next(line)) {
-      const auto words = split_words(line);
-      if (words.empty()) continue;
-      if (words[0] == "v")
-        ++total[0];
-      else if (words[0] == "vt")
-        ++total[1];
-      else if (words[0] == "vn")
-        ++total[2];
-      else if (words[0] == "f")
-        ++faces;
+};
+
+ObjCounts count_obj(std::string_view bytes) {
+  ObjCounts counts;
+  Lines lines(bytes);
+  std::string_view line;
+  while (lines.next(line)) {
+    const auto words = split_words(line);
+    if (words.empty()) continue;
+    if (words[0] == "v")
+      ++counts.defined[0];
+    else if (words[0] == "vt")
+      ++counts.defined[1];
+    else if (words[0] == "vn")
+      ++counts.defined[2];
+    else if (words[0] == "f")
+      ++counts.faces;
+  }
+  return counts;
+}
+
+// A face, line or point statement: its corner count and each corner's references.
+void check_obj_corners(const std::string& path, int at, const std::vector<std::string_view>& words,
+                       const std::uint64_t so_far[3], const ObjCounts& counts,
+                       const MeshFileLimits& limits) {
+  const std::size_t corners = words.size() - 1;
+  if (words[0] == "f" && corners < 3) fail_at_line(path, at, "a face needs at least 3 corners");
+  if (corners > limits.max_face_corners) {
+    fail_at_line(path, at,
+                 "a face of " + std::to_string(corners) + " corners; expected at most " +
+                     std::to_string(limits.max_face_corners));
+  }
+  static const char* kWhat[3] = {"vertex", "texture", "normal"};
+  for (std::size_t k = 1; k < words.size(); ++k) {
+    // v, v/vt, v//vn or v/vt/vn
+    std::string_view rest = words[k];
+    for (int part = 0; part < 3 && !rest.empty(); ++part) {
+      const std::size_t slash = rest.find('/');
+      const std::string_view index = rest.substr(0, slash);
+      if (!index.empty() || part == 0) {
+        check_obj_reference(path, at, words[k], index, kWhat[part], so_far[part],
+                            counts.defined[part]);
+      }
+      if (slash == std::string_view::npos) break;
+      rest = rest.substr(slash + 1);
+      if (part == 2)
+        fail_at_line(path, at, "face corner " + quoted(words[k]) + " has too many '/'");
     }
   }
-  check_count(path, 1, "vertex", total[0], limits.max_vertices);
-  check_count(path, 1, "face", faces, limits.max_faces);
-  if (faces == 0) fail_at_line(path, 1, "the mesh has no faces (no line starts with 'f')");
+}
+
+void check_obj(const std::string& path, std::string_view bytes, const MeshFileLimits& limits) {
+  const ObjCounts counts = count_obj(bytes);
+  check_count(path, 1, "vertex", counts.defined[0], limits.max_vertices);
+  check_count(path, 1, "face", counts.faces, limits.max_faces);
+  if (counts.faces == 0) fail_at_line(path, 1, "the mesh has no faces (no line starts with 'f')");
   std::uint64_t so_far[3] = {0, 0, 0};
   Lines lines(bytes);
   std::string_view line;
@@ -505,138 +574,136 @@ void check_obj(const std::string& path, std::string_view bytes, const MeshFileLi
                      std::string("'") + std::string(keyword) + "' needs " +
                          std::to_string(needed - 1) + " numbers");
       }
-      for (std::size_t k = 1; k < words.size(); ++k) {
-        if (!parse_real(words[k])) {
-          fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
-        }
-      }
+      require_finite_numbers(path, at, words, 1);
       ++so_far[kind];
     } else if (keyword == "f" || keyword == "l" || keyword == "p") {
-      const std::size_t corners = words.size() - 1;
-      if (keyword == "f" && corners < 3) fail_at_line(path, at, "a face needs at least 3 corners");
-      if (corners > limits.max_face_corners) {
-        fail_at_line(path, at,
-                     "a face of " + std::to_string(corners) + " corners; expected at most " +
-                         std::to_string(limits.max_face_corners));
-      }
-      for (std::size_t k = 1; k < words.size(); ++k) {
-        // v, v/vt, v//vn or v/vt/vn
-        std::string_view rest = words[k];
-        static const char* kWhat[3] = {"vertex", "texture", "normal"};
-        for (int part = 0; part < 3 && !rest.empty(); ++part) {
-          const std::size_t slash = rest.find('/');
-          const std::string_view index = rest.substr(0, slash);
-          if (!index.empty() || part == 0) {
-            check_obj_reference(path, at, words[k], index, kWhat[part], so_far[part], total[part]);
-          }
-          if (slash == std::string_view::npos) break;
-          rest = rest.substr(slash + 1);
-          if (part == 2)
-            fail_at_line(path, at, "face corner " + quoted(words[k]) + " has too many '/'");
-        }
-      }
+      check_obj_corners(path, at, words, so_far, counts, limits);
     }
     // Other statements (o, g, s, usemtl, mtllib, ...) do not change the geometry.
   }
 }
 
-// ---------------------------------------------------------------------------------------- STL
+constexpr std::size_t kStlHeader = 84, kStlFacet = 50;
 
-void check_stl(const std::string& path, std::string_view bytes, const MeshFileLimits& limits) {
-  constexpr std::size_t kHeader = 84, kFacet = 50;
-  if (bytes.size() >= kHeader) {
-    std::uint32_t facets = 0;
-    std::memcpy(&facets, bytes.data() + 80, 4);  // STL is little-endian, as is every target here
-    if (bytes.size() == kHeader + kFacet * std::uint64_t{facets}) {
-      check_count(path, 1, "face", facets, limits.max_faces);
-      if (facets == 0) fail_at_line(path, 1, "the binary STL holds no triangles");
-      for (std::uint32_t f = 0; f < facets; ++f) {
-        const std::size_t start = kHeader + kFacet * f;
-        for (int k = 0; k < 12; ++k) {
-          float value;
-          std::memcpy(&value, bytes.data() + start + 4 * k, 4);
-          if (!std::isfinite(value)) {
-            fail_at_byte(path, start + 4 * k,
-                         "triangle " + std::to_string(f) + " of " + std::to_string(facets) +
-                             " holds a value that is not finite");
-          }
-        }
+std::uint32_t stl_promised_facets(std::string_view bytes) {
+  std::uint32_t facets = 0;
+  std::memcpy(&facets, bytes.data() + 80, 4);  // STL is little-endian, as is every target here
+  return facets;
+}
+
+// True when the file is a binary STL (its size is what its header promises), then checked.
+bool check_binary_stl(const std::string& path, std::string_view bytes,
+                      const MeshFileLimits& limits) {
+  if (bytes.size() < kStlHeader) return false;
+  const std::uint32_t facets = stl_promised_facets(bytes);
+  if (bytes.size() != kStlHeader + kStlFacet * std::uint64_t{facets}) return false;
+  check_count(path, 1, "face", facets, limits.max_faces);
+  if (facets == 0) fail_at_line(path, 1, "the binary STL holds no triangles");
+  for (std::uint32_t f = 0; f < facets; ++f) {
+    const std::size_t start = kStlHeader + kStlFacet * f;
+    for (int k = 0; k < 12; ++k) {
+      float value;
+      std::memcpy(&value, bytes.data() + start + 4 * k, 4);
+      if (!std::isfinite(value)) {
+        fail_at_byte(path, start + 4 * k,
+                     "triangle " + std::to_string(f) + " of " + std::to_string(facets) +
+                         " holds a value that is not finite");
       }
-      return;
     }
   }
-  Lines lines(bytes);
-  std::string_view line;
-  std::uint64_t facets = 0;
-  int corners = 0, facet_line = 0;
-  bool started = false, ended = false;
-  while (lines.next(line)) {
-    const int at = lines.number();
-    const auto words = split_words(line);
-    if (words.empty()) continue;
+  return true;
+}
+
+[[noreturn]] void fail_not_stl(const std::string& path, int at, std::string_view bytes) {
+  std::string expectation = "neither a binary STL";
+  if (bytes.size() >= kStlHeader) {
+    const std::uint32_t promised = stl_promised_facets(bytes);
+    expectation += " (its header promises " + std::to_string(promised) + " triangles: 84 + 50 x " +
+                   std::to_string(promised) + " bytes; the file has " +
+                   std::to_string(bytes.size()) + ")";
+  }
+  fail_at_line(path, at, expectation + " nor an ASCII STL (starting with 'solid')");
+}
+
+// An ASCII STL held to its grammar (Assimp leaked the meshes of one that breaks it), line by line.
+class AsciiStlGrammar {
+ public:
+  AsciiStlGrammar(const std::string& path, std::string_view bytes, const MeshFileLimits& limits)
+      : path_(path), bytes_(bytes), limits_(limits) {}
+
+  void line(int at, const std::vector<std::string_view>& words) {
     const std::string_view keyword = words[0];
-    if (!started) {
-      if (keyword != "solid") {
-        std::string expectation = "neither a binary STL";
-        if (bytes.size() >= kHeader) {
-          std::uint32_t promised = 0;
-          std::memcpy(&promised, bytes.data() + 80, 4);
-          expectation += " (its header promises " + std::to_string(promised) +
-                         " triangles: 84 + 50 x " + std::to_string(promised) +
-                         " bytes; the file has " + std::to_string(bytes.size()) + ")";
-        }
-        fail_at_line(path, at, expectation + " nor an ASCII STL (starting with 'solid')");
-      }
-      started = true;
-    } else if (ended) {
-      fail_at_line(path, at, "text after 'endsolid'");
+    if (!started_) {
+      if (keyword != "solid") fail_not_stl(path_, at, bytes_);
+      started_ = true;
+    } else if (ended_) {
+      fail_at_line(path_, at, "text after 'endsolid'");
     } else if (keyword == "facet") {
-      if (facet_line)
-        fail_at_line(path, at, "'facet' inside the facet of line " + std::to_string(facet_line));
-      if (words.size() != 5 || words[1] != "normal") {
-        fail_at_line(path, at, "expected 'facet normal <nx> <ny> <nz>'");
-      }
-      for (std::size_t k = 2; k < words.size(); ++k) {
-        if (!parse_real(words[k]))
-          fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
-      }
-      facet_line = at;
-      corners = 0;
+      facet(at, words);
     } else if (keyword == "vertex") {
-      if (!facet_line) fail_at_line(path, at, "'vertex' outside a facet");
-      if (words.size() != 4) fail_at_line(path, at, "expected 'vertex <x> <y> <z>'");
-      for (std::size_t k = 1; k < 4; ++k) {
-        if (!parse_real(words[k]))
-          fail_at_line(path, at, quoted(words[k]) + " is not a finite number");
-      }
-      ++corners;
+      if (!facet_line_) fail_at_line(path_, at, "'vertex' outside a facet");
+      if (words.size() != 4) fail_at_line(path_, at, "expected 'vertex <x> <y> <z>'");
+      require_finite_numbers(path_, at, words, 1);
+      ++corners_;
     } else if (keyword == "endfacet") {
-      if (!facet_line || corners != 3) {
-        fail_at_line(path, at,
-                     "a facet needs exactly 3 vertices; it has " + std::to_string(corners));
+      if (!facet_line_ || corners_ != 3) {
+        fail_at_line(path_, at,
+                     "a facet needs exactly 3 vertices; it has " + std::to_string(corners_));
       }
-      facet_line = 0;
-      check_count(path, at, "face", ++facets, limits.max_faces);
+      facet_line_ = 0;
+      check_count(path_, at, "face", ++facets_, limits_.max_faces);
     } else if (keyword == "endsolid") {
-      if (facet_line)
-        fail_at_line(path, at, "'endsolid' inside the facet of line " + std::to_string(facet_line));
-      ended = true;
+      if (facet_line_) fail_at_line(path_, at, "'endsolid' inside " + this_facet());
+      ended_ = true;
     } else if (keyword == "outer" || keyword == "endloop") {
       const bool whole =
           keyword == "outer" ? words.size() == 2 && words[1] == "loop" : words.size() == 1;
       if (!whole)
-        fail_at_line(path, at,
+        fail_at_line(path_, at,
                      keyword == "outer" ? "expected 'outer loop'" : "expected 'endloop' alone");
-      if (!facet_line) fail_at_line(path, at, quoted(keyword) + " outside a facet");
+      if (!facet_line_) fail_at_line(path_, at, quoted(keyword) + " outside a facet");
     } else {
-      fail_at_line(path, at, "unknown ASCII STL line " + quoted(keyword));
+      fail_at_line(path_, at, "unknown ASCII STL line " + quoted(keyword));
     }
   }
-  if (!started) fail_at_line(path, 1, "the file is empty");
-  if (facet_line)
-    fail_at_line(path, lines.number(),
-                 "the file ends inside the facet of line " + std::to_string(facet_line));
-  if (facets == 0) fail_at_line(path, lines.number(), "the ASCII STL holds no facets");
+
+  void end(int last_line) const {
+    if (!started_) fail_at_line(path_, 1, "the file is empty");
+    if (facet_line_) fail_at_line(path_, last_line, "the file ends inside " + this_facet());
+    if (facets_ == 0) fail_at_line(path_, last_line, "the ASCII STL holds no facets");
+  }
+
+ private:
+  void facet(int at, const std::vector<std::string_view>& words) {
+    if (facet_line_) fail_at_line(path_, at, "'facet' inside " + this_facet());
+    if (words.size() != 5 || words[1] != "normal") {
+      fail_at_line(path_, at, "expected 'facet normal <nx> <ny> <nz>'");
+    }
+    require_finite_numbers(path_, at, words, 2);
+    facet_line_ = at;
+    corners_ = 0;
+  }
+  std::string this_facet() const { return "the facet of line " + std::to_string(facet_line_); }
+
+  const std::string& path_;
+  std::string_view bytes_;
+  const MeshFileLimits& limits_;
+  std::uint64_t facets_ = 0;
+  int corners_ = 0;
+  int facet_line_ = 0;  // the open facet's line, 0 outside one
+  bool started_ = false, ended_ = false;
+};
+
+void check_stl(const std::string& path, std::string_view bytes, const MeshFileLimits& limits) {
+  if (check_binary_stl(path, bytes, limits)) return;
+  AsciiStlGrammar grammar(path, bytes, limits);
+  Lines lines(bytes);
+  std::string_view line;
+  while (lines.next(line)) {
+    const auto words = split_words(line);
+    if (!words.empty()) grammar.line(lines.number(), words);
+  }
+  grammar.end(lines.number());
 }
 
 }  // namespace
