@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -25,7 +26,11 @@ std::string fresh_temp_dir() {
   for (char& c : name) {
     if (c == '/') c = '_';
   }
-  const fs::path dir = fs::temp_directory_path() / "sfnn-bench-tests" / name;
+  // One folder per build tree (named by its CLI's path), so that two builds' test runs on one
+  // machine (Release and sanitizers, say) do not clear each other's files.
+  char tree[17];
+  std::snprintf(tree, sizeof tree, "%016zx", std::hash<std::string>{}(SFNN_CLI_PATH));
+  const fs::path dir = fs::temp_directory_path() / "sfnn-bench-tests" / tree / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
