@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include "core/error.h"
@@ -344,9 +345,10 @@ std::string UrdfRobot::where_link(const std::string& link_name) const {
   return at_line(source, it == links.end() ? 0 : it->second.line);
 }
 
-UrdfRobot parse_urdf(const std::string& xml, const std::string& source) {
-  check_xml(xml, source);
+namespace {
 
+// urdfdom's model of the file, or DataError with the reason urdfdom printed.
+urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const std::string& source) {
   urdf::ModelInterfaceSharedPtr model;
   CapturingOutput output;
   {
@@ -362,82 +364,110 @@ UrdfRobot parse_urdf(const std::string& xml, const std::string& source) {
         source + ": urdfdom refused the file: " +
         (output.messages().empty() ? std::string("no reason given") : output.messages()));
   }
+  return model;
+}
 
+// A box, cylinder or sphere as a CollisionSolid; none for a mesh (or any other geometry).
+std::optional<CollisionSolid> primitive_solid(const urdf::Geometry& geometry) {
+  CollisionSolid solid;
+  switch (geometry.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(geometry);
+      solid.kind = CollisionSolid::Kind::kBox;
+      solid.size = Vec3(box.dim.x, box.dim.y, box.dim.z);
+      return solid;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+      solid.kind = CollisionSolid::Kind::kCylinder;
+      solid.size = Vec3(cylinder.radius, cylinder.radius, cylinder.length);
+      return solid;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
+      solid.kind = CollisionSolid::Kind::kSphere;
+      solid.size = Vec3::Constant(sphere.radius);
+      return solid;
+    }
+    default: return std::nullopt;
+  }
+}
+
+UrdfLink link_of(const std::string& name, const urdf::Link& link, int line,
+                 const std::string& source) {
+  UrdfLink out;
+  out.name = name;
+  out.line = line;
+  std::vector<urdf::CollisionSharedPtr> collisions = link.collision_array;
+  if (collisions.empty() && link.collision) collisions.push_back(link.collision);
+  for (const auto& collision : collisions) {
+    if (!collision || !collision->geometry) continue;
+    std::optional<CollisionSolid> solid = primitive_solid(*collision->geometry);
+    if (!solid) {
+      out.has_mesh_collision = true;
+      continue;
+    }
+    solid->X_LS = to_pose(collision->origin);
+    const std::string where = at_line(source, out.line) + "link '" + name + "': collision ";
+    if (!(solid->size.minCoeff() > 0) || !solid->size.allFinite()) {
+      throw DataError(where +
+                      "geometry needs positive finite sizes (box size, cylinder radius "
+                      "and length, sphere radius)");
+    }
+    check_origin(solid->X_LS, where + "origin");
+    out.collision.push_back(*solid);
+  }
+  return out;
+}
+
+UrdfJoint joint_of(const std::string& name, const urdf::Joint& joint, int line,
+                   const std::string& source) {
+  UrdfJoint out;
+  out.name = name;
+  out.type = to_type(joint.type);
+  out.parent = joint.parent_link_name;
+  out.child = joint.child_link_name;
+  out.origin = to_pose(joint.parent_to_joint_origin_transform);
+  out.axis = Vec3(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (joint.limits) {
+    out.lower = joint.limits->lower;
+    out.upper = joint.limits->upper;
+  }
+  out.line = line;
+  const std::string where = at_line(source, out.line) + "joint '" + name + "': ";
+  check_origin(out.origin, where + "origin");
+  const bool moves = out.type == UrdfJoint::Type::kRevolute ||
+                     out.type == UrdfJoint::Type::kContinuous ||
+                     out.type == UrdfJoint::Type::kPrismatic;
+  if (moves && !out.axis.allFinite()) {  // a zero axis is refused by the model, by name
+    throw DataError(where + "expected an axis of three finite numbers");
+  }
+  if (!std::isfinite(out.lower) || !std::isfinite(out.upper)) {
+    throw DataError(where + "<limit> lower and upper must be finite numbers of radians");
+  }
+  return out;
+}
+
+}  // namespace
+
+UrdfRobot parse_urdf(const std::string& xml, const std::string& source) {
+  check_xml(xml, source);
+  const urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom(xml, source);
   UrdfRobot robot;
   robot.source = source;
   robot.name = model->getName();
   robot.root = model->getRoot() ? model->getRoot()->name : "";
   const auto link_lines = element_lines(xml, "link");
   const auto joint_lines = element_lines(xml, "joint");
-
+  const auto line_of = [](const auto& lines, const std::string& name) {
+    const auto it = lines.find(name);
+    return it == lines.end() ? 0 : it->second;
+  };
   for (const auto& [name, link] : model->links_) {
-    UrdfLink out;
-    out.name = name;
-    out.line = link_lines.count(name) ? link_lines.at(name) : 0;
-    std::vector<urdf::CollisionSharedPtr> collisions = link->collision_array;
-    if (collisions.empty() && link->collision) collisions.push_back(link->collision);
-    for (const auto& collision : collisions) {
-      if (!collision || !collision->geometry) continue;
-      CollisionSolid solid;
-      solid.X_LS = to_pose(collision->origin);
-      const urdf::Geometry& geometry = *collision->geometry;
-      switch (geometry.type) {
-        case urdf::Geometry::BOX: {
-          const auto& box = static_cast<const urdf::Box&>(geometry);
-          solid.kind = CollisionSolid::Kind::kBox;
-          solid.size = Vec3(box.dim.x, box.dim.y, box.dim.z);
-          break;
-        }
-        case urdf::Geometry::CYLINDER: {
-          const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
-          solid.kind = CollisionSolid::Kind::kCylinder;
-          solid.size = Vec3(cylinder.radius, cylinder.radius, cylinder.length);
-          break;
-        }
-        case urdf::Geometry::SPHERE: {
-          const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
-          solid.kind = CollisionSolid::Kind::kSphere;
-          solid.size = Vec3::Constant(sphere.radius);
-          break;
-        }
-        default: out.has_mesh_collision = true; continue;
-      }
-      const std::string where = at_line(source, out.line) + "link '" + name + "': collision ";
-      if (!(solid.size.minCoeff() > 0) || !solid.size.allFinite()) {
-        throw DataError(where +
-                        "geometry needs positive finite sizes (box size, cylinder radius "
-                        "and length, sphere radius)");
-      }
-      check_origin(solid.X_LS, where + "origin");
-      out.collision.push_back(solid);
-    }
-    robot.links.emplace(name, std::move(out));
+    robot.links.emplace(name, link_of(name, *link, line_of(link_lines, name), source));
   }
-
   for (const auto& [name, joint] : model->joints_) {
-    UrdfJoint out;
-    out.name = name;
-    out.type = to_type(joint->type);
-    out.parent = joint->parent_link_name;
-    out.child = joint->child_link_name;
-    out.origin = to_pose(joint->parent_to_joint_origin_transform);
-    out.axis = Vec3(joint->axis.x, joint->axis.y, joint->axis.z);
-    if (joint->limits) {
-      out.lower = joint->limits->lower;
-      out.upper = joint->limits->upper;
-    }
-    out.line = joint_lines.count(name) ? joint_lines.at(name) : 0;
-    const std::string where = at_line(source, out.line) + "joint '" + name + "': ";
-    check_origin(out.origin, where + "origin");
-    const bool moves = out.type == UrdfJoint::Type::kRevolute ||
-                       out.type == UrdfJoint::Type::kContinuous ||
-                       out.type == UrdfJoint::Type::kPrismatic;
-    if (moves && !out.axis.allFinite()) {  // a zero axis is refused by the model, by name
-      throw DataError(where + "expected an axis of three finite numbers");
-    }
-    if (!std::isfinite(out.lower) || !std::isfinite(out.upper)) {
-      throw DataError(where + "<limit> lower and upper must be finite numbers of radians");
-    }
+    UrdfJoint out = joint_of(name, *joint, line_of(joint_lines, name), source);
     robot.parent_joint[out.child] = name;
     robot.joints.emplace(name, std::move(out));
   }
