@@ -42,9 +42,7 @@ void run_explore(const ExploreArgs& args, const CLI::App& command) {
   experiment::TrialRunOptions options;
   options.keep_scans = args.keep_scans;
   options.save_map = args.save_map;
-  options.snapshots = args.snapshots == "all"    ? experiment::Snapshots::kAll
-                      : args.snapshots == "last" ? experiment::Snapshots::kLast
-                                                 : experiment::Snapshots::kNone;
+  options.snapshots = *value_of(experiment::snapshot_choices(), args.snapshots);
   options.out_dir = args.out_dir;
   options.threads = args.threads;
   const experiment::TrialRun run =
@@ -85,7 +83,7 @@ void add_explore_command(CLI::App& app) {
   command
       ->add_option("--snapshots", args->snapshots,
                    "Third-person snapshots of none, the last or all scans, and a filmstrip")
-      ->check(CLI::IsMember({"none", "last", "all"}));
+      ->check(CLI::IsMember(names_of(experiment::snapshot_choices())));
   add_threads_option(*command, args->threads,
                      "Threads for rendering, perception and mapping (default: all cores)");
   command->callback([args, command] { run_explore(*args, *command); });

@@ -46,9 +46,7 @@ void run(const RunArgs& args) {
   options.resume = args.resume;
   if (!args.shard.empty()) parse_shard(args.shard, options);
   if (!args.snapshots.empty()) {
-    options.snapshots = args.snapshots == "all"    ? experiment::Snapshots::kAll
-                        : args.snapshots == "last" ? experiment::Snapshots::kLast
-                                                   : experiment::Snapshots::kNone;
+    options.snapshots = *value_of(experiment::snapshot_choices(), args.snapshots);
   }
   options.quiet = log_level() < LogLevel::kInfo;
   experiment::run_experiment(config, options);
@@ -72,7 +70,7 @@ void add_run_command(CLI::App& app) {
   command->add_flag("--resume", args->resume,
                     "Finish a run in this folder, keeping every trial it finished");
   command->add_option("--snapshots", args->snapshots, "Snapshots of steps: none, last or all")
-      ->check(CLI::IsMember({"none", "last", "all"}));
+      ->check(CLI::IsMember(names_of(experiment::snapshot_choices())));
   command->callback([args] { run(*args); });
 
   auto dirs = std::make_shared<std::vector<std::string>>();

@@ -78,10 +78,9 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
   if (!names.count(c.baseline)) {
     map.get("baseline").fail_expected("the name of one of the run's strategies or variants");
   }
-  const std::string snapshots = map.choice_or("snapshots", {"none", "last", "all"}, "none");
-  c.snapshots = snapshots == "all"    ? Snapshots::kAll
-                : snapshots == "last" ? Snapshots::kLast
-                                      : Snapshots::kNone;
+  c.snapshots = *value_of(
+      snapshot_choices(),
+      map.choice_or("snapshots", names_of(snapshot_choices()), to_string(Snapshots::kNone)));
   map.finish();
   return c;
 }

@@ -554,6 +554,63 @@ std::string summary_csv(const RunConfig& config, const std::vector<TrialRecord>&
   return csv.str();
 }
 
+namespace {
+
+// "| first | a: map | ... |" and the rule below it.
+void table_head(std::ostringstream& md, const std::string& first,
+                const std::vector<std::string>& columns) {
+  md << "| " << first << " |";
+  for (const std::string& c : columns) md << ' ' << c << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < columns.size(); ++i) md << "---|";
+  md << '\n';
+}
+
+std::string paper_letter(const std::vector<TrialRecord>& records, const std::string& map,
+                         const std::string& variant) {
+  const auto rows = select(records, map, variant);
+  return rows.empty() ? "" : rows.front()->paper_map;
+}
+
+// "mean (sd), found k/n" of one strategy on one map.
+std::string ours_cell(const std::vector<TrialRecord>& records, const std::string& map,
+                      const std::string& variant) {
+  const auto rows = select(records, map, variant);
+  std::vector<double> scans;
+  int found = 0;
+  for (const TrialRecord* r : rows) {
+    scans.push_back(r->scans_table2);
+    found += r->end == exploration::TrialEnd::kFound;
+  }
+  const Summary s = summarise(scans);
+  return (rows.empty() ? std::string("-") : mean_sd(s.mean, s.sd)) + ", found " +
+         std::to_string(found) + "/" + std::to_string(rows.size());
+}
+
+// " p = ... (n = ...), +d.d |": the baseline against `other` on the starts both ran.
+std::string wilcoxon_cell(const std::vector<TrialRecord>& records, const std::string& map,
+                          const std::string& baseline, const std::string& other) {
+  std::vector<double> x, y;
+  for (const TrialRecord* b : select(records, map, baseline)) {
+    for (const TrialRecord* o : select(records, map, other)) {
+      if (o->start == b->start) {
+        x.push_back(b->scans_table2);
+        y.push_back(o->scans_table2);
+      }
+    }
+  }
+  if (x.empty()) return " - |";
+  const SignedRankTest t = wilcoxon_signed_rank(x, y);
+  double diff = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) diff += x[i] - y[i];
+  char text[96];
+  std::snprintf(text, sizeof text, " p = %.3g (n = %d), %+.1f |", t.p, t.n,
+                diff / static_cast<double>(x.size()));
+  return text;
+}
+
+}  // namespace
+
 std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& records) {
   const auto paper = read_paper_table(config.paper_table);
   const std::vector<std::string> maps = map_names(records);
@@ -563,43 +620,26 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
         "scan 1, and a trial that does not find the tunnel or manhole (in c_max scans, or "
         "ending early with no candidate left) is recorded as c_max. Ours over the starts of "
         "each map (the same starts for every strategy); the paper's in the row below each strategy "
-        "it "
-        "ran, N/A on the maps it did not run it on. Seed "
+        "it ran, N/A on the maps it did not run it on. Seed "
      << config.seed << ", " << records.size() << " trials.\n\n";
-  md << "| strategy |";
+  std::vector<std::string> columns;
   for (const std::string& m : maps) {
-    const auto rows = select(records, m, records.front().variant);
-    const std::string letter = rows.empty() ? "" : rows.front()->paper_map;
-    md << ' ' << (letter.empty() ? "" : letter + ": ") << m << " |";
+    const std::string letter = paper_letter(records, m, records.front().variant);
+    columns.push_back((letter.empty() ? "" : letter + ": ") + m);
   }
-  md << "\n|---|";
-  for (std::size_t i = 0; i < maps.size(); ++i) md << "---|";
-  md << '\n';
+  table_head(md, "strategy", columns);
   for (const Variant& v : config.variants) {
     md << "| " << v.name << " |";
-    for (const std::string& m : maps) {
-      const auto rows = select(records, m, v.name);
-      std::vector<double> scans;
-      int found = 0;
-      for (const TrialRecord* r : rows) {
-        scans.push_back(r->scans_table2);
-        found += r->end == exploration::TrialEnd::kFound;
-      }
-      const Summary s = summarise(scans);
-      md << ' ' << (rows.empty() ? std::string("-") : mean_sd(s.mean, s.sd)) << ", found " << found
-         << "/" << rows.size() << " |";
-    }
+    for (const std::string& m : maps) md << ' ' << ours_cell(records, m, v.name) << " |";
+    md << '\n';
     // The paper's row, for the strategies it ran (N/A on the maps it did not run them on).
     std::vector<std::string> cells;
     bool any = false;
     for (const std::string& m : maps) {
-      const auto rows = select(records, m, v.name);
-      const std::string letter = rows.empty() ? "" : rows.front()->paper_map;
-      const auto it = paper.find({v.name, letter});
+      const auto it = paper.find({v.name, paper_letter(records, m, v.name)});
       any = any || it != paper.end();
       cells.push_back(it == paper.end() ? "N/A" : mean_sd(it->second.mean, it->second.sd));
     }
-    md << '\n';
     if (any) {
       md << "| " << v.name << " (paper) |";
       for (const std::string& cell : cells) md << ' ' << cell << " |";
@@ -610,42 +650,73 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
      << " against each other strategy on the same starts (exact p; n: starts whose counts "
         "differ; mean difference "
      << config.baseline << " - other, negative when " << config.baseline << " needs fewer):\n\n";
-  md << "| against |";
-  for (const std::string& m : maps) md << ' ' << m << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < maps.size(); ++i) md << "---|";
-  md << '\n';
+  table_head(md, "against", maps);
   for (const Variant& v : config.variants) {
     if (v.name == config.baseline) continue;
     md << "| " << v.name << " |";
-    for (const std::string& m : maps) {
-      const auto base = select(records, m, config.baseline);
-      const auto other = select(records, m, v.name);
-      std::vector<double> x, y;
-      for (const TrialRecord* b : base) {
-        for (const TrialRecord* o : other) {
-          if (o->start == b->start) {
-            x.push_back(b->scans_table2);
-            y.push_back(o->scans_table2);
-          }
-        }
-      }
-      if (x.empty()) {
-        md << " - |";
-        continue;
-      }
-      const SignedRankTest t = wilcoxon_signed_rank(x, y);
-      double diff = 0.0;
-      for (std::size_t i = 0; i < x.size(); ++i) diff += x[i] - y[i];
-      char text[96];
-      std::snprintf(text, sizeof text, " p = %.3g (n = %d), %+.1f |", t.p, t.n,
-                    diff / static_cast<double>(x.size()));
-      md << text;
-    }
+    for (const std::string& m : maps) md << wilcoxon_cell(records, m, config.baseline, v.name);
     md << '\n';
   }
   return md.str();
 }
+
+namespace {
+
+// This shard's trials in the canonical order (maps, starts, variants), less those a resumed run
+// finished; `in_shard` counts them all.
+std::vector<TrialTask> shard_tasks(const RunConfig& config, const RunOptions& options,
+                                   const Scenarios& scenarios, int* in_shard) {
+  std::vector<TrialTask> tasks;
+  int index = 0;
+  *in_shard = 0;
+  for (std::size_t m = 0; m < config.maps.size(); ++m) {
+    for (int k = 0; k < scenarios.starts(m); ++k) {
+      for (std::size_t v = 0; v < config.variants.size(); ++v, ++index) {
+        if (index % options.shards != options.shard) continue;
+        ++*in_shard;
+        const std::string folder =
+            trial_dir(options.out_dir, scenarios.base(m).scenario.name, config.variants[v].name, k);
+        if (options.resume && fs::exists(folder + "/record.csv")) continue;
+        tasks.push_back({index, static_cast<int>(m), k, static_cast<int>(v)});
+      }
+    }
+  }
+  return tasks;
+}
+
+// The run's manifest, written last: a folder with run.yaml holds a finished run.
+std::string run_yaml(const RunConfig& config, const RunOptions& options, int in_shard, int run_now,
+                     int threads, const std::string& started, double wall_s) {
+  YamlWriter out;
+  out.comment("How this run was made; written last: a folder with run.yaml holds a finished run");
+  out.begin_map().key("run").begin_map();
+  out.key("name").value(config.name).key("config").value(config.source);
+  out.key("seed").value(std::to_string(config.seed));
+  out.key("shard").value(std::to_string(options.shard) + "/" + std::to_string(options.shards));
+  out.key("trials_in_shard").value(in_shard);
+  out.key("trials_run_now").value(run_now);
+  out.key("threads").value(threads);
+  out.key("commit").value(git_commit(config.source));
+  out.key("host").value(host_name()).key("cpu").value(cpu_model());
+  out.key("cores").value(static_cast<int>(std::thread::hardware_concurrency()));
+  out.key("libraries").begin_map();
+  for (const auto& [name, version] : library_versions()) out.key(name).value(version);
+  out.end_map();
+  // The inputs as read, so the run can be read without the tree at its commit.
+  out.key("config_as_run").literal(config.text);
+  out.key("scenarios_as_run").begin_map();
+  for (const MapEntry& map : config.maps) {
+    out.key(map.scenario_file).literal(read_text_file(map.scenario_file, "scenario"));
+  }
+  out.end_map();
+  out.key("started_utc").value(started);
+  out.key("wall_time_s").value(wall_s);
+  out.key("peak_memory_mib").value(peak_memory_mib());
+  out.end_map().end_map();
+  return out.str();
+}
+
+}  // namespace
 
 void run_experiment(const RunConfig& config, const RunOptions& options) {
   if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards) {
@@ -658,21 +729,9 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
   const int threads = worker_count(options.threads);
   const Scenarios scenarios(config);
   const auto starts = start_poses(config, scenarios, dir, threads);
+  int in_shard = 0;
+  const std::vector<TrialTask> tasks = shard_tasks(config, options, scenarios, &in_shard);
 
-  std::vector<TrialTask> tasks;
-  int index = 0, total = 0;
-  for (std::size_t m = 0; m < config.maps.size(); ++m) {
-    for (int k = 0; k < scenarios.starts(m); ++k) {
-      for (std::size_t v = 0; v < config.variants.size(); ++v, ++index) {
-        if (index % options.shards != options.shard) continue;
-        ++total;
-        const std::string folder =
-            trial_dir(dir, scenarios.base(m).scenario.name, config.variants[v].name, k);
-        if (options.resume && fs::exists(folder + "/record.csv")) continue;
-        tasks.push_back({index, static_cast<int>(m), k, static_cast<int>(v)});
-      }
-    }
-  }
   Progress progress(static_cast<int>(tasks.size()), options.quiet);
   // One workspace per thread and arm, built on first use.
   std::vector<std::map<const LoadedScenario*, std::unique_ptr<TrialWorkspace>>> workspaces(
@@ -683,8 +742,7 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
     const Variant& variant = config.variants[static_cast<std::size_t>(task.variant)];
     const LoadedScenario& loaded =
         scenarios.arm(static_cast<std::size_t>(task.map), static_cast<std::size_t>(task.variant));
-    auto& mine = workspaces[static_cast<std::size_t>(worker)];
-    auto& workspace = mine[&loaded];
+    auto& workspace = workspaces[static_cast<std::size_t>(worker)][&loaded];
     if (!workspace) workspace = std::make_unique<TrialWorkspace>(loaded, 1);
     progress.started();
     const std::string folder = trial_dir(dir, loaded.scenario.name, variant.name, task.start);
@@ -706,33 +764,9 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
   });
 
   write_tables(config, dir);
-  YamlWriter out;
-  out.comment("How this run was made; written last: a folder with run.yaml holds a finished run");
-  out.begin_map().key("run").begin_map();
-  out.key("name").value(config.name).key("config").value(config.source);
-  out.key("seed").value(std::to_string(config.seed));
-  out.key("shard").value(std::to_string(options.shard) + "/" + std::to_string(options.shards));
-  out.key("trials_in_shard").value(total);
-  out.key("trials_run_now").value(static_cast<int>(tasks.size()));
-  out.key("threads").value(threads);
-  out.key("commit").value(git_commit(config.source));
-  out.key("host").value(host_name()).key("cpu").value(cpu_model());
-  out.key("cores").value(static_cast<int>(std::thread::hardware_concurrency()));
-  out.key("libraries").begin_map();
-  for (const auto& [name, version] : library_versions()) out.key(name).value(version);
-  out.end_map();
-  // The inputs as read, so the run can be read without the tree at its commit.
-  out.key("config_as_run").literal(config.text);
-  out.key("scenarios_as_run").begin_map();
-  for (const MapEntry& map : config.maps) {
-    out.key(map.scenario_file).literal(read_text_file(map.scenario_file, "scenario"));
-  }
-  out.end_map();
-  out.key("started_utc").value(started);
-  out.key("wall_time_s").value(wall.seconds());
-  out.key("peak_memory_mib").value(peak_memory_mib());
-  out.end_map().end_map();
-  write_text_file(dir + "/run.yaml", out.str());
+  write_text_file(dir + "/run.yaml",
+                  run_yaml(config, options, in_shard, static_cast<int>(tasks.size()), threads,
+                           started, wall.seconds()));
 }
 
 void merge_runs(const std::vector<std::string>& dirs, const std::string& out_dir) {

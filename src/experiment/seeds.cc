@@ -4,16 +4,16 @@
 
 namespace sfnn::experiment {
 
-const char* to_string(Stream stream) {
-  switch (stream) {
-    case Stream::kSensorNoise: return "sensor_noise";
-    case Stream::kViewSample: return "view_sample";
-    case Stream::kStartPose: return "start_pose";
-    case Stream::kStrategy: return "strategy";
-    case Stream::kEncoder: return "encoder";
-  }
-  return "?";
+const NameTable<Stream>& streams() {
+  static const NameTable<Stream> kNames = {{"sensor_noise", Stream::kSensorNoise},
+                                           {"view_sample", Stream::kViewSample},
+                                           {"start_pose", Stream::kStartPose},
+                                           {"strategy", Stream::kStrategy},
+                                           {"encoder", Stream::kEncoder}};
+  return kNames;
 }
+
+const char* to_string(Stream stream) { return name_of(streams(), stream).c_str(); }
 
 std::uint64_t stream_seed(std::uint64_t run_seed, Stream stream, const StreamKey& key) {
   const std::uint64_t named =

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/name_table.h"
+
 namespace sfnn::experiment {
 
 enum class Stream {
@@ -17,6 +19,7 @@ enum class Stream {
   kStrategy,     // a strategy's own draws (RAND's choices)
   kEncoder,      // joint-encoder error of an executed move
 };
+const NameTable<Stream>& streams();
 const char* to_string(Stream stream);
 
 // What a stream belongs to: a scene, and within it a sweep's view, or a trial (base, start pose,

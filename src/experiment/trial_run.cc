@@ -31,19 +31,16 @@ std::string scan_name(int scan) {
   return text;
 }
 
-const char* tunnel_status(const detection::FrameDetection& found) {
-  return found.tunnel.found() ? "found" : "none";
-}
-
 }  // namespace
 
+const NameTable<Snapshots>& snapshot_choices() {
+  static const NameTable<Snapshots> kNames = {
+      {"none", Snapshots::kNone}, {"last", Snapshots::kLast}, {"all", Snapshots::kAll}};
+  return kNames;
+}
+
 const char* to_string(Snapshots snapshots) {
-  switch (snapshots) {
-    case Snapshots::kNone: return "none";
-    case Snapshots::kLast: return "last";
-    case Snapshots::kAll: return "all";
-  }
-  return "?";
+  return name_of(snapshot_choices(), snapshots).c_str();
 }
 
 int TrialRun::collisions() const {
@@ -71,6 +68,82 @@ TrialRun run_trial(const LoadedScenario& loaded, const std::string& strategy, in
   return run_trial(loaded, workspace, strategy, start, q_start, run_seed, options);
 }
 
+namespace {
+
+// The pictures a trial writes as it goes: each scan's depth and planes (keep_scans), the
+// third-person snapshots of every scan (all) or of the last one (last, kept until the trial
+// ends), and their filmstrip.
+class TrialPictures {
+ public:
+  TrialPictures(const LoadedScenario& loaded, TrialWorkspace& workspace,
+                const SimulatedWorld& world, const TrialRunOptions& options)
+      : loaded_(loaded), workspace_(workspace), world_(world), options_(options) {
+    if (options.keep_scans || options.snapshots != Snapshots::kNone)
+      ensure_directory(options.out_dir);
+  }
+
+  void on_scan(int scan, const sensor::Scan& measured, const perception::PlaneFrame& frame,
+               const detection::FrameDetection& found) {
+    if (options_.keep_scans) {
+      const std::string base = path_in(options_.out_dir, scan_name(scan));
+      const auto& k = measured.image.intrinsics;
+      render::write_depth_png(measured.image, base + "_depth.png");
+      render::write_depth_preview_png(measured.image, k.min_range, k.max_range,
+                                      base + "_depth_preview.png");
+      write_planes_png(measured.image, frame, found, base + "_planes.png");
+    }
+    if (options_.snapshots == Snapshots::kAll)
+      film_.push_back(snapshot(scan, measured, frame, found));
+    if (options_.snapshots == Snapshots::kLast) last_ = snapshot(scan, measured, frame, found);
+  }
+
+  // The snapshots as PNGs, captioned with the trial, and the filmstrip of them.
+  void finish(const TrialRun& run) {
+    if (last_) film_.push_back(std::move(*last_));
+    for (std::size_t i = 0; i < film_.size(); ++i) {
+      const int scan =
+          options_.snapshots == Snapshots::kLast ? run.result.scans - 1 : static_cast<int>(i);
+      render::write_rgb_png(
+          film_[i].snapshot, film_[i].snapshot_width, film_[i].snapshot_height,
+          {run.scenario + " " + run.variant + " start " + std::to_string(run.start),
+           film_[i].caption},
+          path_in(options_.out_dir, "snapshot_" + scan_name(scan).substr(5) + ".png"));
+    }
+    if (!film_.empty()) {
+      const auto& k = loaded_.intrinsics;
+      render::write_filmstrip_png(film_, k.min_range, k.max_range, 320,
+                                  path_in(options_.out_dir, "filmstrip.png"));
+    }
+  }
+
+ private:
+  render::FilmstripFrame snapshot(int scan, const sensor::Scan& measured,
+                                  const perception::PlaneFrame& frame,
+                                  const detection::FrameDetection& found) const {
+    render::FilmstripFrame f;
+    f.snapshot = render_trial_snapshot(loaded_, workspace_.caster, world_.executed(),
+                                       measured.image, frame, found);
+    f.snapshot_width = snapshot_k_.width;
+    f.snapshot_height = snapshot_k_.height;
+    f.depth = measured.image;
+    f.caption = "scan " + std::to_string(scan + 1) + ": tunnel " +
+                detection::to_string(found.tunnel.status) + ", manhole " +
+                detection::to_string(found.manhole.status) + ", " +
+                std::to_string(frame.planes.size()) + " planes";
+    return f;
+  }
+
+  const LoadedScenario& loaded_;
+  TrialWorkspace& workspace_;
+  const SimulatedWorld& world_;
+  const TrialRunOptions& options_;
+  const sensor::Intrinsics snapshot_k_ = snapshot_intrinsics();
+  std::vector<render::FilmstripFrame> film_;
+  std::optional<render::FilmstripFrame> last_;
+};
+
+}  // namespace
+
 TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
                    const std::string& strategy, int start, const robot::JointVector& q_start,
                    std::uint64_t run_seed, const TrialRunOptions& options) {
@@ -78,40 +151,10 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
   if (!options.out_dir.empty()) prepare_trial_folder(options.out_dir);
   SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, label, start, run_seed,
                        options.threads);
-  // Snapshots: every scan's (all) or the last one's (last, kept until the trial ends).
-  std::vector<render::FilmstripFrame> film;
-  std::optional<render::FilmstripFrame> last;
-  const sensor::Intrinsics snapshot_k = snapshot_intrinsics();
-  const auto snapshot = [&](int scan, const sensor::Scan& measured,
-                            const perception::PlaneFrame& frame,
-                            const detection::FrameDetection& found) {
-    render::FilmstripFrame f;
-    f.snapshot = render_trial_snapshot(loaded, workspace.caster, world.executed(), measured.image,
-                                       frame, found);
-    f.snapshot_width = snapshot_k.width;
-    f.snapshot_height = snapshot_k.height;
-    f.depth = measured.image;
-    f.caption = "scan " + std::to_string(scan + 1) + ": tunnel " +
-                (found.tunnel.found() ? "found" : "none") + ", manhole " +
-                detection::to_string(found.manhole.status) + ", " +
-                std::to_string(frame.planes.size()) + " planes";
-    return f;
-  };
-  if (options.keep_scans || options.snapshots != Snapshots::kNone)
-    ensure_directory(options.out_dir);
+  TrialPictures pictures(loaded, workspace, world, options);
   world.on_scan = [&](int scan, const sensor::Scan& /*ideal*/, const sensor::Scan& measured,
                       const perception::PlaneFrame& frame, const detection::FrameDetection& found) {
-    if (options.keep_scans) {
-      const std::string base = path_in(options.out_dir, scan_name(scan));
-      const auto& k = measured.image.intrinsics;
-      render::write_depth_png(measured.image, base + "_depth.png");
-      render::write_depth_preview_png(measured.image, k.min_range, k.max_range,
-                                      base + "_depth_preview.png");
-      write_planes_png(measured.image, frame, found, base + "_planes.png");
-    }
-    if (options.snapshots == Snapshots::kAll)
-      film.push_back(snapshot(scan, measured, frame, found));
-    if (options.snapshots == Snapshots::kLast) last = snapshot(scan, measured, frame, found);
+    pictures.on_scan(scan, measured, frame, found);
   };
   exploration::TrialSetup setup =
       trial_setup(loaded, strategy, start, q_start, run_seed, options.threads);
@@ -134,20 +177,7 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
     ensure_directory(options.out_dir);
     write_text_file(path_in(options.out_dir, "map.ply"), map->ply(true));
   }
-  if (last) film.push_back(std::move(*last));
-  for (std::size_t i = 0; i < film.size(); ++i) {
-    const int scan =
-        options.snapshots == Snapshots::kLast ? run.result.scans - 1 : static_cast<int>(i);
-    render::write_rgb_png(
-        film[i].snapshot, film[i].snapshot_width, film[i].snapshot_height,
-        {run.scenario + " " + label + " start " + std::to_string(start), film[i].caption},
-        path_in(options.out_dir, "snapshot_" + scan_name(scan).substr(5) + ".png"));
-  }
-  if (!film.empty()) {
-    const auto& k = loaded.intrinsics;
-    render::write_filmstrip_png(film, k.min_range, k.max_range, 320,
-                                path_in(options.out_dir, "filmstrip.png"));
-  }
+  pictures.finish(run);
   return run;
 }
 
@@ -172,7 +202,7 @@ std::string steps_csv(const TrialRun& run) {
         << format_significant(f.y()) << ',' << format_significant(f.z()) << ','
         << format_significant(s.score) << ',' << s.backtracked;
     for (const int n : s.verdicts) csv << ',' << n;
-    csv << ',' << s.planes << ',' << tunnel_status(s.found) << ','
+    csv << ',' << s.planes << ',' << detection::to_string(s.found.tunnel.status) << ','
         << detection::to_string(s.found.manhole.status) << ',' << s.manhole_centre.has_value();
     const MoveAudit* move = nullptr;
     for (const MoveAudit& m : run.moves) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.h"
 #include "experiment/scenario.h"
 #include "experiment/simulated_world.h"
 #include "exploration/trial.h"
@@ -20,6 +21,7 @@ namespace sfnn::experiment {
 
 // Which steps of a trial get a snapshot (a third-person picture) and the trial a filmstrip.
 enum class Snapshots { kNone, kLast, kAll };
+const NameTable<Snapshots>& snapshot_choices();
 const char* to_string(Snapshots snapshots);
 
 struct TrialRunOptions {

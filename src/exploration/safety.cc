@@ -6,19 +6,19 @@
 
 namespace sfnn::exploration {
 
-const char* to_string(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kChosen: return "chosen";
-    case Verdict::kSafe: return "safe";
-    case Verdict::kJointLimit: return "joint_limit";
-    case Verdict::kVisited: return "visited";
-    case Verdict::kSelfCollision: return "self_collision";
-    case Verdict::kObstacle: return "obstacle";
-    case Verdict::kUnknown: return "unknown";
-    case Verdict::kSweptMotion: return "swept_motion";
-  }
-  return "?";
+const NameTable<Verdict>& verdicts() {
+  static const NameTable<Verdict> kNames = {{"chosen", Verdict::kChosen},
+                                            {"safe", Verdict::kSafe},
+                                            {"joint_limit", Verdict::kJointLimit},
+                                            {"visited", Verdict::kVisited},
+                                            {"self_collision", Verdict::kSelfCollision},
+                                            {"obstacle", Verdict::kObstacle},
+                                            {"unknown", Verdict::kUnknown},
+                                            {"swept_motion", Verdict::kSweptMotion}};
+  return kNames;
 }
+
+const char* to_string(Verdict verdict) { return name_of(verdicts(), verdict).c_str(); }
 
 SafetyCheck::SafetyCheck(const robot::RobotModel& model, const Pose& X_WB,
                          const SafetyParams& params, double cell_size)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.h"
 #include "exploration/exploration_params.h"
 #include "mapping/occupancy_map.h"
 #include "robot/ellipsoids.h"
@@ -27,6 +28,7 @@ enum class Verdict {
   kSweptMotion,    // safe at its end, not along the motion there
 };
 constexpr int kVerdicts = 8;
+const NameTable<Verdict>& verdicts();
 const char* to_string(Verdict verdict);
 
 class SafetyCheck {

@@ -18,14 +18,14 @@ float log_odds_of(double p) { return static_cast<float>(std::log(p / (1.0 - p)))
 
 }  // namespace
 
-const char* to_string(CellState state) {
-  switch (state) {
-    case CellState::kUnknown: return "unknown";
-    case CellState::kFree: return "free";
-    case CellState::kOccupied: return "occupied";
-  }
-  return "?";
+const NameTable<CellState>& cell_states() {
+  static const NameTable<CellState> kNames = {{"unknown", CellState::kUnknown},
+                                              {"free", CellState::kFree},
+                                              {"occupied", CellState::kOccupied}};
+  return kNames;
 }
+
+const char* to_string(CellState state) { return name_of(cell_states(), state).c_str(); }
 
 std::string MapParams::check() const {
   if (!(resolution >= 0.002 && resolution <= 1.0)) return "resolution must be 0.002 to 1 m";

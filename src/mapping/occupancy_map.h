@@ -25,12 +25,14 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/name_table.h"
 #include "core/types.h"
 #include "sensor/scan.h"
 
 namespace sfnn::mapping {
 
 enum class CellState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+const NameTable<CellState>& cell_states();
 const char* to_string(CellState state);
 
 struct MapParams {

@@ -348,7 +348,8 @@ std::string UrdfRobot::where_link(const std::string& link_name) const {
 namespace {
 
 // urdfdom's model of the file, or DataError with the reason urdfdom printed.
-urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const std::string& source) {
+urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml,
+                                                 const std::string& source) {
   urdf::ModelInterfaceSharedPtr model;
   CapturingOutput output;
   {

@@ -7,7 +7,9 @@
 
 #include <filesystem>
 
+#include "experiment/trial_run.h"
 #include "support/error_matchers.h"
+#include "support/name_tables.h"
 #include "support/test_support.h"
 
 namespace sfnn::experiment {
@@ -31,6 +33,11 @@ RunOptions options(const std::string& out, int threads) {
   o.threads = threads;
   o.quiet = true;
   return o;
+}
+
+TEST(TrialRun, SnapshotChoicesBothWays) {
+  test::expect_two_way_names(snapshot_choices(), Snapshots::kAll,
+                             [](Snapshots s) { return to_string(s); });
 }
 
 TEST(Runner, TrialsAreTheSameBytesForAnyThreadCountAndShardSplit) {

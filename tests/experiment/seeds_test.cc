@@ -4,8 +4,14 @@
 
 #include <set>
 
+#include "support/name_tables.h"
+
 namespace sfnn::experiment {
 namespace {
+
+TEST(Seeds, StreamNamesBothWays) {
+  test::expect_two_way_names(streams(), Stream::kEncoder, [](Stream s) { return to_string(s); });
+}
 
 TEST(Seeds, EveryPartOfTheKeyGivesItsOwnStream) {
   const std::uint64_t run = 7;

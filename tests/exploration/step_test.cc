@@ -7,6 +7,7 @@
 #include "exploration/step.h"
 #include "robot/ellipsoids.h"
 #include "robot/kinematics.h"
+#include "support/name_tables.h"
 #include "support/test_support.h"
 
 namespace sfnn::exploration {
@@ -51,6 +52,11 @@ struct Harness {
 };
 
 robot::JointVector deg(std::vector<double> d) { return robot::q_from_degrees(d); }
+
+TEST(Safety, VerdictNamesBothWays) {
+  test::expect_two_way_names(verdicts(), Verdict::kSweptMotion,
+                             [](Verdict v) { return to_string(v); });
+}
 
 TEST(Step, FourteenNeighboursInJointOrderPlusBeforeMinus) {
   Harness h(deg({0, 0, 0, 45, 50, 0, 0}));

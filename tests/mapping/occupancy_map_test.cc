@@ -8,6 +8,7 @@
 #include "sensor/noise.h"
 #include "sensor/ray_caster.h"
 #include "support/error_matchers.h"
+#include "support/name_tables.h"
 #include "support/test_support.h"
 #include "world/scene.h"
 
@@ -30,6 +31,11 @@ OccupancyMap row_map() {
   params.margin = 0.0;
   params.ray_stride = 1;
   return OccupancyMap(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(2.0, 0.1, 0.1)), params);
+}
+
+TEST(OccupancyMap, CellStateNamesBothWays) {
+  test::expect_two_way_names(cell_states(), CellState::kOccupied,
+                             [](CellState s) { return to_string(s); });
 }
 
 TEST(OccupancyMap, AReadingFreesTheCellsBeforeItAndOccupiesItsOwn) {

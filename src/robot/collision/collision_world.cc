@@ -85,14 +85,13 @@ bool on_steel_of(const world::GtPlane& plane, const Vec3& p, const world::Ground
 
 }  // namespace
 
-const char* to_string(Measure measure) {
-  switch (measure) {
-    case Measure::kMesh: return "mesh";
-    case Measure::kPlane: return "plane";
-    case Measure::kWall: return "wall";
-  }
-  return "?";
+const NameTable<Measure>& measures() {
+  static const NameTable<Measure> kNames = {
+      {"mesh", Measure::kMesh}, {"plane", Measure::kPlane}, {"wall", Measure::kWall}};
+  return kNames;
 }
+
+const char* to_string(Measure measure) { return name_of(measures(), measure).c_str(); }
 
 std::vector<int> CollisionReport::links_in_contact() const {
   std::vector<int> links;

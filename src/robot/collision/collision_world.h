@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.h"
 #include "core/types.h"
 #include "robot/robot_model.h"
 #include "world/ground_truth.h"
@@ -40,6 +41,7 @@ enum class Measure {
   kWall,   // exactly, against the inner face of a tunnel wall plate (world::TunnelWalls): this
            // also finds a link that lies wholly beyond a wall, which touches no triangle
 };
+const NameTable<Measure>& measures();
 const char* to_string(Measure measure);
 
 // Two bodies near each other.

@@ -6,6 +6,7 @@
 #include "core/random.h"
 #include "robot/ellipsoids.h"
 #include "robot/kinematics.h"
+#include "support/name_tables.h"
 #include "world/mesh.h"
 #include "world/scene.h"
 
@@ -27,6 +28,11 @@ const Proximity* find_pair(const CollisionReport& report, int a, int b) {
     if (p.link_a == a && p.link_b == b) return &p;
   }
   return nullptr;
+}
+
+TEST(CollisionWorld, MeasureNamesBothWays) {
+  sfnn::test::expect_two_way_names(measures(), Measure::kWall,
+                                   [](Measure m) { return to_string(m); });
 }
 
 TEST(CollisionWorld, PairsLeaveOutAdjacentLinksAndTheAttachedBase) {
