@@ -57,27 +57,8 @@ struct RobotArgs {
   RobotOptions robot;
 };
 
-void run_robot(const RobotArgs& args) {
-  const robot::RobotModel model = args.robot.load_model();
-  std::optional<world::Scene> scene;
-  if (!args.scene_file.empty()) scene = world::load_scene(args.scene_file);
-  const world::Scene* scene_ptr = scene ? &*scene : nullptr;
-  const world::BaseSite* site = args.robot.base_site(scene_ptr);
-  const Pose X_WB = args.robot.base_pose(scene_ptr);
-  const robot::JointVector q = args.robot.q(model);
-
-  YamlWriter out;
-  out.begin_map();
-  out.key("robot").value(model.name());
-  out.key("urdf").value(model.source());
-  out.key("config").value(args.robot.config.empty() ? robot::default_config_path(model.source())
-                                                    : args.robot.config);
-  out.key("scene").value(scene ? scene->name : std::string("none (base at the world origin)"));
-  if (site) out.key("base").value(site->name);
-  std::vector<double> q_deg;
-  for (double degrees : robot::q_to_degrees(q)) q_deg.push_back(tidy(degrees));
-  out.key("q_deg").numbers(q_deg);
-
+void write_link_frames(YamlWriter& out, const robot::RobotModel& model, const Pose& X_WB,
+                       const robot::JointVector& q) {
   out.key("links").comment("X_WL: origin in m, roll-pitch-yaw in deg (URDF: Rz Ry Rx)");
   out.begin_map();
   const std::vector<Pose> X_WL = robot::link_poses(model, X_WB, q);
@@ -87,7 +68,10 @@ void run_robot(const RobotArgs& args) {
     out.end_map();
   }
   out.end_map();
+}
 
+void write_cameras(YamlWriter& out, const robot::RobotModel& model, const Pose& X_WB,
+                   const robot::JointVector& q) {
   out.key("cameras").comment("X_WC (eq. 2): p_c the centre, n_c the viewing direction");
   out.begin_map();
   for (const auto& [label, camera, frame] :
@@ -109,26 +93,55 @@ void run_robot(const RobotArgs& args) {
     out.end_map();
   }
   out.end_map();
+}
 
-  robot::CollisionWorld collision = scene ? robot::CollisionWorld(model, scene->mesh, scene->truth)
-                                          : robot::CollisionWorld(model);
-  const robot::CollisionReport report = collision.check(X_WB, q);
+void write_collision(YamlWriter& out, const robot::CollisionWorld& collision,
+                     const robot::CollisionReport& report, const robot::RobotModel& model,
+                     const world::Scene* scene) {
   out.key("collision").begin_map();
   out.key("checked").value(std::string(scene ? "robot against the scene and its own links"
                                              : "robot's own links (no scene)"));
   out.key("range_m").value(collision.options().distance_range);
   if (const robot::Proximity* nearest = report.closest()) {
     out.key("min_distance_m").value(tidy(report.min_distance));
-    out.key("nearest").value(robot::describe(*nearest, model, part_name(scene_ptr, *nearest)));
+    out.key("nearest").value(robot::describe(*nearest, model, part_name(scene, *nearest)));
   } else {
     out.key("min_distance_m").value(std::string("beyond range"));
   }
   out.key("contacts").begin_list();
   for (const robot::Proximity& contact : report.contacts) {
-    out.value(robot::describe(contact, model, part_name(scene_ptr, contact)));
+    out.value(robot::describe(contact, model, part_name(scene, contact)));
   }
   out.end_list();
   out.end_map();
+}
+
+void run_robot(const RobotArgs& args) {
+  const robot::RobotModel model = args.robot.load_model();
+  std::optional<world::Scene> scene;
+  if (!args.scene_file.empty()) scene = world::load_scene(args.scene_file);
+  const world::Scene* scene_ptr = scene ? &*scene : nullptr;
+  const world::BaseSite* site = args.robot.base_site(scene_ptr);
+  const Pose X_WB = args.robot.base_pose(scene_ptr);
+  const robot::JointVector q = args.robot.q(model);
+
+  YamlWriter out;
+  out.begin_map();
+  out.key("robot").value(model.name());
+  out.key("urdf").value(model.source());
+  out.key("config").value(args.robot.config.empty() ? robot::default_config_path(model.source())
+                                                    : args.robot.config);
+  out.key("scene").value(scene ? scene->name : std::string("none (base at the world origin)"));
+  if (site) out.key("base").value(site->name);
+  std::vector<double> q_deg;
+  for (double degrees : robot::q_to_degrees(q)) q_deg.push_back(tidy(degrees));
+  out.key("q_deg").numbers(q_deg);
+  write_link_frames(out, model, X_WB, q);
+  write_cameras(out, model, X_WB, q);
+  robot::CollisionWorld collision = scene ? robot::CollisionWorld(model, scene->mesh, scene->truth)
+                                          : robot::CollisionWorld(model);
+  const robot::CollisionReport report = collision.check(X_WB, q);
+  write_collision(out, collision, report, model, scene_ptr);
   out.end_map();
 
   std::fputs(out.str().c_str(), stdout);

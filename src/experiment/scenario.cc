@@ -175,6 +175,93 @@ std::string part_name(const world::GroundTruth& truth, int id) {
   return part ? part->name : "#" + std::to_string(id);
 }
 
+// A link no joint moves touches the steel in every pose: the base is in the wrong place.
+void check_stationary_links_clear(const LoadedScenario& loaded, robot::CollisionWorld& audit,
+                                  const std::vector<bool>& stationary) {
+  const robot::RobotModel& model = loaded.model;
+  const robot::CollisionReport at_default = audit.check(loaded.X_WB, model.default_q());
+  for (const robot::Proximity& p : at_default.contacts) {
+    if (p.link_b == robot::Proximity::kScene && stationary[static_cast<std::size_t>(p.link_a)]) {
+      throw DataError(loaded.scenario.source + ": base '" + loaded.scenario.base + "': link '" +
+                      model.links()[static_cast<std::size_t>(p.link_a)].name +
+                      "' (which no joint moves) touches scene part '" +
+                      part_name(loaded.scene.truth, p.part) + "' in every pose (" +
+                      format_double(p.distance) + " m): move the base");
+    }
+  }
+}
+
+// Uniform draws in the joint limits, in whole degrees, kept when the moving links keep the
+// clearance, the camera is inside the tunnel, and the start scan does not already show the
+// feature the scenario stops on.
+class StartDraws {
+ public:
+  StartDraws(const LoadedScenario& loaded, robot::CollisionWorld& audit,
+             const std::vector<bool>& stationary)
+      : loaded_(loaded),
+        sampler_(*loaded.scenario.sampler),
+        audit_(audit),
+        stationary_(stationary),
+        walls_(loaded.scene.truth),
+        view_(loaded.scene, loaded.intrinsics, ideal_, loaded.perception, loaded.detection, 1),
+        lower_(loaded.model.lower_limits()),
+        upper_(loaded.model.upper_limits()) {}
+
+  std::optional<robot::JointVector> try_one(Rng& rng) {
+    const robot::RobotModel& model = loaded_.model;
+    robot::JointVector q(model.dof());
+    for (int j = 0; j < model.dof(); ++j) q[j] = rng.uniform(lower_[j], upper_[j]);
+    // Whole degrees, as the visited database stores poses.
+    for (int j = 0; j < model.dof(); ++j) q[j] = deg_to_rad(std::round(rad_to_deg(q[j])));
+    if (!model.within_limits(q)) return std::nullopt;
+    if (moving_clearance(audit_.check(loaded_.X_WB, q)) < sampler_.clearance) {
+      ++refused_audit_;
+      return std::nullopt;
+    }
+    const Pose X_WC = robot::camera_pose(model, loaded_.X_WB, q);
+    if (!walls_.empty() && walls_.at(X_WC.translation()).depth < sampler_.camera_inside) {
+      ++refused_outside_;
+      return std::nullopt;
+    }
+    const ViewResult& r = view_.run(X_WC, 0);
+    const Scenario& s = loaded_.scenario;
+    if ((s.stop_on.tunnel && r.found.tunnel.found()) ||
+        (s.stop_on.manhole && r.found.manhole.found())) {
+      ++refused_found_;
+      return std::nullopt;
+    }
+    return q;
+  }
+
+  // Why draws were refused, for the message when none is kept.
+  std::string refusals() const {
+    return std::to_string(refused_audit_) + " nearer the steel than clearance " +
+           format_double(sampler_.clearance) + " m, " + std::to_string(refused_outside_) +
+           " with the camera outside the tunnel, " + std::to_string(refused_found_) +
+           " with the feature already in view";
+  }
+
+ private:
+  double moving_clearance(const robot::CollisionReport& r) const {
+    for (const robot::Proximity& p : r.near) {  // nearest first
+      if (p.link_b == robot::Proximity::kScene && stationary_[static_cast<std::size_t>(p.link_a)])
+        continue;
+      return p.distance;
+    }
+    return std::numeric_limits<double>::infinity();
+  }
+
+  const LoadedScenario& loaded_;
+  const StartSampler& sampler_;
+  robot::CollisionWorld& audit_;
+  const std::vector<bool>& stationary_;
+  const world::TunnelWalls walls_;
+  const sensor::NoNoise ideal_;
+  ViewPipeline view_;
+  const robot::JointVector lower_, upper_;
+  int refused_audit_ = 0, refused_outside_ = 0, refused_found_ = 0;
+};
+
 }  // namespace
 
 robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
@@ -186,71 +273,24 @@ robot::JointVector start_pose(const LoadedScenario& loaded, int index) {
   if (!s.sampler) return robot::q_from_degrees(s.start_poses_deg[static_cast<std::size_t>(index)]);
 
   const StartSampler& sampler = *s.sampler;
-  const robot::RobotModel& model = loaded.model;
-  Rng rng(stream_seed(s.seed, Stream::kStartPose,
-                      StreamKey(loaded.scene.name).trial(s.base, index, "")));
   robot::CollisionOptions options;
   options.distance_range = std::max(options.distance_range, 2 * sampler.clearance);
-  robot::CollisionWorld audit(model, loaded.scene.mesh, loaded.scene.truth, options);
-  const world::TunnelWalls walls(loaded.scene.truth);
-  const sensor::NoNoise ideal;
-  ViewPipeline view(loaded.scene, loaded.intrinsics, ideal, loaded.perception, loaded.detection, 1);
-  const robot::JointVector lower = model.lower_limits(), upper = model.upper_limits();
+  robot::CollisionWorld audit(loaded.model, loaded.scene.mesh, loaded.scene.truth, options);
   // A stationary link (the base turret, round about its yaw axis) is as near the steel in every
   // pose, where the base stands decides it: it must not touch, but the clearance is asked of the
   // links a pose moves.
-  const std::vector<bool> stationary = robot::stationary_ellipsoids(model);
-  const robot::CollisionReport at_default = audit.check(loaded.X_WB, model.default_q());
-  for (const robot::Proximity& p : at_default.contacts) {
-    if (p.link_b == robot::Proximity::kScene && stationary[static_cast<std::size_t>(p.link_a)]) {
-      throw DataError(s.source + ": base '" + s.base + "': link '" +
-                      model.links()[static_cast<std::size_t>(p.link_a)].name +
-                      "' (which no joint moves) touches scene part '" +
-                      part_name(loaded.scene.truth, p.part) + "' in every pose (" +
-                      format_double(p.distance) + " m): move the base");
-    }
-  }
-  const auto moving_clearance = [&stationary](const robot::CollisionReport& r) {
-    for (const robot::Proximity& p : r.near) {  // nearest first
-      if (p.link_b == robot::Proximity::kScene && stationary[static_cast<std::size_t>(p.link_a)])
-        continue;
-      return p.distance;
-    }
-    return std::numeric_limits<double>::infinity();
-  };
-  // Why draws were refused, for the message when none is kept.
-  int refused_audit = 0, refused_outside = 0, refused_found = 0;
+  const std::vector<bool> stationary = robot::stationary_ellipsoids(loaded.model);
+  check_stationary_links_clear(loaded, audit, stationary);
+  StartDraws draws(loaded, audit, stationary);
+  Rng rng(stream_seed(s.seed, Stream::kStartPose,
+                      StreamKey(loaded.scene.name).trial(s.base, index, "")));
   for (int draw = 0; draw < sampler.max_draws; ++draw) {
-    robot::JointVector q(model.dof());
-    for (int j = 0; j < model.dof(); ++j) q[j] = rng.uniform(lower[j], upper[j]);
-    // Whole degrees, as the visited database stores poses.
-    for (int j = 0; j < model.dof(); ++j) q[j] = deg_to_rad(std::round(rad_to_deg(q[j])));
-    if (!model.within_limits(q)) continue;
-    const robot::CollisionReport report = audit.check(loaded.X_WB, q);
-    if (moving_clearance(report) < sampler.clearance) {
-      ++refused_audit;
-      continue;
-    }
-    const Pose X_WC = robot::camera_pose(model, loaded.X_WB, q);
-    if (!walls.empty() && walls.at(X_WC.translation()).depth < sampler.camera_inside) {
-      ++refused_outside;
-      continue;
-    }
-    const ViewResult& r = view.run(X_WC, 0);
-    const bool found = (s.stop_on.tunnel && r.found.tunnel.found()) ||
-                       (s.stop_on.manhole && r.found.manhole.found());
-    if (found) {
-      ++refused_found;
-      continue;
-    }
-    return q;
+    const std::optional<robot::JointVector> q = draws.try_one(rng);
+    if (q) return *q;
   }
   throw DataError(s.source + ": start_sampler found no start pose " + std::to_string(index) +
-                  " in " + std::to_string(sampler.max_draws) + " draws (" +
-                  std::to_string(refused_audit) + " nearer the steel than clearance " +
-                  format_double(sampler.clearance) + " m, " + std::to_string(refused_outside) +
-                  " with the camera outside the tunnel, " + std::to_string(refused_found) +
-                  " with the feature already in view; the rest outside the joint limits)");
+                  " in " + std::to_string(sampler.max_draws) + " draws (" + draws.refusals() +
+                  "; the rest outside the joint limits)");
 }
 
 std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label, int start_index,

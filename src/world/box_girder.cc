@@ -265,6 +265,41 @@ void add_joint_rivets(const BoxGirderParams& p, const std::vector<Plate>& plates
   }
 }
 
+// The outline of a plate with an elliptical hole, in (y, z): for each direction from the hole's
+// centre, the point on the ellipse and the point on the plate's rectangular edge.
+struct HoleOutline {
+  std::vector<Vec2> ellipse;
+  std::vector<Vec2> boundary;
+};
+
+HoleOutline hole_outline(const Vec2& centre, double a, double b, const Vec2& lo, const Vec2& hi) {
+  // Directions from the hole centre: uniform samples plus the four plate corners, so that the
+  // strip between ellipse and rectangle has straight outer edges.
+  std::vector<double> angles;
+  for (int k = 0; k < kEllipseSegments; ++k) angles.push_back(2 * kPi * k / kEllipseSegments);
+  for (const double cy : {lo.x(), hi.x()}) {
+    for (const double cz : {lo.y(), hi.y()}) {
+      double angle = std::atan2(cz - centre.y(), cy - centre.x());
+      if (angle < 0) angle += 2 * kPi;
+      angles.push_back(angle);
+    }
+  }
+  std::sort(angles.begin(), angles.end());
+  HoleOutline outline;
+  for (const double angle : angles) {
+    const Vec2 d(std::cos(angle), std::sin(angle));
+    const double r_e = 1.0 / std::sqrt(d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b));
+    double r_b = std::numeric_limits<double>::infinity();
+    if (d.x() > 1e-12) r_b = std::min(r_b, (hi.x() - centre.x()) / d.x());
+    if (d.x() < -1e-12) r_b = std::min(r_b, (lo.x() - centre.x()) / d.x());
+    if (d.y() > 1e-12) r_b = std::min(r_b, (hi.y() - centre.y()) / d.y());
+    if (d.y() < -1e-12) r_b = std::min(r_b, (lo.y() - centre.y()) / d.y());
+    outline.ellipse.push_back(centre + r_e * d);
+    outline.boundary.push_back(centre + r_b * d);
+  }
+  return outline;
+}
+
 void add_manhole_plate(const BoxGirderParams& p, const BoxGirderParams::ManholePlate& m, int index,
                        MeshBuilder& builder, GroundTruth& truth) {
   const double e = kCornerOverlap;
@@ -272,31 +307,9 @@ void add_manhole_plate(const BoxGirderParams& p, const BoxGirderParams::ManholeP
   const double z_lo = -e, z_hi = p.height + e;
   const double yc = m.hole_offset.x(), zc = p.height / 2 + m.hole_offset.y();
   const double a = m.hole_width / 2, b = m.hole_height / 2;
-
-  // Directions from the hole centre: uniform samples plus the four plate corners, so that the
-  // strip between ellipse and rectangle has straight outer edges.
-  std::vector<double> angles;
-  for (int k = 0; k < kEllipseSegments; ++k) angles.push_back(2 * kPi * k / kEllipseSegments);
-  for (const double cy : {y_lo, y_hi}) {
-    for (const double cz : {z_lo, z_hi}) {
-      double angle = std::atan2(cz - zc, cy - yc);
-      if (angle < 0) angle += 2 * kPi;
-      angles.push_back(angle);
-    }
-  }
-  std::sort(angles.begin(), angles.end());
-  std::vector<Vec2> ellipse, boundary;
-  for (const double angle : angles) {
-    const Vec2 d(std::cos(angle), std::sin(angle));
-    const double r_e = 1.0 / std::sqrt(d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b));
-    double r_b = std::numeric_limits<double>::infinity();
-    if (d.x() > 1e-12) r_b = std::min(r_b, (y_hi - yc) / d.x());
-    if (d.x() < -1e-12) r_b = std::min(r_b, (y_lo - yc) / d.x());
-    if (d.y() > 1e-12) r_b = std::min(r_b, (z_hi - zc) / d.y());
-    if (d.y() < -1e-12) r_b = std::min(r_b, (z_lo - zc) / d.y());
-    ellipse.push_back(Vec2(yc, zc) + r_e * d);
-    boundary.push_back(Vec2(yc, zc) + r_b * d);
-  }
+  const HoleOutline outline = hole_outline(Vec2(yc, zc), a, b, Vec2(y_lo, z_lo), Vec2(y_hi, z_hi));
+  const std::vector<Vec2>& ellipse = outline.ellipse;
+  const std::vector<Vec2>& boundary = outline.boundary;
 
   const std::string name = "manhole_plate" + std::to_string(index + 1);
   const double inside_area = p.width * p.height - kPi * a * b;
@@ -312,7 +325,7 @@ void add_manhole_plate(const BoxGirderParams& p, const BoxGirderParams::ManholeP
       truth.add_part(name + ".back", PartKind::kManholePlate, plane_of(back, inside_area));
   const int rim_id = truth.add_part(name + ".rim", PartKind::kManholeRim);
   const auto at = [](double x, const Vec2& yz) { return Vec3(x, yz.x(), yz.y()); };
-  const std::size_t n = angles.size();
+  const std::size_t n = ellipse.size();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t k1 = (k + 1) % n;
     if ((boundary[k] - boundary[k1]).norm() < 1e-9 && (ellipse[k] - ellipse[k1]).norm() < 1e-9) {
