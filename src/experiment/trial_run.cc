@@ -259,32 +259,10 @@ std::string timing_csv(const TrialRun& run) {
   return csv.str();
 }
 
-std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
-  const Scenario& s = loaded.scenario;
-  YamlWriter out;
-  out.begin_map().key("trial").begin_map();
-  out.key("scenario").value(run.scenario).key("scenario_file").value(s.source);
-  out.key("scene").value(run.scene).key("base").value(s.base);
-  out.key("strategy").value(run.strategy);
-  out.key("start").value(run.start);
-  // Degrees back from radians carry a last-bit residue (-52.00000000000001): round it off.
-  std::vector<double> q_start_deg = robot::q_to_degrees(run.q_start);
-  for (double& d : q_start_deg) d = std::round(d * 1e9) / 1e9;
-  out.key("q_start_deg").numbers(q_start_deg);
-  out.key("seed").value(std::to_string(run.seed));
-  out.key("c_max").value(s.c_max);
-  out.key("scans").value(run.result.scans);
-  out.key("found").value(run.result.found.empty() ? std::string("none") : run.result.found);
-  out.key("end").value(exploration::to_string(run.result.end));
-  if (run.result.end == exploration::TrialEnd::kNoCandidate) {
-    out.key("last_candidates").begin_map();
-    for (int v = 0; v < exploration::kVerdicts; ++v) {
-      out.key(exploration::to_string(static_cast<exploration::Verdict>(v)))
-          .value(run.result.last_verdicts[static_cast<std::size_t>(v)]);
-    }
-    out.end_map();
-  }
+namespace {
 
+// What the simulator's audit and the scoring saw over the trial (never what the strategy saw).
+void write_ground_truth(YamlWriter& out, const TrialRun& run, const Scenario& s) {
   out.key("ground_truth").begin_map();
   out.key("start_in_contact").value(run.start_audit.in_contact());
   out.key("collisions").value(run.collisions());
@@ -311,7 +289,9 @@ std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
   out.key("first_scan_showing_feature").value(first_visible);
   out.key("first_correct_detection").value(first_correct);
   out.end_map();
+}
 
+void write_exploration(YamlWriter& out, const Scenario& s) {
   const auto& e = s.exploration;
   out.key("exploration").begin_map();
   out.key("delta_q_deg").value(e.delta_q_deg);
@@ -323,10 +303,40 @@ std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
   out.key("boxes").value(static_cast<int>(s.free_boxes.size()));
   out.end_map();
   out.end_map();
+}
+
+}  // namespace
+
+std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
+  const Scenario& s = loaded.scenario;
+  YamlWriter out;
+  out.begin_map().key("trial").begin_map();
+  out.key("scenario").value(run.scenario).key("scenario_file").value(s.source);
+  out.key("scene").value(run.scene).key("base").value(s.base);
+  out.key("strategy").value(run.strategy);
+  out.key("start").value(run.start);
+  // Degrees back from radians carry a last-bit residue (-52.00000000000001): round it off.
+  std::vector<double> q_start_deg = robot::q_to_degrees(run.q_start);
+  for (double& d : q_start_deg) d = std::round(d * 1e9) / 1e9;
+  out.key("q_start_deg").numbers(q_start_deg);
+  out.key("seed").value(std::to_string(run.seed));
+  out.key("c_max").value(s.c_max);
+  out.key("scans").value(run.result.scans);
+  out.key("found").value(run.result.found.empty() ? std::string("none") : run.result.found);
+  out.key("end").value(exploration::to_string(run.result.end));
+  if (run.result.end == exploration::TrialEnd::kNoCandidate) {
+    out.key("last_candidates").begin_map();
+    for (const auto& [name, verdict] : exploration::verdicts()) {
+      out.key(name).value(run.result.last_verdicts[static_cast<std::size_t>(verdict)]);
+    }
+    out.end_map();
+  }
+  write_ground_truth(out, run, s);
+  write_exploration(out, s);
   out.key("map_cells").begin_map();
-  out.key("unknown").value(static_cast<std::int64_t>(run.result.map_counts[0]));
-  out.key("free").value(static_cast<std::int64_t>(run.result.map_counts[1]));
-  out.key("occupied").value(static_cast<std::int64_t>(run.result.map_counts[2]));
+  for (const auto& [name, state] : mapping::cell_states()) {
+    out.key(name).value(static_cast<std::int64_t>(run.result.map_counts[static_cast<int>(state)]));
+  }
   out.end_map();
   out.end_map().end_map();
   return out.str();

@@ -104,28 +104,10 @@ std::string timing_yaml(const ViewResult& view) {
   return out.str();
 }
 
-std::string detection_yaml(const ViewProvenance& provenance, const world::Scene& scene,
-                           const ViewResult& view) {
-  const Pose& X_WC = view.ideal.image.X_WC;
-  const perception::PlaneFrame& frame = view.frame;
-  const detection::FrameDetection& d = view.found;
-  const ViewScore& s = view.score;
-  YamlWriter out;
-  out.begin_map().key("detection").begin_map();
-  out.key("scene").value(scene.name).key("scene_file").value(provenance.scene_file);
-  if (!provenance.sweep.empty()) {
-    out.key("sweep").value(provenance.sweep).key("view").value(provenance.view);
-  }
-  if (!provenance.robot.empty()) {
-    out.key("robot").value(provenance.robot).key("q_deg").value(provenance.q_deg);
-  }
-  out.key("camera_position").numbers(vec(X_WC.translation()));
-  out.key("camera_forward").numbers(vec(X_WC.linear().col(2)));
-  out.key("noise").value(provenance.noise);
-  out.key("seed").value(static_cast<std::int64_t>(provenance.seed));
-  out.key("planes").value(static_cast<std::int64_t>(frame.planes.size()));
+namespace {
 
-  const auto& t = d.tunnel;
+// The tunnel found, and against the ground truth when the scene has a tunnel.
+void write_tunnel(YamlWriter& out, const detection::TunnelDetection& t, const ViewScore& s) {
   out.key("tunnel").begin_map();
   out.key("found").value(t.found());
   if (t.found()) {
@@ -162,8 +144,11 @@ std::string detection_yaml(const ViewProvenance& provenance, const world::Scene&
     out.end_map();
   }
   out.end_map();
+}
 
-  const auto& m = d.manhole;
+// The manhole found (or its candidate), and against the ground truth when the scene has one.
+void write_manhole(YamlWriter& out, const detection::ManholeDetection& m, const ViewScore& s,
+                   bool scene_has_manholes) {
   out.key("manhole").begin_map();
   out.key("status").value(detection::to_string(m.status));
   if (m.has_centre()) {
@@ -179,7 +164,7 @@ std::string detection_yaml(const ViewProvenance& provenance, const world::Scene&
     out.end_map();
   }
   if (!m.reason.empty()) out.key("reason").value(m.reason);
-  if (!scene.truth.manholes.empty()) {
+  if (scene_has_manholes) {
     out.key("truth").begin_map();
     out.key("visible").value(s.visibility.manhole >= 0);
     if (s.visibility.manhole >= 0) out.key("visible_manhole").value(s.visibility.manhole);
@@ -194,6 +179,29 @@ std::string detection_yaml(const ViewProvenance& provenance, const world::Scene&
     out.end_map();
   }
   out.end_map();
+}
+
+}  // namespace
+
+std::string detection_yaml(const ViewProvenance& provenance, const world::Scene& scene,
+                           const ViewResult& view) {
+  const Pose& X_WC = view.ideal.image.X_WC;
+  YamlWriter out;
+  out.begin_map().key("detection").begin_map();
+  out.key("scene").value(scene.name).key("scene_file").value(provenance.scene_file);
+  if (!provenance.sweep.empty()) {
+    out.key("sweep").value(provenance.sweep).key("view").value(provenance.view);
+  }
+  if (!provenance.robot.empty()) {
+    out.key("robot").value(provenance.robot).key("q_deg").value(provenance.q_deg);
+  }
+  out.key("camera_position").numbers(vec(X_WC.translation()));
+  out.key("camera_forward").numbers(vec(X_WC.linear().col(2)));
+  out.key("noise").value(provenance.noise);
+  out.key("seed").value(static_cast<std::int64_t>(provenance.seed));
+  out.key("planes").value(static_cast<std::int64_t>(view.frame.planes.size()));
+  write_tunnel(out, view.found.tunnel, view.score);
+  write_manhole(out, view.found.manhole, view.score, !scene.truth.manholes.empty());
   out.end_map().end_map();
   return out.str();
 }
