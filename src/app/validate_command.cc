@@ -29,81 +29,81 @@ struct ConfigKind {
   std::function<std::string(const std::string& path)> check;  // returns a one-line summary
 };
 
+std::string summarise_scene(const std::string& path) {
+  const world::Scene scene = world::load_scene(path);
+  return "scene '" + scene.name + "': " + std::to_string(scene.mesh.triangle_count()) +
+         " triangles, " + std::to_string(scene.truth.planes.size()) + " planes, " +
+         std::to_string(scene.truth.manholes.size()) + " manholes";
+}
+
+std::string summarise_camera(const std::string& path) {
+  const auto k = sensor::load_intrinsics(path);
+  return "camera " + std::to_string(k.width) + "x" + std::to_string(k.height);
+}
+
+std::string summarise_noise(const std::string& path) {
+  return "noise model " + sensor::load_noise_model(path)->name();
+}
+
+std::string summarise_robot(const std::string& path) {
+  const auto config = robot::load_robot_config(path);
+  const auto model = robot::RobotModel::load(config.urdf, config);
+  return "robot '" + model.name() + "' (" + config.urdf + "): " + std::to_string(model.dof()) +
+         " joints, " + std::to_string(model.ellipsoids().size()) + " link ellipsoids";
+}
+
+std::string summarise_perception(const std::string& path) {
+  const auto p = perception::load_perception_params(path);
+  return std::string("perception: area by ") + perception::to_string(p.area.method) +
+         ", planes of at least " + std::to_string(p.planes.min_inliers) + " pixels";
+}
+
+std::string summarise_detection(const std::string& path) {
+  const auto p = detection::load_detection_params(path);
+  return "detection: tunnel width " + format_double(p.tunnel.width.min) + "-" +
+         format_double(p.tunnel.width.max) + " m, height " + format_double(p.tunnel.height.min) +
+         "-" + format_double(p.tunnel.height.max) + " m";
+}
+
+std::string summarise_scenario(const std::string& path) {
+  const experiment::Scenario s = experiment::load_scenario(path);
+  const experiment::LoadedScenario loaded = experiment::load_all(s);
+  return "scenario '" + s.name + "': scene '" + loaded.scene.name + "', base '" +
+         loaded.scenario.base + "', " + std::to_string(s.start_count()) + " starts (" +
+         (s.sampler ? "sampled" : "listed") + "), c_max " + std::to_string(s.c_max) + ", noise " +
+         s.noise->name() + ", SFNN objective " + s.exploration.objective;
+}
+
+std::string summarise_experiment(const std::string& path) {
+  const experiment::RunConfig c = experiment::load_run_config(path);
+  int trials = 0;
+  for (const experiment::MapEntry& map : c.maps) {
+    const experiment::Scenario s = experiment::load_scenario(map.scenario_file);
+    for (const experiment::Variant& v : c.variants) experiment::variant_scenario(c, map, s, v);
+    const int starts = map.starts > 0 ? std::min(map.starts, s.start_count()) : s.start_count();
+    trials += starts * static_cast<int>(c.variants.size());
+  }
+  return "experiment '" + c.name + "': " + std::to_string(c.maps.size()) + " maps, " +
+         std::to_string(c.variants.size()) + " strategies or variants, " + std::to_string(trials) +
+         " trials";
+}
+
+std::string summarise_thresholds(const std::string& path) {
+  return "thresholds: " + std::to_string(experiment::load_thresholds(path).size()) + " bounds";
+}
+
+std::string summarise_ground_truth(const std::string& path) {
+  const auto truth = world::read_ground_truth(ConfigNode::parse_file(path));
+  return "ground truth: " + std::to_string(truth.parts.size()) + " parts";
+}
+
 const std::vector<ConfigKind>& config_kinds() {
   static const std::vector<ConfigKind> kKinds = {
-      {"scene",
-       [](const std::string& path) {
-         const world::Scene scene = world::load_scene(path);
-         return "scene '" + scene.name + "': " + std::to_string(scene.mesh.triangle_count()) +
-                " triangles, " + std::to_string(scene.truth.planes.size()) + " planes, " +
-                std::to_string(scene.truth.manholes.size()) + " manholes";
-       }},
-      {"camera",
-       [](const std::string& path) {
-         const auto k = sensor::load_intrinsics(path);
-         return "camera " + std::to_string(k.width) + "x" + std::to_string(k.height);
-       }},
-      {"noise",
-       [](const std::string& path) {
-         return "noise model " + sensor::load_noise_model(path)->name();
-       }},
-      {"robot",
-       [](const std::string& path) {
-         const auto config = robot::load_robot_config(path);
-         const auto model = robot::RobotModel::load(config.urdf, config);
-         return "robot '" + model.name() + "' (" + config.urdf +
-                "): " + std::to_string(model.dof()) + " joints, " +
-                std::to_string(model.ellipsoids().size()) + " link ellipsoids";
-       }},
-      {"perception",
-       [](const std::string& path) {
-         const auto p = perception::load_perception_params(path);
-         return std::string("perception: area by ") + perception::to_string(p.area.method) +
-                ", planes of at least " + std::to_string(p.planes.min_inliers) + " pixels";
-       }},
-      {"detection",
-       [](const std::string& path) {
-         const auto p = detection::load_detection_params(path);
-         return "detection: tunnel width " + format_double(p.tunnel.width.min) + "-" +
-                format_double(p.tunnel.width.max) + " m, height " +
-                format_double(p.tunnel.height.min) + "-" + format_double(p.tunnel.height.max) +
-                " m";
-       }},
-      {"scenario",
-       [](const std::string& path) {
-         const experiment::Scenario s = experiment::load_scenario(path);
-         const experiment::LoadedScenario loaded = experiment::load_all(s);
-         return "scenario '" + s.name + "': scene '" + loaded.scene.name + "', base '" +
-                loaded.scenario.base + "', " + std::to_string(s.start_count()) + " starts (" +
-                (s.sampler ? "sampled" : "listed") + "), c_max " + std::to_string(s.c_max) +
-                ", noise " + s.noise->name() + ", SFNN objective " + s.exploration.objective;
-       }},
-      {"experiment",
-       [](const std::string& path) {
-         const experiment::RunConfig c = experiment::load_run_config(path);
-         int trials = 0;
-         for (const experiment::MapEntry& map : c.maps) {
-           const experiment::Scenario s = experiment::load_scenario(map.scenario_file);
-           for (const experiment::Variant& v : c.variants)
-             experiment::variant_scenario(c, map, s, v);
-           const int starts =
-               map.starts > 0 ? std::min(map.starts, s.start_count()) : s.start_count();
-           trials += starts * static_cast<int>(c.variants.size());
-         }
-         return "experiment '" + c.name + "': " + std::to_string(c.maps.size()) + " maps, " +
-                std::to_string(c.variants.size()) + " strategies or variants, " +
-                std::to_string(trials) + " trials";
-       }},
-      {"thresholds",
-       [](const std::string& path) {
-         return "thresholds: " + std::to_string(experiment::load_thresholds(path).size()) +
-                " bounds";
-       }},
-      {"ground_truth",
-       [](const std::string& path) {
-         const auto truth = world::read_ground_truth(ConfigNode::parse_file(path));
-         return "ground truth: " + std::to_string(truth.parts.size()) + " parts";
-       }},
+      {"scene", summarise_scene},           {"camera", summarise_camera},
+      {"noise", summarise_noise},           {"robot", summarise_robot},
+      {"perception", summarise_perception}, {"detection", summarise_detection},
+      {"scenario", summarise_scenario},     {"experiment", summarise_experiment},
+      {"thresholds", summarise_thresholds}, {"ground_truth", summarise_ground_truth},
   };
   return kKinds;
 }
