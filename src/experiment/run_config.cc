@@ -9,6 +9,76 @@
 
 namespace sfnn::experiment {
 
+namespace {
+
+MapEntry read_map_entry(const ConfigNode& node) {
+  const MapReader m(node);
+  MapEntry e;
+  e.scenario_file = m.file("scenario", "scenario");
+  e.paper_map = m.string_or("paper", "");
+  e.starts = m.int_value_or("starts", NumberRule::non_negative_integer("starts"), 0);
+  m.finish();
+  return e;
+}
+
+std::vector<exploration::ObjectiveParams::Term> read_weighted_terms(const ConfigNode& list) {
+  std::vector<exploration::ObjectiveParams::Term> terms;
+  for (const ConfigNode& term_node : list.elements()) {
+    const MapReader t(term_node);
+    exploration::ObjectiveParams::Term term;
+    term.objective = t.choice("objective", exploration::objective_names());
+    if (term.objective == "weighted") t.get("objective").fail("a weighted term cannot be weighted");
+    term.weight = t.number("weight", NumberRule::any());
+    t.finish();
+    terms.push_back(term);
+  }
+  return terms;
+}
+
+// A strategy run with some of the scenario's settings changed.
+Variant read_variant(const ConfigNode& node) {
+  const MapReader m(node);
+  Variant v;
+  v.name = m.string("name");
+  v.strategy = m.choice("strategy", exploration::strategy_names());
+  if (m.has("delta_q_deg")) {
+    v.delta_q_deg = m.number("delta_q_deg", NumberRule::between(0.1, 90, "degrees"));
+  }
+  if (m.has("objective")) v.objective = m.choice("objective", exploration::objective_names());
+  if (const auto weighted = m.find("weighted")) v.weighted = read_weighted_terms(*weighted);
+  if (m.has("map_resolution")) {
+    v.map_resolution = m.number("map_resolution", NumberRule::between(0.002, 1.0, "metres"));
+  }
+  m.finish();
+  return v;
+}
+
+// `strategies` (each under its own name) then `variants`; no name twice.
+std::vector<Variant> read_variants(const ConfigNode& section, const MapReader& map) {
+  std::vector<Variant> variants;
+  std::set<std::string> names;
+  if (const auto strategies = map.find("strategies")) {
+    for (const ConfigNode& node : strategies->elements()) {
+      Variant v;
+      v.strategy = node.to_choice(exploration::strategy_names());
+      v.name = v.strategy;
+      if (!names.insert(v.name).second) node.fail("strategy '" + v.name + "' is listed twice");
+      variants.push_back(v);
+    }
+  }
+  if (const auto list = map.find("variants")) {
+    for (const ConfigNode& node : list->elements()) {
+      Variant v = read_variant(node);
+      if (!names.insert(v.name).second) node.fail("variant name '" + v.name + "' is used twice");
+      variants.push_back(std::move(v));
+    }
+  }
+  if (variants.empty()) section.fail("expected 'strategies' or 'variants' (at least one)");
+  return variants;
+}
+
+}  // namespace
+
 RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
   const ConfigNode section = read_section(root, "experiment");
   const MapReader map(section);
@@ -19,63 +89,17 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
   c.seed = static_cast<std::uint64_t>(
       map.integer_or("seed", NumberRule::non_negative_integer("a seed"), 1));
   for (const ConfigNode& node : map.get("maps", "a list of {scenario, paper, starts}").elements()) {
-    const MapReader m(node);
-    MapEntry e;
-    e.scenario_file = m.file("scenario", "scenario");
-    e.paper_map = m.string_or("paper", "");
-    e.starts = m.int_value_or("starts", NumberRule::non_negative_integer("starts"), 0);
-    m.finish();
-    c.maps.push_back(e);
+    c.maps.push_back(read_map_entry(node));
   }
   if (c.maps.empty()) map.get("maps").fail_expected("at least one map");
-  std::set<std::string> names;
-  if (const auto strategies = map.find("strategies")) {
-    for (const ConfigNode& node : strategies->elements()) {
-      Variant v;
-      v.strategy = node.to_choice(exploration::strategy_names());
-      v.name = v.strategy;
-      if (!names.insert(v.name).second) node.fail("strategy '" + v.name + "' is listed twice");
-      c.variants.push_back(v);
-    }
-  }
-  if (const auto variants = map.find("variants")) {
-    for (const ConfigNode& node : variants->elements()) {
-      const MapReader m(node);
-      Variant v;
-      v.name = m.string("name");
-      v.strategy = m.choice("strategy", exploration::strategy_names());
-      if (m.has("delta_q_deg")) {
-        v.delta_q_deg = m.number("delta_q_deg", NumberRule::between(0.1, 90, "degrees"));
-      }
-      if (m.has("objective")) v.objective = m.choice("objective", exploration::objective_names());
-      if (const auto weighted = m.find("weighted")) {
-        std::vector<exploration::ObjectiveParams::Term> terms;
-        for (const ConfigNode& term_node : weighted->elements()) {
-          const MapReader t(term_node);
-          exploration::ObjectiveParams::Term term;
-          term.objective = t.choice("objective", exploration::objective_names());
-          if (term.objective == "weighted")
-            t.get("objective").fail("a weighted term cannot be weighted");
-          term.weight = t.number("weight", NumberRule::any());
-          t.finish();
-          terms.push_back(term);
-        }
-        v.weighted = terms;
-      }
-      if (m.has("map_resolution")) {
-        v.map_resolution = m.number("map_resolution", NumberRule::between(0.002, 1.0, "metres"));
-      }
-      m.finish();
-      if (!names.insert(v.name).second) node.fail("variant name '" + v.name + "' is used twice");
-      c.variants.push_back(v);
-    }
-  }
-  if (c.variants.empty()) section.fail("expected 'strategies' or 'variants' (at least one)");
+  c.variants = read_variants(section, map);
   if (const auto paper = map.find("paper_table")) {
     c.paper_table = paper->to_existing_file("paper table");
   }
   c.baseline = map.string_or("baseline", c.variants.front().name);
-  if (!names.count(c.baseline)) {
+  bool known = false;
+  for (const Variant& v : c.variants) known = known || v.name == c.baseline;
+  if (!known) {
     map.get("baseline").fail_expected("the name of one of the run's strategies or variants");
   }
   c.snapshots = *value_of(

@@ -54,6 +54,67 @@ struct PriorTruth {
   std::unique_ptr<world::TunnelWalls> walls;
 };
 
+namespace {
+
+void read_stop_on(const ConfigNode& stop, Scenario& s) {
+  s.stop_on.tunnel = s.stop_on.manhole = false;
+  for (const ConfigNode& feature : stop.elements()) {
+    const std::string name = feature.to_choice({"tunnel", "manhole"});
+    (name == "tunnel" ? s.stop_on.tunnel : s.stop_on.manhole) = true;
+  }
+  if (!s.stop_on.tunnel && !s.stop_on.manhole) stop.fail_expected("at least one feature");
+}
+
+void read_sensor(const ConfigNode& node, Scenario& s) {
+  const MapReader sensor(node);
+  s.camera_file = sensor.file_or("camera", "camera config");
+  if (const auto noise = sensor.find("noise")) s.noise = read_noise(*noise);
+  s.encoder_error_deg =
+      sensor.number_or("encoder_error_deg", NumberRule::between(0, 10, "degrees"), 0.0);
+  sensor.finish();
+}
+
+void read_prior_free(const ConfigNode& node, Scenario& s) {
+  const MapReader p(node);
+  s.start_margin = p.number_or("start_margin", NumberRule::between(0, 1, "metres"), s.start_margin);
+  s.swept_from_default = p.boolean_or("swept_from_default_pose", s.swept_from_default);
+  if (const auto boxes = p.find("boxes")) {
+    for (const ConfigNode& box : boxes->elements()) s.free_boxes.push_back(read_box(box));
+  }
+  p.finish();
+}
+
+StartSampler read_start_sampler(const ConfigNode& node) {
+  const MapReader m(node);
+  StartSampler sp;
+  sp.count = m.int_value("count", NumberRule::between(1, 10000, "poses"));
+  sp.clearance = m.number_or("clearance", NumberRule::between(0, 0.5, "metres"), sp.clearance);
+  sp.camera_inside =
+      m.number_or("camera_inside", NumberRule::between(0, 2, "metres"), sp.camera_inside);
+  sp.max_draws =
+      m.int_value_or("max_draws", NumberRule::between(1, 10000000, "draws"), sp.max_draws);
+  m.finish();
+  return sp;
+}
+
+// `start_poses` (a list, in degrees) or `start_sampler`, exactly one.
+void read_starts(const MapReader& map, Scenario& s) {
+  const auto listed = map.find("start_poses");
+  const auto sampler = map.find("start_sampler");
+  if (listed && sampler) sampler->fail("give start_poses or start_sampler, not both");
+  if (listed) {
+    for (const ConfigNode& pose : listed->elements()) {
+      s.start_poses_deg.push_back(read_numbers(pose, NumberRule::any("degrees"), 0));
+    }
+  } else if (sampler) {
+    s.sampler = read_start_sampler(*sampler);
+  } else {
+    map.get("start_poses", "a list of start poses (degrees) or a start_sampler");
+  }
+}
+
+}  // namespace
+
 Scenario read_scenario(const ConfigNode& root) {
   const ConfigNode section = read_section(root, "scenario");
   const MapReader map(section);
@@ -65,62 +126,19 @@ Scenario read_scenario(const ConfigNode& root) {
   s.robot_config = map.file_or("robot_config", "robot config");
   s.base = map.string_or("base", "");
   s.c_max = map.int_value_or("c_max", NumberRule::between(1, 1000, "scans"), 20);
-  if (const auto stop = map.find("stop_on")) {
-    s.stop_on.tunnel = s.stop_on.manhole = false;
-    for (const ConfigNode& feature : stop->elements()) {
-      const std::string name = feature.to_choice({"tunnel", "manhole"});
-      (name == "tunnel" ? s.stop_on.tunnel : s.stop_on.manhole) = true;
-    }
-    if (!s.stop_on.tunnel && !s.stop_on.manhole) stop->fail_expected("at least one feature");
-  }
+  if (const auto stop = map.find("stop_on")) read_stop_on(*stop, s);
   s.seed = static_cast<std::uint64_t>(
       map.integer_or("seed", NumberRule::non_negative_integer("a seed"), 1));
   s.noise = sensor::make_noise_model("none");
-  if (const auto sensor_node = map.find("sensor")) {
-    const MapReader sensor(*sensor_node);
-    s.camera_file = sensor.file_or("camera", "camera config");
-    if (const auto noise = sensor.find("noise")) s.noise = read_noise(*noise);
-    s.encoder_error_deg =
-        sensor.number_or("encoder_error_deg", NumberRule::between(0, 10, "degrees"), 0.0);
-    sensor.finish();
-  }
+  if (const auto sensor_node = map.find("sensor")) read_sensor(*sensor_node, s);
   s.perception_file = map.file_or("perception", "perception config");
   s.detection_file = map.file_or("detection", "detection config");
   if (const auto map_node = map.find("map")) s.map = mapping::read_map_params(*map_node);
-  if (const auto prior = map.find("prior_free")) {
-    const MapReader p(*prior);
-    s.start_margin =
-        p.number_or("start_margin", NumberRule::between(0, 1, "metres"), s.start_margin);
-    s.swept_from_default = p.boolean_or("swept_from_default_pose", s.swept_from_default);
-    if (const auto boxes = p.find("boxes")) {
-      for (const ConfigNode& box : boxes->elements()) s.free_boxes.push_back(read_box(box));
-    }
-    p.finish();
-  }
+  if (const auto prior = map.find("prior_free")) read_prior_free(*prior, s);
   if (const auto exploration = map.find("exploration")) {
     s.exploration = exploration::read_exploration_params(*exploration);
   }
-  const auto listed = map.find("start_poses");
-  const auto sampler = map.find("start_sampler");
-  if (listed && sampler) sampler->fail("give start_poses or start_sampler, not both");
-  if (listed) {
-    for (const ConfigNode& pose : listed->elements()) {
-      s.start_poses_deg.push_back(read_numbers(pose, NumberRule::any("degrees"), 0));
-    }
-  } else if (sampler) {
-    const MapReader m(*sampler);
-    StartSampler sp;
-    sp.count = m.int_value("count", NumberRule::between(1, 10000, "poses"));
-    sp.clearance = m.number_or("clearance", NumberRule::between(0, 0.5, "metres"), sp.clearance);
-    sp.camera_inside =
-        m.number_or("camera_inside", NumberRule::between(0, 2, "metres"), sp.camera_inside);
-    sp.max_draws =
-        m.int_value_or("max_draws", NumberRule::between(1, 10000000, "draws"), sp.max_draws);
-    m.finish();
-    s.sampler = sp;
-  } else {
-    map.get("start_poses", "a list of start poses (degrees) or a start_sampler");
-  }
+  read_starts(map, s);
   map.finish();
   return s;
 }
