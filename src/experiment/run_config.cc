@@ -21,20 +21,6 @@ MapEntry read_map_entry(const ConfigNode& node) {
   return e;
 }
 
-std::vector<exploration::ObjectiveParams::Term> read_weighted_terms(const ConfigNode& list) {
-  std::vector<exploration::ObjectiveParams::Term> terms;
-  for (const ConfigNode& term_node : list.elements()) {
-    const MapReader t(term_node);
-    exploration::ObjectiveParams::Term term;
-    term.objective = t.choice("objective", exploration::objective_names());
-    if (term.objective == "weighted") t.get("objective").fail("a weighted term cannot be weighted");
-    term.weight = t.number("weight", NumberRule::any());
-    t.finish();
-    terms.push_back(term);
-  }
-  return terms;
-}
-
 // A strategy run with some of the scenario's settings changed.
 Variant read_variant(const ConfigNode& node) {
   const MapReader m(node);
@@ -45,7 +31,8 @@ Variant read_variant(const ConfigNode& node) {
     v.delta_q_deg = m.number("delta_q_deg", NumberRule::between(0.1, 90, "degrees"));
   }
   if (m.has("objective")) v.objective = m.choice("objective", exploration::objective_names());
-  if (const auto weighted = m.find("weighted")) v.weighted = read_weighted_terms(*weighted);
+  if (const auto weighted = m.find("weighted"))
+    v.weighted = exploration::read_objective_terms(*weighted);
   if (m.has("map_resolution")) {
     v.map_resolution = m.number("map_resolution", NumberRule::between(0.002, 1.0, "metres"));
   }

@@ -21,6 +21,63 @@ std::string ExplorationParams::check() const {
   return "";
 }
 
+std::vector<ObjectiveParams::Term> read_objective_terms(const ConfigNode& list) {
+  std::vector<std::string> names = objective_names();
+  names.erase(std::find(names.begin(), names.end(), "weighted"));
+  std::vector<ObjectiveParams::Term> terms;
+  for (const ConfigNode& term_node : list.elements()) {
+    const MapReader t(term_node);
+    ObjectiveParams::Term term;
+    term.objective = t.choice("objective", names);
+    term.weight = t.number("weight", NumberRule::any());
+    t.finish();
+    terms.push_back(term);
+  }
+  return terms;
+}
+
+namespace {
+
+void read_safety(const ConfigNode& node, SafetyParams& safety) {
+  const MapReader s(node);
+  safety.cell_margin =
+      s.number_or("cell_margin", NumberRule::between(0, 0.5, "metres"), safety.cell_margin);
+  safety.self_margin =
+      s.number_or("self_margin", NumberRule::between(0, 0.1, "metres"), safety.self_margin);
+  safety.self_collision = s.boolean_or("self_collision", safety.self_collision);
+  s.finish();
+}
+
+void read_objectives(const ConfigNode& node, ObjectiveParams& objectives) {
+  const MapReader o(node);
+  if (const auto manhole = o.find("manhole")) {
+    const MapReader m(*manhole);
+    auto& mp = objectives.manhole;
+    mp.theta_ignore_deg =
+        m.number_or("theta_ignore_deg", NumberRule::between(0, 90, "degrees"), mp.theta_ignore_deg);
+    mp.d_max = m.number_or("d_max", NumberRule::positive("metres"), mp.d_max);
+    mp.d_star = m.number_or("d_star", NumberRule::positive("metres"), mp.d_star);
+    m.finish();
+  }
+  if (const auto weighted = o.find("weighted")) {
+    const MapReader w(*weighted);
+    objectives.weighted = read_objective_terms(w.get("terms", "a list of {objective, weight}"));
+    w.finish();
+  }
+  o.finish();
+}
+
+void read_gain(const ConfigNode& node, GainParams& gain) {
+  const MapReader g(node);
+  gain.ray_stride =
+      g.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), gain.ray_stride);
+  gain.min_gain_fraction = g.number_or("min_gain_fraction", NumberRule::between(0, 1, "a fraction"),
+                                       gain.min_gain_fraction);
+  g.finish();
+}
+
+}  // namespace
+
 ExplorationParams read_exploration_params(const ConfigNode& node) {
   const MapReader map(node);
   ExplorationParams p;
@@ -29,52 +86,9 @@ ExplorationParams read_exploration_params(const ConfigNode& node) {
   p.merge_planes = map.choice_or("plane_set", {"latest", "merged"},
                                  p.merge_planes ? "merged" : "latest") == "merged";
   p.objective = map.choice_or("objective", objective_names(), p.objective);
-  if (const auto safety = map.find("safety")) {
-    const MapReader s(*safety);
-    p.safety.cell_margin =
-        s.number_or("cell_margin", NumberRule::between(0, 0.5, "metres"), p.safety.cell_margin);
-    p.safety.self_margin =
-        s.number_or("self_margin", NumberRule::between(0, 0.1, "metres"), p.safety.self_margin);
-    p.safety.self_collision = s.boolean_or("self_collision", p.safety.self_collision);
-    s.finish();
-  }
-  if (const auto objectives = map.find("objectives")) {
-    const MapReader o(*objectives);
-    if (const auto manhole = o.find("manhole")) {
-      const MapReader m(*manhole);
-      auto& mp = p.objectives.manhole;
-      mp.theta_ignore_deg = m.number_or("theta_ignore_deg", NumberRule::between(0, 90, "degrees"),
-                                        mp.theta_ignore_deg);
-      mp.d_max = m.number_or("d_max", NumberRule::positive("metres"), mp.d_max);
-      mp.d_star = m.number_or("d_star", NumberRule::positive("metres"), mp.d_star);
-      m.finish();
-    }
-    if (const auto weighted = o.find("weighted")) {
-      const MapReader w(*weighted);
-      p.objectives.weighted.clear();
-      for (const ConfigNode& term_node :
-           w.get("terms", "a list of {objective, weight}").elements()) {
-        const MapReader t(term_node);
-        ObjectiveParams::Term term;
-        std::vector<std::string> names = objective_names();
-        names.erase(std::find(names.begin(), names.end(), "weighted"));
-        term.objective = t.choice("objective", names);
-        term.weight = t.number("weight", NumberRule::any());
-        t.finish();
-        p.objectives.weighted.push_back(term);
-      }
-      w.finish();
-    }
-    o.finish();
-  }
-  if (const auto gain = map.find("gain")) {
-    const MapReader g(*gain);
-    p.gain.ray_stride =
-        g.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.gain.ray_stride);
-    p.gain.min_gain_fraction = g.number_or(
-        "min_gain_fraction", NumberRule::between(0, 1, "a fraction"), p.gain.min_gain_fraction);
-    g.finish();
-  }
+  if (const auto safety = map.find("safety")) read_safety(*safety, p.safety);
+  if (const auto objectives = map.find("objectives")) read_objectives(*objectives, p.objectives);
+  if (const auto gain = map.find("gain")) read_gain(*gain, p.gain);
   if (const auto nbv = map.find("sampled_nbv")) {
     const MapReader s(*nbv);
     p.sampled_nbv.samples =

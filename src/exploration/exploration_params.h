@@ -78,5 +78,8 @@ struct ExplorationParams {
 
 // Reads an `exploration:` map; every error names the file, line and key.
 ExplorationParams read_exploration_params(const ConfigNode& node);
+// The weighted objective's terms: a list of {objective, weight}, each objective a registered one
+// but 'weighted'. Used by the `exploration:` map and by a run config's variants.
+std::vector<ObjectiveParams::Term> read_objective_terms(const ConfigNode& list);
 
 }  // namespace sfnn::exploration

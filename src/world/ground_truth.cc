@@ -130,72 +130,87 @@ std::string ground_truth_to_yaml(const GroundTruth& truth) {
   return out.str();
 }
 
+namespace {
+
+GtPlane read_gt_plane(const ConfigNode& node) {
+  const MapReader p(node);
+  GtPlane gt;
+  gt.normal = p.unit_vec3("normal");
+  gt.offset = p.number("offset", NumberRule::any("metres"));
+  gt.centre = p.vec3("centre", NumberRule::any("metres"));
+  gt.u_axis = p.unit_vec3("u_axis");
+  if (std::abs(gt.u_axis.dot(gt.normal)) > 1e-3) {
+    p.get("u_axis").fail("expected a unit vector in the plane (perpendicular to 'normal')");
+  }
+  gt.v_axis = gt.normal.cross(gt.u_axis).normalized();
+  const auto half = p.numbers("half_size", NumberRule::positive("metres"), 2);
+  gt.half_size = Vec2(half[0], half[1]);
+  gt.area = p.number_or("area", NumberRule::positive("square metres"), 4.0 * half[0] * half[1]);
+  if (std::abs(gt.signed_distance(gt.centre)) > 1e-3) {
+    p.get("centre").fail("expected a point on the plane (normal . centre = offset)");
+  }
+  p.finish();
+  return gt;
+}
+
+// One entry of `parts`, added to `truth`; ids run 1, 2, 3, ... in order.
+void read_gt_part(const ConfigNode& node, GroundTruth& truth) {
+  const MapReader part(node);
+  const std::int64_t id = part.integer("id", NumberRule::positive_integer("part id"));
+  if (id != static_cast<std::int64_t>(truth.parts.size()) + 1) {
+    part.get("id").fail("expected part ids 1, 2, 3, ... in order, got " + std::to_string(id));
+  }
+  const std::string name = part.string("name");
+  const PartKind kind = part_kind_from_string(part.choice("kind", part_kind_names()));
+  std::optional<GtPlane> plane;
+  if (const auto plane_node = part.find("plane")) plane = read_gt_plane(*plane_node);
+  part.finish();
+  truth.add_part(name, kind, plane);
+}
+
+GtTunnel read_gt_tunnel(const ConfigNode& node) {
+  const MapReader t(node);
+  GtTunnel tunnel;
+  tunnel.axis = t.unit_vec3("axis");
+  tunnel.centre = t.vec3("centre", NumberRule::any("metres"));
+  tunnel.width_axis = t.unit_vec3("width_axis");
+  tunnel.width = t.number("width", NumberRule::positive("metres"));
+  tunnel.height = t.number("height", NumberRule::positive("metres"));
+  tunnel.length = t.number("length", NumberRule::positive("metres"));
+  t.finish();
+  return tunnel;
+}
+
+GtManhole read_gt_manhole(const ConfigNode& node, const GroundTruth& truth) {
+  const MapReader m(node);
+  GtManhole manhole;
+  manhole.plate_plane_id = m.int_value("plate", NumberRule::positive_integer("plane id"));
+  if (!truth.plane(manhole.plate_plane_id)) {
+    m.get("plate").fail("expected the id of a part with a plane");
+  }
+  manhole.centre = m.vec3("centre", NumberRule::any("metres"));
+  manhole.normal = m.unit_vec3("normal");
+  manhole.major_axis = m.unit_vec3("major_axis");
+  const auto axes = m.numbers("semi_axes", NumberRule::positive("metres"), 2);
+  manhole.semi_major = axes[0];
+  manhole.semi_minor = axes[1];
+  if (axes[1] > axes[0]) m.get("semi_axes").fail("expected [semi_major, semi_minor], major first");
+  m.finish();
+  return manhole;
+}
+
+}  // namespace
+
 GroundTruth read_ground_truth(const ConfigNode& root) {
   const MapReader map(read_section(root, "ground_truth"));
-
   GroundTruth truth;
   for (const ConfigNode& node : map.get("parts", "a list of parts").elements()) {
-    const MapReader part(node);
-    const std::int64_t id = part.integer("id", NumberRule::positive_integer("part id"));
-    if (id != static_cast<std::int64_t>(truth.parts.size()) + 1) {
-      part.get("id").fail("expected part ids 1, 2, 3, ... in order, got " + std::to_string(id));
-    }
-    const std::string name = part.string("name");
-    const PartKind kind = part_kind_from_string(part.choice("kind", part_kind_names()));
-    std::optional<GtPlane> plane;
-    if (const auto plane_node = part.find("plane")) {
-      const MapReader p(*plane_node);
-      GtPlane gt;
-      gt.normal = p.unit_vec3("normal");
-      gt.offset = p.number("offset", NumberRule::any("metres"));
-      gt.centre = p.vec3("centre", NumberRule::any("metres"));
-      gt.u_axis = p.unit_vec3("u_axis");
-      if (std::abs(gt.u_axis.dot(gt.normal)) > 1e-3) {
-        p.get("u_axis").fail("expected a unit vector in the plane (perpendicular to 'normal')");
-      }
-      gt.v_axis = gt.normal.cross(gt.u_axis).normalized();
-      const auto half = p.numbers("half_size", NumberRule::positive("metres"), 2);
-      gt.half_size = Vec2(half[0], half[1]);
-      gt.area = p.number_or("area", NumberRule::positive("square metres"), 4.0 * half[0] * half[1]);
-      if (std::abs(gt.signed_distance(gt.centre)) > 1e-3) {
-        p.get("centre").fail("expected a point on the plane (normal . centre = offset)");
-      }
-      p.finish();
-      plane = gt;
-    }
-    part.finish();
-    truth.add_part(name, kind, plane);
+    read_gt_part(node, truth);
   }
-  if (const auto tunnel_node = map.find("tunnel")) {
-    const MapReader t(*tunnel_node);
-    GtTunnel tunnel;
-    tunnel.axis = t.unit_vec3("axis");
-    tunnel.centre = t.vec3("centre", NumberRule::any("metres"));
-    tunnel.width_axis = t.unit_vec3("width_axis");
-    tunnel.width = t.number("width", NumberRule::positive("metres"));
-    tunnel.height = t.number("height", NumberRule::positive("metres"));
-    tunnel.length = t.number("length", NumberRule::positive("metres"));
-    t.finish();
-    truth.tunnel = tunnel;
-  }
+  if (const auto tunnel_node = map.find("tunnel")) truth.tunnel = read_gt_tunnel(*tunnel_node);
   if (const auto manholes = map.find("manholes")) {
     for (const ConfigNode& node : manholes->elements()) {
-      const MapReader m(node);
-      GtManhole manhole;
-      manhole.plate_plane_id = m.int_value("plate", NumberRule::positive_integer("plane id"));
-      if (!truth.plane(manhole.plate_plane_id)) {
-        m.get("plate").fail("expected the id of a part with a plane");
-      }
-      manhole.centre = m.vec3("centre", NumberRule::any("metres"));
-      manhole.normal = m.unit_vec3("normal");
-      manhole.major_axis = m.unit_vec3("major_axis");
-      const auto axes = m.numbers("semi_axes", NumberRule::positive("metres"), 2);
-      manhole.semi_major = axes[0];
-      manhole.semi_minor = axes[1];
-      if (axes[1] > axes[0])
-        m.get("semi_axes").fail("expected [semi_major, semi_minor], major first");
-      m.finish();
-      truth.manholes.push_back(manhole);
+      truth.manholes.push_back(read_gt_manhole(node, truth));
     }
   }
   map.finish();

@@ -73,62 +73,51 @@ BaseSite read_base_site(const ConfigNode& node) {
   return site;
 }
 
-Scene read_scene(const ConfigNode& root) {
-  const ConfigNode scene_node = read_section(root, "scene");
-  const MapReader map(scene_node);
+namespace {
 
-  Scene scene;
-  scene.source = root.file();
-  scene.name = map.string("name");
-  // The name becomes file names (`scene` writes <name>.ply): one plain component, no path.
-  const bool plain = !scene.name.empty() && scene.name.front() != '.' && scene.name.size() <= 100 &&
-                     std::all_of(scene.name.begin(), scene.name.end(), [](unsigned char c) {
+// The name becomes file names (`scene` writes <name>.ply): one plain component, no path.
+std::string read_scene_name(const MapReader& map) {
+  const std::string name = map.string("name");
+  const bool plain = !name.empty() && name.front() != '.' && name.size() <= 100 &&
+                     std::all_of(name.begin(), name.end(), [](unsigned char c) {
                        return std::isalnum(c) || c == '_' || c == '-' || c == '.';
                      });
   if (!plain) {
     map.get("name").fail_expected(
         "a name of letters, digits, '_', '-' and '.' (not first), at most 100 characters");
   }
-  scene.description = map.string_or("description", "");
-  scene.default_view = read_view(map.get("default_view", "a map with eye and target"));
-  if (const auto bases = map.find("bases")) {
-    for (const ConfigNode& node : bases->elements()) {
-      scene.bases.push_back(read_base_site(node));
-      for (std::size_t i = 0; i + 1 < scene.bases.size(); ++i) {
-        if (scene.bases[i].name == scene.bases.back().name) {
-          node.fail("expected a base name not used before, got \"" + scene.bases.back().name +
-                    "\"");
-        }
+  return name;
+}
+
+std::vector<BaseSite> read_base_sites(const ConfigNode& list) {
+  std::vector<BaseSite> bases;
+  for (const ConfigNode& node : list.elements()) {
+    bases.push_back(read_base_site(node));
+    for (std::size_t i = 0; i + 1 < bases.size(); ++i) {
+      if (bases[i].name == bases.back().name) {
+        node.fail("expected a base name not used before, got \"" + bases.back().name + "\"");
       }
     }
   }
+  return bases;
+}
 
-  const auto girder = map.find("box_girder");
-  const auto mesh = map.find("mesh");
-  if (girder.has_value() == mesh.has_value()) {
-    scene_node.fail(
-        "expected exactly one of 'box_girder' (a generated scene) or 'mesh' "
-        "(a mesh file with ground truth)");
-  }
-  if (girder) {
-    GeneratedScene generated = generate_box_girder(read_box_girder_params(*girder));
-    scene.mesh = std::move(generated.mesh);
-    scene.truth = std::move(generated.truth);
-  } else {
-    const MapReader m(*mesh);
-    const std::string file = m.file("file", "mesh file");
-    const double scale = m.number_or("scale", NumberRule::positive("metres per mesh unit"), 1.0);
-    const std::string truth_file = m.file("ground_truth", "ground truth");
-    const double tolerance =
-        m.number_or("label_tolerance", NumberRule::between(1e-5, 0.1, "metres"), 0.005);
-    m.finish();
-    scene.mesh = read_mesh_file(file, scale);
-    scene.truth = read_ground_truth(ConfigNode::parse_file(truth_file));
-    label_mesh_by_planes(scene.mesh, scene.truth, tolerance);
-  }
-  map.finish();
-  validate_mesh(scene.mesh, scene.source);
-  // Points are checked against the mesh they refer to, so only once it is read.
+// A user's mesh file, labelled by the planes of its ground-truth sidecar.
+void read_mesh_scene(const ConfigNode& node, Scene& scene) {
+  const MapReader m(node);
+  const std::string file = m.file("file", "mesh file");
+  const double scale = m.number_or("scale", NumberRule::positive("metres per mesh unit"), 1.0);
+  const std::string truth_file = m.file("ground_truth", "ground truth");
+  const double tolerance =
+      m.number_or("label_tolerance", NumberRule::between(1e-5, 0.1, "metres"), 0.005);
+  m.finish();
+  scene.mesh = read_mesh_file(file, scale);
+  scene.truth = read_ground_truth(ConfigNode::parse_file(truth_file));
+  label_mesh_by_planes(scene.mesh, scene.truth, tolerance);
+}
+
+// Points are checked against the mesh they refer to, so only once it is read.
+void check_points_in_reach(const Scene& scene, const MapReader& map) {
   const MapReader view(map.get("default_view"));
   for (const char* key : {"eye", "target"}) {
     const Vec3 point = key[0] == 'e' ? scene.default_view.eye : scene.default_view.target;
@@ -143,6 +132,37 @@ Scene read_scene(const ConfigNode& root) {
       }
     }
   }
+}
+
+}  // namespace
+
+Scene read_scene(const ConfigNode& root) {
+  const ConfigNode scene_node = read_section(root, "scene");
+  const MapReader map(scene_node);
+  Scene scene;
+  scene.source = root.file();
+  scene.name = read_scene_name(map);
+  scene.description = map.string_or("description", "");
+  scene.default_view = read_view(map.get("default_view", "a map with eye and target"));
+  if (const auto bases = map.find("bases")) scene.bases = read_base_sites(*bases);
+
+  const auto girder = map.find("box_girder");
+  const auto mesh = map.find("mesh");
+  if (girder.has_value() == mesh.has_value()) {
+    scene_node.fail(
+        "expected exactly one of 'box_girder' (a generated scene) or 'mesh' "
+        "(a mesh file with ground truth)");
+  }
+  if (girder) {
+    GeneratedScene generated = generate_box_girder(read_box_girder_params(*girder));
+    scene.mesh = std::move(generated.mesh);
+    scene.truth = std::move(generated.truth);
+  } else {
+    read_mesh_scene(*mesh, scene);
+  }
+  map.finish();
+  validate_mesh(scene.mesh, scene.source);
+  check_points_in_reach(scene, map);
   return scene;
 }
 

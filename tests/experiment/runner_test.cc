@@ -197,6 +197,14 @@ TEST(Runner, ConfigsAreReadStrictly) {
       error(maps + "  strategies: [sfnn]\n  baseline: nn\n").find("key 'experiment.baseline'"),
       std::string::npos);
   EXPECT_NE(error("  strategies: [sfnn]\n").find("experiment.maps"), std::string::npos);
+  // A weighted variant's terms are read as the exploration map's are: no weighted term.
+  const std::string message = error(
+      maps +
+      "  variants: [{name: w, strategy: sfnn, weighted: [{objective: weighted, weight: 1}]}]\n");
+  EXPECT_NE(message.find("key 'experiment.variants[0].weighted[0].objective': expected one of "),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(message.find("weighted,"), std::string::npos) << message;
 }
 
 }  // namespace
