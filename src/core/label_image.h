@@ -1,7 +1,7 @@
 #pragma once
 
-// Label images: one label per pixel, row-major, width x height (the planes' inlier masks, the
-// ray caster's part ids).
+// Label images: one label per pixel, row-major, width x height (the plane labels of a
+// perception::PlaneFrame).
 
 #include <cstddef>
 #include <cstdint>

@@ -590,9 +590,10 @@ std::string ours_cell(const std::vector<TrialRecord>& records, const std::string
 // " p = ... (n = ...), +d.d |": the baseline against `other` on the starts both ran.
 std::string wilcoxon_cell(const std::vector<TrialRecord>& records, const std::string& map,
                           const std::string& baseline, const std::string& other) {
+  const auto others = select(records, map, other);
   std::vector<double> x, y;
   for (const TrialRecord* b : select(records, map, baseline)) {
-    for (const TrialRecord* o : select(records, map, other)) {
+    for (const TrialRecord* o : others) {
       if (o->start == b->start) {
         x.push_back(b->scans_table2);
         y.push_back(o->scans_table2);
