@@ -87,6 +87,10 @@ constexpr int kHalves = 2;
 
 // What every phase reads: the cloud, its normals and the thresholds.
 struct Growing {
+  Growing(const OrganizedCloud& cloud, const std::vector<Vec3f>& normals,
+          const std::vector<std::uint8_t>* filled)
+      : cloud(cloud), normals(normals), filled(filled) {}
+
   const OrganizedCloud& cloud;
   const std::vector<Vec3f>& normals;
   const std::vector<std::uint8_t>* filled;

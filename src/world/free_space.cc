@@ -104,7 +104,7 @@ SurfaceDepth TunnelWalls::at(const Vec3& point) const {
 
 MeshCells::MeshCells(const TriangleMesh& mesh, const Vec3& origin, double cell,
                      const Eigen::Vector3i& dims)
-    : origin_(origin), cell_(cell), dims_(dims) {
+    : dims_(dims) {
   touched_.assign(static_cast<std::size_t>(dims.x()) * dims.y() * dims.z(), false);
   const double reach = 0.5 * std::sqrt(3.0) * cell;
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {

@@ -83,8 +83,6 @@ class MeshCells {
   std::size_t count() const;
 
  private:
-  Vec3 origin_;
-  double cell_;
   Eigen::Vector3i dims_;
   std::vector<bool> touched_;
 };
