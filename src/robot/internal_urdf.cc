@@ -100,11 +100,18 @@ void check_nesting(const std::string& xml, const std::string& source) {
   }
 }
 
-// Parses the XML into `doc`: malformed XML, not XML at all, or content after the root element
-// (TinyXML stops at the end of the root element and keeps what follows as more nodes).
+DataError content_after_root(const std::string& source, int line) {
+  return DataError(at_line(source, line) +
+                   "content after the <robot> element; a URDF holds one <robot> and nothing "
+                   "after it");
+}
+
+// Parses the XML into `doc`: malformed XML, not XML at all, or content after the root element.
+// After the root TinyXML keeps markup as more nodes but stops, with no error, at the first text;
+// what Parse returns is where it stopped.
 void parse_document(const std::string& xml, const std::string& source, TiXmlDocument* out) {
   TiXmlDocument& doc = *out;
-  doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
+  const char* stop = doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
     if (doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY) {
       throw DataError(source +
@@ -119,12 +126,16 @@ void parse_document(const std::string& xml, const std::string& source, TiXmlDocu
     const bool element = node->Type() == TiXmlNode::TINYXML_ELEMENT;
     const bool content = element || node->Type() == TiXmlNode::TINYXML_TEXT ||
                          node->Type() == TiXmlNode::TINYXML_UNKNOWN;
-    if (after_root && content) {
-      throw DataError(at_line(source, node->Row()) +
-                      "content after the <robot> element; a URDF "
-                      "holds one <robot> and nothing after it");
-    }
+    if (after_root && content) throw content_after_root(source, node->Row());
     after_root = after_root || element;
+  }
+  const std::size_t rest =
+      stop == nullptr ? xml.size() : static_cast<std::size_t>(stop - xml.c_str());
+  const std::size_t text = xml.find_first_not_of(" \t\r\n", rest);
+  if (text != std::string::npos) {
+    const auto newlines =
+        std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(text), '\n');
+    throw content_after_root(source, 1 + static_cast<int>(newlines));
   }
 }
 

@@ -236,11 +236,16 @@ TEST(HostileInputCli, UrdfsThatOverflowedOrWereWronglyAcceptedAreRefused) {
   for (int i = 0; i < 100000; ++i) deep += "</a>";
   expect_refused(robot("deep.urdf", deep + "</robot>"),
                  {65, dir + "/deep.urdf:1: elements nested more than 32 deep; a URDF needs 5"});
-  expect_refused(
-      robot("junk.urdf", urdf + "<junk/>\n"),
-      {65, dir + "/junk.urdf:" + std::to_string(std::count(urdf.begin(), urdf.end(), '\n') + 1) +
-               ": content after the <robot> element; a URDF holds one <robot> and "
-               "nothing after it"});
+  // Markup after the root is kept by TinyXML as another node; text ends its parse silently, so
+  // the climber was accepted with "junk" after </robot>.
+  const std::string after_urdf =
+      ":" + std::to_string(std::count(urdf.begin(), urdf.end(), '\n') + 1) +
+      ": content after the <robot> element; a URDF holds one <robot> and nothing after it";
+  expect_refused(robot("junk.urdf", urdf + "<junk/>\n"), {65, dir + "/junk.urdf" + after_urdf});
+  expect_refused(robot("text_after.urdf", urdf + "\t junk\n"),
+                 {65, dir + "/text_after.urdf" + after_urdf});
+  expect_refused(robot("text_at_end.urdf", urdf + "  </robot>"),
+                 {65, dir + "/text_at_end.urdf" + after_urdf});
   // "document empty" before.
   expect_refused(robot("text.urdf", "not xml at all\n"),
                  {65, dir + "/text.urdf: not XML: expected a URDF, an XML file whose first element "
