@@ -6,6 +6,7 @@
 #include "core/files.h"
 #include "exploration/objective.h"
 #include "exploration/strategy.h"
+#include "mapping/occupancy_map.h"
 
 namespace sfnn::experiment {
 
@@ -28,13 +29,13 @@ Variant read_variant(const ConfigNode& node) {
   v.name = m.string("name");
   v.strategy = m.choice("strategy", exploration::strategy_names());
   if (m.has("delta_q_deg")) {
-    v.delta_q_deg = m.number("delta_q_deg", NumberRule::between(0.1, 90, "degrees"));
+    v.delta_q_deg = m.number("delta_q_deg", exploration::delta_q_deg_rule());
   }
   if (m.has("objective")) v.objective = m.choice("objective", exploration::objective_names());
   if (const auto weighted = m.find("weighted"))
     v.weighted = exploration::read_objective_terms(*weighted);
   if (m.has("map_resolution")) {
-    v.map_resolution = m.number("map_resolution", NumberRule::between(0.002, 1.0, "metres"));
+    v.map_resolution = m.number("map_resolution", mapping::resolution_rule());
   }
   m.finish();
   return v;

@@ -1,24 +1,34 @@
 #include "exploration/exploration_params.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "exploration/objective.h"
 
 namespace sfnn::exploration {
+
+NumberRule delta_q_deg_rule() { return NumberRule::between(0.1, 90, "degrees"); }
+
 std::string ExplorationParams::check() const {
-  if (!(delta_q_deg > 0.0 && delta_q_deg <= 90.0)) return "delta_q_deg must be 0 to 90 degrees";
-  if (!(safety.self_margin >= 0.0 && safety.self_margin <= 0.1)) {
-    return "safety.self_margin must be 0 to 0.1 m";
+  ParamsChecker checker;
+  checker.number("delta_q_deg", delta_q_deg, delta_q_deg_rule());
+  const std::vector<std::string> known = objective_names();
+  const auto registered = [&known](const std::string& name) {
+    return std::find(known.begin(), known.end(), name) != known.end();
+  };
+  checker.require(registered(objective), "objective", "a registered objective");
+  checker.require(objective != "weighted" || !objectives.weighted.empty(), "objectives.weighted",
+                  "terms for the objective 'weighted'");
+  for (const ObjectiveParams::Term& term : objectives.weighted) {
+    checker.require(registered(term.objective) && term.objective != "weighted",
+                    "objectives.weighted", "terms of registered objectives but 'weighted'");
+    checker.require(std::isfinite(term.weight), "objectives.weighted", "finite weights");
   }
-  if (!(safety.cell_margin <= 0.5)) return "safety.cell_margin must be at most 0.5 m";
-  if (gain.ray_stride < 1 || gain.ray_stride > 64) return "gain.ray_stride must be 1 to 64";
-  if (!(gain.min_gain_fraction >= 0.0 && gain.min_gain_fraction <= 1.0)) {
-    return "gain.min_gain_fraction must be 0 to 1";
-  }
-  if (sampled_nbv.samples < 1 || sampled_nbv.samples > 100000) {
-    return "sampled_nbv.samples must be 1 to 100000";
-  }
-  return "";
+  checker.section("safety", safety);
+  checker.section("objectives.manhole", objectives.manhole);
+  checker.section("gain", gain);
+  checker.section("sampled_nbv", sampled_nbv);
+  return checker.problem();
 }
 
 std::vector<ObjectiveParams::Term> read_objective_terms(const ConfigNode& list) {
@@ -38,26 +48,10 @@ std::vector<ObjectiveParams::Term> read_objective_terms(const ConfigNode& list) 
 
 namespace {
 
-void read_safety(const ConfigNode& node, SafetyParams& safety) {
-  const MapReader s(node);
-  safety.cell_margin =
-      s.number_or("cell_margin", NumberRule::between(0, 0.5, "metres"), safety.cell_margin);
-  safety.self_margin =
-      s.number_or("self_margin", NumberRule::between(0, 0.1, "metres"), safety.self_margin);
-  safety.self_collision = s.boolean_or("self_collision", safety.self_collision);
-  s.finish();
-}
-
 void read_objectives(const ConfigNode& node, ObjectiveParams& objectives) {
   const MapReader o(node);
   if (const auto manhole = o.find("manhole")) {
-    const MapReader m(*manhole);
-    auto& mp = objectives.manhole;
-    mp.theta_ignore_deg =
-        m.number_or("theta_ignore_deg", NumberRule::between(0, 90, "degrees"), mp.theta_ignore_deg);
-    mp.d_max = m.number_or("d_max", NumberRule::positive("metres"), mp.d_max);
-    mp.d_star = m.number_or("d_star", NumberRule::positive("metres"), mp.d_star);
-    m.finish();
+    objectives.manhole = read_params<ObjectiveParams::Manhole>(*manhole);
   }
   if (const auto weighted = o.find("weighted")) {
     const MapReader w(*weighted);
@@ -67,34 +61,19 @@ void read_objectives(const ConfigNode& node, ObjectiveParams& objectives) {
   o.finish();
 }
 
-void read_gain(const ConfigNode& node, GainParams& gain) {
-  const MapReader g(node);
-  gain.ray_stride =
-      g.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), gain.ray_stride);
-  gain.min_gain_fraction = g.number_or("min_gain_fraction", NumberRule::between(0, 1, "a fraction"),
-                                       gain.min_gain_fraction);
-  g.finish();
-}
-
 }  // namespace
 
 ExplorationParams read_exploration_params(const ConfigNode& node) {
   const MapReader map(node);
   ExplorationParams p;
-  p.delta_q_deg =
-      map.number_or("delta_q_deg", NumberRule::between(0.1, 90, "degrees"), p.delta_q_deg);
+  p.delta_q_deg = map.number_or("delta_q_deg", delta_q_deg_rule(), p.delta_q_deg);
   p.merge_planes = map.choice_or("plane_set", {"latest", "merged"},
                                  p.merge_planes ? "merged" : "latest") == "merged";
   p.objective = map.choice_or("objective", objective_names(), p.objective);
-  if (const auto safety = map.find("safety")) read_safety(*safety, p.safety);
+  if (const auto safety = map.find("safety")) p.safety = read_params<SafetyParams>(*safety);
   if (const auto objectives = map.find("objectives")) read_objectives(*objectives, p.objectives);
-  if (const auto gain = map.find("gain")) read_gain(*gain, p.gain);
-  if (const auto nbv = map.find("sampled_nbv")) {
-    const MapReader s(*nbv);
-    p.sampled_nbv.samples =
-        s.int_value_or("samples", NumberRule::between(1, 100000, "poses"), p.sampled_nbv.samples);
-    s.finish();
-  }
+  if (const auto gain = map.find("gain")) p.gain = read_params<GainParams>(*gain);
+  if (const auto nbv = map.find("sampled_nbv")) p.sampled_nbv = read_params<SampledNbvParams>(*nbv);
   if (p.objective == "weighted" && p.objectives.weighted.empty()) {
     map.get("objective")
         .fail(

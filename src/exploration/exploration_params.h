@@ -5,10 +5,12 @@
 // numbers but c_max; each default below is chosen on physical grounds, stated beside it, before
 // any full run, and the same for every strategy.
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "core/config.h"
+#include "core/params.h"
 
 namespace sfnn::exploration {
 
@@ -72,9 +74,43 @@ struct ExplorationParams {
   GainParams gain;
   SampledNbvParams sampled_nbv;
 
-  // "" when usable, else what is wrong.
+  // "" when usable, else the field at fault and what was expected.
   std::string check() const;
 };
+
+// Algorithm 1's step, for the `exploration:` map and a run config's variants alike.
+NumberRule delta_q_deg_rule();
+
+// The sections' keys and rules, listed once: the reader and check() both walk them
+// (core/params.h). The top level (delta_q_deg, plane_set, objective and the weighted terms:
+// registered names and a list) is read by hand against the same rules.
+template <typename Fields>
+void fields(SafetyParams& p, Fields& f) {
+  const NumberRule at_most_half_a_metre{
+      "a number of metres up to 0.5 (below 0: half a map cell's diagonal)",
+      -std::numeric_limits<double>::infinity(), 0.5};
+  f.number("cell_margin", p.cell_margin, at_most_half_a_metre);
+  f.number("self_margin", p.self_margin, NumberRule::between(0, 0.1, "metres"));
+  f.boolean("self_collision", p.self_collision);
+}
+
+template <typename Fields>
+void fields(ObjectiveParams::Manhole& p, Fields& f) {
+  f.number("theta_ignore_deg", p.theta_ignore_deg, NumberRule::between(0, 90, "degrees"));
+  f.number("d_max", p.d_max, NumberRule::positive("metres"));
+  f.number("d_star", p.d_star, NumberRule::positive("metres"));
+}
+
+template <typename Fields>
+void fields(GainParams& p, Fields& f) {
+  f.integer("ray_stride", p.ray_stride, NumberRule::between(1, 64, "pixels"));
+  f.number("min_gain_fraction", p.min_gain_fraction, NumberRule::between(0, 1, "a fraction"));
+}
+
+template <typename Fields>
+void fields(SampledNbvParams& p, Fields& f) {
+  f.integer("samples", p.samples, NumberRule::between(1, 100000, "poses"));
+}
 
 // Reads an `exploration:` map; every error names the file, line and key.
 ExplorationParams read_exploration_params(const ConfigNode& node);

@@ -27,52 +27,9 @@ const NameTable<CellState>& cell_states() {
 
 const char* to_string(CellState state) { return name_of(cell_states(), state).c_str(); }
 
-std::string MapParams::check() const {
-  if (!(resolution >= 0.002 && resolution <= 1.0)) return "resolution must be 0.002 to 1 m";
-  if (!(margin >= 0.0 && margin <= 10.0)) return "margin must be 0 to 10 m";
-  const auto probability = [](double p) { return p > 0.0 && p < 1.0; };
-  if (!probability(p_hit) || !probability(p_miss) || !probability(p_min) || !probability(p_max) ||
-      !probability(p_occupied)) {
-    return "probabilities must lie strictly between 0 and 1";
-  }
-  if (!(p_hit > 0.5)) return "p_hit must be above 0.5 (a hit is evidence of occupancy)";
-  if (!(p_miss < 0.5)) return "p_miss must be below 0.5 (a miss is evidence of free space)";
-  if (!(p_min < p_occupied && p_occupied < p_max)) return "p_min < p_occupied < p_max is needed";
-  if (ray_stride < 1 || ray_stride > 64) return "ray_stride must be 1 to 64";
-  return "";
-}
+std::string MapParams::check() const { return params_problem(*this); }
 
-MapParams read_map_params(const ConfigNode& node) {
-  const MapReader map(node);
-  MapParams p;
-  p.resolution =
-      map.number_or("resolution", NumberRule::between(0.002, 1.0, "metres"), p.resolution);
-  p.margin = map.number_or("margin", NumberRule::between(0.0, 10.0, "metres"), p.margin);
-  const NumberRule probability{"a probability strictly between 0 and 1", 0.0, 1.0, true, true};
-  p.p_hit = map.number_or("p_hit", probability, p.p_hit);
-  p.p_miss = map.number_or("p_miss", probability, p.p_miss);
-  p.p_min = map.number_or("p_min", probability, p.p_min);
-  p.p_max = map.number_or("p_max", probability, p.p_max);
-  p.p_occupied = map.number_or("p_occupied", probability, p.p_occupied);
-  p.ray_stride = map.int_value_or("ray_stride", NumberRule::between(1, 64, "pixels"), p.ray_stride);
-  map.finish();
-  // Name the key at fault: the first given key that the failed rule involves.
-  const auto fail_on = [&map, &node](std::initializer_list<const char*> keys,
-                                     const std::string& what) {
-    for (const char* key : keys) {
-      if (map.has(key)) map.get(key).fail(what);
-    }
-    node.fail(what);
-  };
-  if (!(p.p_hit > 0.5))
-    fail_on({"p_hit"}, "p_hit must be above 0.5 (a hit is evidence of occupancy)");
-  if (!(p.p_miss < 0.5))
-    fail_on({"p_miss"}, "p_miss must be below 0.5 (a miss is evidence of free space)");
-  if (!(p.p_min < p.p_occupied && p.p_occupied < p.p_max)) {
-    fail_on({"p_occupied", "p_min", "p_max"}, "p_min < p_occupied < p_max is needed");
-  }
-  return p;
-}
+MapParams read_map_params(const ConfigNode& node) { return read_params<MapParams>(node); }
 
 GridGeometry grid_geometry(const Eigen::AlignedBox3d& bounds, const MapParams& params) {
   const std::string problem = params.check();

@@ -26,6 +26,7 @@
 
 #include "core/config.h"
 #include "core/name_table.h"
+#include "core/params.h"
 #include "core/types.h"
 #include "sensor/scan.h"
 
@@ -58,9 +59,31 @@ struct MapParams {
   // stay unknown or are freed by the rays that pass them, and what lies behind stays unknown.)
   int ray_stride = 2;
 
-  // "" when usable, else what is wrong.
+  // "" when usable, else the field at fault and what was expected.
   std::string check() const;
 };
+
+// The cell edge's rule, for the `map:` section and a run config's variants alike.
+inline NumberRule resolution_rule() { return NumberRule::between(0.002, 1.0, "metres"); }
+
+// MapParams' keys and rules, listed once: the reader and check() both walk it (core/params.h).
+template <typename Fields>
+void fields(MapParams& p, Fields& f) {
+  f.number("resolution", p.resolution, resolution_rule());
+  f.number("margin", p.margin, NumberRule::between(0.0, 10.0, "metres"));
+  const NumberRule probability{"a probability strictly between 0 and 1", 0.0, 1.0, true, true};
+  f.number("p_hit", p.p_hit, probability);
+  f.number("p_miss", p.p_miss, probability);
+  f.number("p_min", p.p_min, probability);
+  f.number("p_max", p.p_max, probability);
+  f.number("p_occupied", p.p_occupied, probability);
+  f.integer("ray_stride", p.ray_stride, NumberRule::between(1, 64, "pixels"));
+  f.require(p.p_hit > 0.5, "p_hit", "a probability above 0.5 (a hit is evidence of occupancy)");
+  f.require(p.p_miss < 0.5, "p_miss", "a probability below 0.5 (a miss is evidence of free space)");
+  f.require(p.p_min < p.p_occupied && p.p_occupied < p.p_max, "p_occupied",
+            "a threshold between p_min and p_max");
+}
+
 MapParams read_map_params(const ConfigNode& node);
 
 // Integer cell coordinates.

@@ -1,5 +1,5 @@
 sfnn_test(exploration_test
-  SOURCES objectives_test.cc step_test.cc strategies_test.cc
+  SOURCES exploration_params_test.cc objectives_test.cc step_test.cc strategies_test.cc
   DEPS sfnn::exploration)
 
 # Trials in the simulator, through the experiment module (scenarios, the simulated world).

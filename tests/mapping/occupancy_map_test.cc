@@ -263,12 +263,25 @@ TEST(OccupancyMap, ParamsAreReadStrictly) {
   EXPECT_EQ(p.p_hit, 0.7);
   EXPECT_EQ(
       test::error_of([] { read_map_params(ConfigNode::parse_string("p_hit: 0.4\n", "map.yaml")); }),
-      "map.yaml:1:8: key 'p_hit': p_hit must be above 0.5 (a hit is evidence of occupancy)");
+      "map.yaml:1:8: key 'p_hit': expected a probability above 0.5 (a hit is evidence of "
+      "occupancy), got 0.4");
+  // A rule across fields fails at the key it names, or at the map when that key is absent.
+  EXPECT_EQ(
+      test::error_of([] { read_map_params(ConfigNode::parse_string("p_min: 0.6\n", "map.yaml")); }),
+      "map.yaml:1:1: 'p_occupied' at its default: expected a threshold between p_min and "
+      "p_max");
   EXPECT_NE(test::error_of([] {
               read_map_params(ConfigNode::parse_string("cells: 3\n", "map.yaml"));
             }).find("cells"),
             std::string::npos);
+  // The same rules hold for params built in code.
+  EXPECT_EQ(MapParams{}.check(), "");
   MapParams bad;
+  bad.p_max = 0.4;
+  EXPECT_EQ(bad.check(), "p_occupied: expected a threshold between p_min and p_max, got otherwise");
+  bad = MapParams{};
+  bad.ray_stride = 65;
+  EXPECT_EQ(bad.check(), "ray_stride: expected a number from 1 to 64 in pixels, got 65");
   bad.resolution = 0.0;
   EXPECT_THROW(OccupancyMap(Eigen::AlignedBox3d(Vec3::Zero(), Vec3::Ones()), bad),
                std::invalid_argument);

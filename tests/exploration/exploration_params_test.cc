@@ -1,0 +1,87 @@
+// ExplorationParams: one set of rules for the `exploration:` map and for params built in code.
+
+#include "exploration/exploration_params.h"
+
+#include <gtest/gtest.h>
+
+#include "support/error_matchers.h"
+#include "support/test_support.h"
+
+namespace sfnn::exploration {
+namespace {
+
+ExplorationParams read(const std::string& yaml) {
+  return read_exploration_params(ConfigNode::parse_string(yaml, "exploration.yaml"));
+}
+
+TEST(ExplorationParams, DefaultsAndEveryShippedScenarioPassTheirCheck) {
+  EXPECT_EQ(ExplorationParams{}.check(), "");
+  for (const char* scenario : {"girder_b", "lab_c", "replica_d"}) {
+    const ConfigNode file = ConfigNode::parse_file(
+        test::source_path("configs/scenarios/" + std::string(scenario) + ".yaml"));
+    const ConfigNode body = MapReader(file).get("scenario");
+    const ExplorationParams p = read_exploration_params(MapReader(body).get("exploration"));
+    EXPECT_EQ(p.check(), "") << scenario;
+  }
+}
+
+TEST(ExplorationParams, CheckNamesTheFieldAndWhatWasExpected) {
+  ExplorationParams p;
+  p.delta_q_deg = 0.05;  // check() allowed anything above 0; the reader, 0.1 on
+  EXPECT_EQ(p.check(), "delta_q_deg: expected a number from 0.1 to 90 in degrees, got 0.05");
+  p = ExplorationParams{};
+  p.safety.cell_margin = 0.6;
+  EXPECT_EQ(p.check(),
+            "safety.cell_margin: expected a number of metres up to 0.5 (below 0: half a map "
+            "cell's diagonal), got 0.6");
+  p = ExplorationParams{};
+  p.objectives.manhole.d_star = 0.0;  // not checked at all before
+  EXPECT_EQ(p.check(), "objectives.manhole.d_star: expected a positive number in metres, got 0");
+  p = ExplorationParams{};
+  p.gain.ray_stride = 0;
+  EXPECT_EQ(p.check(), "gain.ray_stride: expected a number from 1 to 64 in pixels, got 0");
+  p = ExplorationParams{};
+  p.sampled_nbv.samples = 100001;
+  EXPECT_EQ(p.check(),
+            "sampled_nbv.samples: expected a number from 1 to 100000 in poses, got 100001");
+  p = ExplorationParams{};
+  p.objective = "tunel";
+  EXPECT_EQ(p.check(), "objective: expected a registered objective, got otherwise");
+  p = ExplorationParams{};
+  p.objective = "weighted";
+  p.objectives.weighted.clear();
+  EXPECT_EQ(p.check(),
+            "objectives.weighted: expected terms for the objective 'weighted', got otherwise");
+  p.objectives.weighted = {{"weighted", 1.0}};
+  EXPECT_EQ(p.check(),
+            "objectives.weighted: expected terms of registered objectives but 'weighted', got "
+            "otherwise");
+}
+
+TEST(ExplorationParams, TheReaderAppliesTheSameRulesWithFileLineAndKey) {
+  EXPECT_EQ(test::error_of([] { read("delta_q_deg: 0.05\n"); }),
+            "exploration.yaml:1:14: key 'delta_q_deg': expected a number from 0.1 to 90 in "
+            "degrees, got 0.05");
+  EXPECT_EQ(test::error_of([] { read("gain:\n  ray_stride: 0\n"); }),
+            "exploration.yaml:2:15: key 'gain.ray_stride': expected a number from 1 to 64 in "
+            "pixels, got 0");
+  EXPECT_EQ(test::error_of([] { read("objectives:\n  manhole:\n    d_max: -1\n"); }),
+            "exploration.yaml:3:12: key 'objectives.manhole.d_max': expected a positive number in "
+            "metres, got -1");
+  EXPECT_NE(test::error_of([] { read("safety:\n  margin: 0.1\n"); }).find("margin"),
+            std::string::npos);
+  // What the reader accepts, check() accepts: the sentinel margin included.
+  const ExplorationParams p = read(
+      "delta_q_deg: 0.1\nsafety: {cell_margin: -1, self_margin: 0.1, self_collision: false}\n"
+      "objectives: {manhole: {theta_ignore_deg: 90, d_max: 3, d_star: 1}}\n"
+      "gain: {ray_stride: 64, min_gain_fraction: 1}\nsampled_nbv: {samples: 1}\n");
+  EXPECT_EQ(p.check(), "");
+  EXPECT_EQ(p.safety.cell_margin, -1.0);
+  EXPECT_FALSE(p.safety.self_collision);
+  EXPECT_EQ(p.objectives.manhole.d_star, 1.0);
+  EXPECT_EQ(p.gain.ray_stride, 64);
+  EXPECT_EQ(p.sampled_nbv.samples, 1);
+}
+
+}  // namespace
+}  // namespace sfnn::exploration
