@@ -9,19 +9,31 @@ namespace sfnn::exploration {
 
 NumberRule delta_q_deg_rule() { return NumberRule::between(0.1, 90, "degrees"); }
 
+namespace {
+
+// What a weighted term may name: every registered objective but 'weighted' itself.
+std::vector<std::string> term_objective_names() {
+  std::vector<std::string> names = objective_names();
+  names.erase(std::find(names.begin(), names.end(), "weighted"));
+  return names;
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
 std::string ExplorationParams::check() const {
   ParamsChecker checker;
   checker.number("delta_q_deg", delta_q_deg, delta_q_deg_rule());
-  const std::vector<std::string> known = objective_names();
-  const auto registered = [&known](const std::string& name) {
-    return std::find(known.begin(), known.end(), name) != known.end();
-  };
-  checker.require(registered(objective), "objective", "a registered objective");
+  checker.require(contains(objective_names(), objective), "objective", "a registered objective");
   checker.require(objective != "weighted" || !objectives.weighted.empty(), "objectives.weighted",
                   "terms for the objective 'weighted'");
+  const std::vector<std::string> term_names = term_objective_names();
   for (const ObjectiveParams::Term& term : objectives.weighted) {
-    checker.require(registered(term.objective) && term.objective != "weighted",
-                    "objectives.weighted", "terms of registered objectives but 'weighted'");
+    checker.require(contains(term_names, term.objective), "objectives.weighted",
+                    "terms of registered objectives but 'weighted'");
     checker.require(std::isfinite(term.weight), "objectives.weighted", "finite weights");
   }
   checker.section("safety", safety);
@@ -32,8 +44,7 @@ std::string ExplorationParams::check() const {
 }
 
 std::vector<ObjectiveParams::Term> read_objective_terms(const ConfigNode& list) {
-  std::vector<std::string> names = objective_names();
-  names.erase(std::find(names.begin(), names.end(), "weighted"));
+  const std::vector<std::string> names = term_objective_names();
   std::vector<ObjectiveParams::Term> terms;
   for (const ConfigNode& term_node : list.elements()) {
     const MapReader t(term_node);
