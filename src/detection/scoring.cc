@@ -99,7 +99,96 @@ bool manhole_in_view(const sensor::Scan& ideal, const world::GroundTruth& truth,
   return on_plate >= kMinRingOnPlate * kRingPoints;
 }
 
+// The points p with n . p <= d.
+struct HalfSpace {
+  Vec3 n;
+  double d;
+};
+
+// Whether the points within every half-space, a bounded set here (the frustum bounds it), are
+// any: a bounded convex polytope that is not empty has a vertex, where three of its planes meet.
+bool any_point_within(const std::vector<HalfSpace>& spaces) {
+  const std::size_t m = spaces.size();
+  for (std::size_t a = 0; a < m; ++a) {
+    for (std::size_t b = a + 1; b < m; ++b) {
+      for (std::size_t c = b + 1; c < m; ++c) {
+        Mat3 A;
+        A.row(0) = spaces[a].n.transpose();
+        A.row(1) = spaces[b].n.transpose();
+        A.row(2) = spaces[c].n.transpose();
+        const double det = A.determinant();
+        if (std::abs(det) < 1e-12) continue;
+        const Vec3 p = A.inverse() * Vec3(spaces[a].d, spaces[b].d, spaces[c].d);
+        const bool within = std::all_of(spaces.begin(), spaces.end(), [&](const HalfSpace& h) {
+          return h.n.dot(p) <= h.d + 1e-9 * (1.0 + std::abs(h.d));
+        });
+        if (within) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// The view's frustum in the world: the pixel rays' cone (to the outer edges of the border
+// pixels) between min_range and max_range of depth along the optical axis.
+std::vector<HalfSpace> frustum(const Pose& X_WC, const sensor::Intrinsics& k) {
+  const double left = (-0.5 - k.cx) / k.fx, right = (k.width - 0.5 - k.cx) / k.fx;
+  const double top = (-0.5 - k.cy) / k.fy, bottom = (k.height - 0.5 - k.cy) / k.fy;
+  const HalfSpace camera[] = {{Vec3(0, 0, -1), -k.min_range}, {Vec3(0, 0, 1), k.max_range},
+                              {Vec3(-1, 0, left), 0.0},        {Vec3(1, 0, -right), 0.0},
+                              {Vec3(0, -1, top), 0.0},         {Vec3(0, 1, -bottom), 0.0}};
+  // n . p_C <= d with p_C = R^T (p_W - t):  (R n) . p_W <= d + (R n) . t
+  std::vector<HalfSpace> world;
+  for (const HalfSpace& h : camera) {
+    const Vec3 n = X_WC.linear() * h.n;
+    world.push_back({n, h.d + n.dot(X_WC.translation())});
+  }
+  return world;
+}
+
 }  // namespace
+
+bool tunnel_may_be_correct(const Pose& X_WC, const sensor::Intrinsics& k,
+                           const world::GtTunnel& t) {
+  const Vec3 h = t.axis.cross(t.width_axis).normalized();
+  const Vec3 out[kWalls] = {t.width_axis, -t.width_axis, h, -h};  // Visibility's order
+  const double span[kWalls] = {t.width, t.width, t.height, t.height};
+  const Vec3 eye = X_WC.translation() - t.centre;
+  for (int w = 0; w < kWalls; ++w) {
+    if (out[w].dot(eye) > span[w] / 2) return true;  // outside the cross-section: no bound
+  }
+  std::vector<HalfSpace> base = frustum(X_WC, k);
+  // What the camera sees lies inside the walls' inner faces (lapped plates stand a plate's
+  // thickness further out).
+  for (int w = 0; w < kWalls; ++w) {
+    base.push_back({out[w], span[w] / 2 + kMaxCentreError + kBoundSlack + out[w].dot(t.centre)});
+  }
+  // Each wall must show something within the band a correct detection's plane may lie in.
+  for (int w = 0; w < kWalls; ++w) {
+    const double margin = kMaxSizeError * span[w] + kMaxCentreError + kBoundSlack;
+    std::vector<HalfSpace> spaces = base;
+    spaces.push_back({-out[w], -(span[w] / 2 - margin + out[w].dot(t.centre))});
+    if (!any_point_within(spaces)) return false;
+  }
+  return true;
+}
+
+bool manhole_may_be_correct(const Pose& X_WC, const sensor::Intrinsics& k,
+                            const world::GtManhole& m) {
+  // The plate's faces within the reach of a correct outline: its centre kMaxCentreError off,
+  // its semi-axes kMaxSizeError larger; the faces within 0.1 m of mid-thickness (is_face_of).
+  const double reach = (1 + kMaxSizeError) * m.semi_major + kMaxCentreError + kBoundSlack;
+  const double thickness = 0.1 + kBoundSlack;
+  const Vec3 minor_axis = m.normal.cross(m.major_axis).normalized();
+  std::vector<HalfSpace> spaces = frustum(X_WC, k);
+  const std::pair<Vec3, double> box[] = {{m.major_axis, reach}, {minor_axis, reach},
+                                         {m.normal, thickness}};
+  for (const auto& [axis, half] : box) {
+    spaces.push_back({axis, half + axis.dot(m.centre)});
+    spaces.push_back({-axis, half - axis.dot(m.centre)});
+  }
+  return any_point_within(spaces);
+}
 
 FrameDetection moved(const FrameDetection& detection, const Pose& T) {
   FrameDetection d = detection;

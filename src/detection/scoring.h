@@ -53,6 +53,20 @@ struct ManholeScore {
 ManholeScore score_manhole(const ManholeDetection& detection,
                            const std::vector<world::GtManhole>& truth);
 
+// Bounds that need no render, for the simulator's searches of views (start_protocol): false
+// when no detection from a camera at X_WC can be scored correct, because what such a detection
+// must have measured lies outside the view, the image's pixel rays between min_range and
+// max_range. True says nothing: render and score. They use the bounds above: a correct tunnel's
+// wall pair may be off its true walls by kMaxSizeError of the span and kMaxCentreError, a correct
+// manhole's outline by kMaxSizeError of its size and kMaxCentreError; each band is widened by
+// kBoundSlack more. The camera must be inside the tunnel's cross-section for the tunnel's bound,
+// whose walls are closed plates, so that what the camera sees of a wall lies inside it.
+constexpr double kBoundSlack = 0.05;  // m
+bool tunnel_may_be_correct(const Pose& X_WC, const sensor::Intrinsics& k,
+                           const world::GtTunnel& tunnel);
+bool manhole_may_be_correct(const Pose& X_WC, const sensor::Intrinsics& k,
+                            const world::GtManhole& manhole);
+
 // The walls of a tunnel in Visibility's order: along +width_axis, -width_axis, +height, -height
 // (the direction each wall's inner face looks to).
 constexpr int kWalls = 4;

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/format.h"
 #include "core/random.h"
+#include "detection/scoring.h"
 #include "experiment/scenario.h"
 #include "experiment/view_pipeline.h"
 #include "robot/collision/collision_world.h"
@@ -121,7 +122,27 @@ class SetupChecks {
     return v;
   }
 
+  // Whether the view detects a feature the scenario stops on, correctly by the truth. Views that
+  // no correct detection can come from by the frustum's bounds (detection/scoring.h) are not
+  // rendered: the bounds are necessary conditions of the score, so the answer is the render's.
+  bool shows_correctly(const std::vector<double>& degrees) {
+    const Pose X_WC =
+        robot::camera_pose(loaded_.model, loaded_.X_WB, robot::q_from_degrees(degrees));
+    const world::GroundTruth& truth = loaded_.scene.truth;
+    const exploration::StopOn& stop = loaded_.scenario.stop_on;
+    bool may = stop.tunnel && truth.tunnel &&
+               detection::tunnel_may_be_correct(X_WC, loaded_.intrinsics, *truth.tunnel);
+    for (const world::GtManhole& m : truth.manholes) {
+      may = may || (stop.manhole && detection::manhole_may_be_correct(X_WC, loaded_.intrinsics, m));
+    }
+    if (may) return view(degrees).correct;
+    ++views_;
+    ++bounded_;
+    return false;
+  }
+
   int views() const { return views_; }
+  int bounded_views() const { return bounded_; }  // of them, answered by the bounds alone
   // A new start: the refusals counted are its own.
   void new_start() { refused_audit_ = refused_outside_ = 0; }
   // Why draws or moves were refused, for the message when none is kept.
@@ -157,7 +178,7 @@ class SetupChecks {
   const sensor::NoNoise ideal_;
   ViewPipeline view_;
   const double delta_q_deg_;
-  int refused_audit_ = 0, refused_outside_ = 0, views_ = 0;
+  int refused_audit_ = 0, refused_outside_ = 0, views_ = 0, bounded_ = 0;
 };
 
 }  // namespace sfnn::experiment::internal

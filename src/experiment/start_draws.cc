@@ -169,7 +169,7 @@ std::optional<std::pair<Degrees, int>> nth_source(SourceStream& stream, SetupChe
     }
     const std::optional<Degrees> q = checks.draw(stream.rng);
     if (!q) continue;
-    if (!checks.view(*q).correct) {
+    if (!checks.shows_correctly(*q)) {
       ++stream.not_shown;
       continue;
     }
@@ -283,7 +283,7 @@ void measure_difficulty(const LoadedScenario& loaded, StartPose& start, StartCac
         const std::optional<Degrees> reached = checks.move(from, joint, sign);
         if (!reached) continue;
         seen.push_back(*reached);
-        if (checks.view(*reached).correct) start.difficulty = d;
+        if (checks.shows_correctly(*reached)) start.difficulty = d;
         next.push_back(*reached);
       }
       if (start.difficulty <= depth) break;

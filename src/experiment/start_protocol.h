@@ -78,7 +78,7 @@ struct StartPose {
   static constexpr int kNotMeasured = -1;
   int difficulty = kNotMeasured;
   int difficulty_depth = 0;
-  int difficulty_views = 0;  // poses the search rendered
+  int difficulty_views = 0;  // poses the search looked at (rendered, or ruled out by the view bounds)
   double draw_ms = 0.0;      // wall-clock time to make it
   double difficulty_ms = 0.0;
 

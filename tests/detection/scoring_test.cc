@@ -202,6 +202,54 @@ TEST(Scoring, ManholeAgainstTheNearestTrueManhole) {
   EXPECT_EQ(score_manhole(d, {}).manhole, -1);
 }
 
+TEST(Scoring, TheTunnelBoundNeedsEveryWallsBandInTheFrustum) {
+  const auto t = truth_tunnel();  // walls at y = +-0.9, floor z = 0, roof z = 1.5
+  const sensor::Intrinsics k = sensor::Intrinsics::structure_sensor();
+  const Vec3 centre(5, 0, 0.75);
+  // Along the axis every wall is in view.
+  EXPECT_TRUE(tunnel_may_be_correct(look_at(Vec3(1, 0, 0.75), centre), k, t));
+  // Straight down at the floor from 0.6 m: no ray rises to the roof.
+  EXPECT_FALSE(tunnel_may_be_correct(look_at(Vec3(5, 0, 0.6), Vec3(5, 0, 0), Vec3::UnitX()), k, t));
+  // At one wall from the centre line: the other wall is behind the camera.
+  EXPECT_FALSE(tunnel_may_be_correct(look_at(centre, Vec3(5, 1, 0.75)), k, t));
+  // Tilted up along the axis: at 10 degrees the lowest rays (22.6 below the optical axis) fall to
+  // the floor's band (0.3 m above it) 2 m on; at 40 degrees every ray rises.
+  const Vec3 eye(1, 0, 0.75);
+  const auto tilted = [&](double deg) {
+    return look_at(eye, eye + Vec3(std::cos(deg_to_rad(deg)), 0, std::sin(deg_to_rad(deg))));
+  };
+  EXPECT_TRUE(tunnel_may_be_correct(tilted(10), k, t));
+  EXPECT_FALSE(tunnel_may_be_correct(tilted(40), k, t));
+  // Beyond max_range nothing is measured: a camera in a wide tunnel looking at a wall 4 m away
+  // sees no other wall.
+  world::GtTunnel wide = t;
+  wide.width = 8.0;
+  EXPECT_FALSE(tunnel_may_be_correct(look_at(centre, Vec3(5, 1, 0.75)), k, wide));
+  // Outside the cross-section the bound says nothing.
+  EXPECT_TRUE(tunnel_may_be_correct(look_at(Vec3(5, 0, 2.0), Vec3(5, 0, 3)), k, t));
+}
+
+TEST(Scoring, TheManholeBoundNeedsThePlateAroundTheHoleInTheFrustum) {
+  world::GtManhole m;
+  m.centre = Vec3(6, 0, 0.75);
+  m.normal = Vec3::UnitX();
+  m.major_axis = Vec3::UnitZ();
+  m.semi_major = 0.35;
+  m.semi_minor = 0.25;
+  const sensor::Intrinsics k = sensor::Intrinsics::structure_sensor();
+  EXPECT_TRUE(manhole_may_be_correct(look_at(Vec3(4, 0, 0.75), m.centre), k, m));
+  EXPECT_FALSE(manhole_may_be_correct(look_at(Vec3(4, 0, 0.75), Vec3(0, 0, 0.75)), k, m));
+  // Off to the side: 56 degrees from the optical axis, half the field of view is 29.
+  EXPECT_FALSE(manhole_may_be_correct(look_at(Vec3(4, 0, 0.75), Vec3(6, 3, 0.75)), k, m));
+  // The plate's faces (within 0.15 m of its mid-thickness) begin 3.55 m from x = 2.3, past
+  // max_range (3.5 m), and 3.35 m from x = 2.5.
+  EXPECT_FALSE(manhole_may_be_correct(look_at(Vec3(2.3, 0, 0.75), m.centre), k, m));
+  EXPECT_TRUE(manhole_may_be_correct(look_at(Vec3(2.5, 0, 0.75), m.centre), k, m));
+  // Nearer than min_range (0.4 m) nothing is measured either: 0.1 m before the plate, looking
+  // through the hole, the camera measures nothing of it.
+  EXPECT_FALSE(manhole_may_be_correct(look_at(Vec3(5.9, 0, 0.75), Vec3(8, 0, 0.75)), k, m));
+}
+
 TEST(Scoring, VisibilityFromTheScansLabels) {
   const WallMinimum min_area;  // the pipeline's defaults
   const auto down = test::detect_default_view("girder_b");

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "experiment/internal_setup_checks.h"
 #include "experiment/scenario.h"
 #include "experiment/view_pipeline.h"
 #include "robot/collision/collision_world.h"
@@ -88,6 +89,39 @@ TEST(StartProtocol, NearFeatureStartsAreKMovesFromADetectingViewThatTheyDoNotSho
         EXPECT_EQ(start_pose(l, index, &shared).q_deg, s.q_deg) << where;
       }
     }
+  }
+}
+
+// The searches skip the render of a view the frustum's bounds rule out (detection/scoring.h):
+// never one whose render the truth scores correct. Checked on each shipped map at a detecting
+// pose (near_feature's first source), its 14 neighbours and random free poses.
+TEST(StartProtocol, TheViewBoundsNeverRuleOutADetectingView) {
+  for (const char* name : {"tunnel_a", "girder_b", "lab_c", "replica_d"}) {
+    const LoadedScenario l = near_feature(name, 1, 0);
+    internal::SetupChecks checks(l);
+    std::vector<std::vector<double>> poses;
+    const std::vector<double> source = *start_pose(l, 0).source_deg;
+    poses.push_back(source);
+    for (int m = 0; m < 14; ++m) {
+      std::vector<double> q = source;
+      q[static_cast<std::size_t>(m / 2)] += (m % 2 == 0 ? 10 : -10);
+      if (l.model.within_limits(robot::q_from_degrees(q))) poses.push_back(q);
+    }
+    Rng rng(7);
+    for (int draws = 0; draws < 2000 && poses.size() < 40; ++draws) {
+      if (const auto q = checks.draw(rng)) poses.push_back(*q);
+    }
+    int correct = 0, ruled_out = 0;
+    for (const std::vector<double>& q : poses) {
+      const int before = checks.bounded_views();
+      const bool bounded = checks.shows_correctly(q);
+      const bool rendered = checks.view(q).correct;
+      EXPECT_EQ(bounded, rendered) << name << " at " << ::testing::PrintToString(q);
+      correct += rendered;
+      ruled_out += checks.bounded_views() - before;
+    }
+    EXPECT_GE(correct, 2) << name;  // the sources at least: the comparison is not empty
+    EXPECT_GE(ruled_out, 10) << name << " of " << poses.size();  // and the bounds rule out some
   }
 }
 
