@@ -37,6 +37,16 @@ SafetyCheck::SafetyCheck(const robot::RobotModel& model, const Pose& X_WB,
 Verdict SafetyCheck::pose(const mapping::OccupancyMap& map, const robot::JointVector& q) {
   robot::link_poses(model_, X_WB_, q, X_WL_);
   if (self_collision_ && self_.first_overlap(X_WL_)) return Verdict::kSelfCollision;
+  return cells(map, /*first_block=*/false);
+}
+
+bool SafetyCheck::pose_safe(const mapping::OccupancyMap& map, const robot::JointVector& q) {
+  robot::link_poses(model_, X_WB_, q, X_WL_);
+  if (self_collision_ && self_.first_overlap(X_WL_)) return false;
+  return cells(map, /*first_block=*/true) == Verdict::kSafe;
+}
+
+Verdict SafetyCheck::cells(const mapping::OccupancyMap& map, bool first_block) {
   bool unknown = false;
   const auto& ellipsoids = model_.ellipsoids();
   for (std::size_t l = 0; l < ellipsoids.size(); ++l) {
@@ -58,9 +68,10 @@ Verdict SafetyCheck::pose(const mapping::OccupancyMap& map, const robot::JointVe
                               return false;
                             }
                             unknown = unknown_blocks(p);
-                            return true;
+                            return !(unknown && first_block);
                           });
     if (occupied) return Verdict::kObstacle;
+    if (unknown && first_block) return Verdict::kUnknown;
   }
   return unknown ? Verdict::kUnknown : Verdict::kSafe;
 }
@@ -92,7 +103,7 @@ Verdict SafetyCheck::motion(const mapping::OccupancyMap& map, const robot::Joint
   const int n = motion_samples(from, to);
   for (int k = 1; k < n; ++k) {
     const double v = static_cast<double>(k) / n;
-    if (pose(map, from + v * (to - from)) != Verdict::kSafe) return Verdict::kSweptMotion;
+    if (!pose_safe(map, from + v * (to - from))) return Verdict::kSweptMotion;
   }
   return Verdict::kSafe;
 }

@@ -40,6 +40,9 @@ class SafetyCheck {
 
   // kSafe, or kSelfCollision, kObstacle, kUnknown.
   Verdict pose(const mapping::OccupancyMap& map, const robot::JointVector& q);
+  // pose(map, q) == kSafe, without telling an occupied cell from an unknown one: it stops at the
+  // first cell that blocks, where pose() must look on for an occupied cell behind an unknown one.
+  bool pose_safe(const mapping::OccupancyMap& map, const robot::JointVector& q);
   // kSafe when every intermediate pose of the straight joint-space motion is safe (the ends are
   // not checked), sampled so that no point of the robot moves more than half a cell between
   // checks; else kSweptMotion. The paper assumes two safe end poses make a safe motion; this
@@ -61,6 +64,9 @@ class SafetyCheck {
   };
   // Whether an unknown cell at p counts as an obstacle.
   bool unknown_blocks(const Vec3& p) const;
+  // Eq. 13 for every moving link at q: kSafe, kObstacle or kUnknown; with `first_block`, the
+  // first blocking cell decides and an unknown one gives kUnknown.
+  Verdict cells(const mapping::OccupancyMap& map, bool first_block);
 
   const robot::RobotModel& model_;
   Pose X_WB_;

@@ -21,13 +21,11 @@ class SampledNbv final : public Strategy {
     for (int draw = 0; draw < 50 * samples_ && safe < samples_; ++draw) {
       robot::JointVector q(model.dof());
       for (int j = 0; j < model.dof(); ++j) q[j] = step.rng().uniform(lower[j], upper[j]);
-      const int i = step.consider(q, step.here());
       // Only the safe ones are kept in the step's record: the rest are the sampler's misses.
-      if (step.candidate(i).verdict == Verdict::kSafe) {
+      const int i = step.consider_if_safe(q, step.here());
+      if (i >= 0) {
         drawn.push_back(i);
         ++safe;
-      } else {
-        step.forget_last();
       }
     }
     const auto utility = [&step](int i) {

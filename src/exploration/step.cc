@@ -44,6 +44,16 @@ int Step::consider(const robot::JointVector& q, int around) {
   return static_cast<int>(candidates_.size()) - 1;
 }
 
+int Step::consider_if_safe(const robot::JointVector& q, int around) {
+  if (!k_.model.within_limits(q) || k_.visited.contains(k_.base, q)) return -1;
+  if (!k_.safety.pose_safe(k_.map, q)) return -1;
+  Candidate c;
+  c.q = q;
+  c.around = around;
+  candidates_.push_back(std::move(c));
+  return static_cast<int>(candidates_.size()) - 1;
+}
+
 bool Step::motion_safe(int i) {
   Candidate& c = candidate(i);
   if (c.verdict != Verdict::kSafe) return false;

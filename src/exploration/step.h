@@ -64,8 +64,9 @@ class Step {
   std::vector<int> neighbours(int around);
   // A pose from elsewhere (a sampled one) through the same checks.
   int consider(const robot::JointVector& q, int around);
-  // Drops the last candidate considered (a sampler's rejected draw) from the record.
-  void forget_last() { candidates_.pop_back(); }
+  // The same for a sampler that keeps only safe poses: the candidate's index when it is safe,
+  // else -1 and nothing recorded (so no reason is looked for).
+  int consider_if_safe(const robot::JointVector& q, int around);
   // The motion from path()[around] to candidate i, checked once; a failure marks it kSweptMotion.
   bool motion_safe(int i);
   // The motion between two path poses (a backtrack).
