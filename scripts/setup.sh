@@ -9,6 +9,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# How long each phase took, for the fresh-machine budget (docs/PERFORMANCE.md).
+phase_start=$SECONDS
+phase_done() {
+  echo "setup: $1 took $((SECONDS - phase_start)) s"
+  phase_start=$SECONDS
+}
+
 packages=(
   build-essential cmake pkg-config clang-format-14
   libeigen3-dev libyaml-cpp-dev libcli11-dev
@@ -37,6 +44,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "setup: all ${#packages[@]} Debian packages present"
 fi
+phase_done apt
 
 jobs=${SFNN_JOBS:-$(nproc)}
 build=build
@@ -61,5 +69,7 @@ if [ "${SFNN_FUZZ:-0}" = 1 ]; then
   targets=(fuzz_config fuzz_robot fuzz_mesh)
 fi
 cmake -S . -B "$build" "${options[@]}" > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
+phase_done configure
 cmake --build "$build" -j"$jobs" --target "${targets[@]}" >> "$build.log" 2>&1 || { tail -n 60 "$build.log"; exit 1; }
+phase_done build
 echo "setup: built ${targets[*]} in $build/ (log in $build.log)"

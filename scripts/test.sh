@@ -18,4 +18,8 @@ if [ "${1:-}" = "--sanitize" ]; then
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 fi
 scripts/setup.sh
-ctest --test-dir "$build" --output-on-failure -j"${SFNN_JOBS:-$(nproc)}" "$@"
+started=$SECONDS
+status=0
+ctest --test-dir "$build" --output-on-failure -j"${SFNN_JOBS:-$(nproc)}" "$@" || status=$?
+echo "test: ctest took $((SECONDS - started)) s; set-up and tests $SECONDS s in all"
+exit "$status"

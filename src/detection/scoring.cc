@@ -135,8 +135,8 @@ std::vector<HalfSpace> frustum(const Pose& X_WC, const sensor::Intrinsics& k) {
   const double left = (-0.5 - k.cx) / k.fx, right = (k.width - 0.5 - k.cx) / k.fx;
   const double top = (-0.5 - k.cy) / k.fy, bottom = (k.height - 0.5 - k.cy) / k.fy;
   const HalfSpace camera[] = {{Vec3(0, 0, -1), -k.min_range}, {Vec3(0, 0, 1), k.max_range},
-                              {Vec3(-1, 0, left), 0.0},        {Vec3(1, 0, -right), 0.0},
-                              {Vec3(0, -1, top), 0.0},         {Vec3(0, 1, -bottom), 0.0}};
+                              {Vec3(-1, 0, left), 0.0},       {Vec3(1, 0, -right), 0.0},
+                              {Vec3(0, -1, top), 0.0},        {Vec3(0, 1, -bottom), 0.0}};
   // n . p_C <= d with p_C = R^T (p_W - t):  (R n) . p_W <= d + (R n) . t
   std::vector<HalfSpace> world;
   for (const HalfSpace& h : camera) {
@@ -181,8 +181,8 @@ bool manhole_may_be_correct(const Pose& X_WC, const sensor::Intrinsics& k,
   const double thickness = 0.1 + kBoundSlack;
   const Vec3 minor_axis = m.normal.cross(m.major_axis).normalized();
   std::vector<HalfSpace> spaces = frustum(X_WC, k);
-  const std::pair<Vec3, double> box[] = {{m.major_axis, reach}, {minor_axis, reach},
-                                         {m.normal, thickness}};
+  const std::pair<Vec3, double> box[] = {
+      {m.major_axis, reach}, {minor_axis, reach}, {m.normal, thickness}};
   for (const auto& [axis, half] : box) {
     spaces.push_back({axis, half + axis.dot(m.centre)});
     spaces.push_back({-axis, half - axis.dot(m.centre)});

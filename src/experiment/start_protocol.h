@@ -78,8 +78,9 @@ struct StartPose {
   static constexpr int kNotMeasured = -1;
   int difficulty = kNotMeasured;
   int difficulty_depth = 0;
-  int difficulty_views = 0;  // poses the search looked at (rendered, or ruled out by the view bounds)
-  double draw_ms = 0.0;      // wall-clock time to make it
+  int difficulty_views =
+      0;                 // poses the search looked at (rendered, or ruled out by the view bounds)
+  double draw_ms = 0.0;  // wall-clock time to make it
   double difficulty_ms = 0.0;
 
   // "" (not measured), "1", "2", or ">2" past the bound.
