@@ -20,12 +20,37 @@ def medians(report):
     return {name: statistics.median(times) for name, times in runs.items()}
 
 
+# Figures with a target on the 2-core machine (docs/PERFORMANCE.md): (benchmark, at most ms).
+TARGETS = {
+    "BM_IntegrateScan/1/2": 5.0,
+    "BM_SfnnStep": 2.0,
+    "BM_NnStep": 20.0,
+    "BM_SampledNbvStep": 15.0,
+}
+# Ratios against the anchor in the same run: (what, anchor, ours, at least).
+RATIOS = [
+    ("OctoMap insertPointCloud / the project's map, ray stride 2, 1 thread",
+     "BM_OctoMapInsertPointCloud/2/iterations:3", "BM_IntegrateScan/1/2", 25.0),
+    ("sampled draws, the whole verdict / the first blocking cell",
+     "BM_SampledDraws/0", "BM_SampledDraws/1", None),
+]
+
+
 def main():
     report = json.load(open(sys.argv[1]))
     m = medians(report)
     for name, t in sorted(m.items()):
-        print(f"{name:55s} {t:9.3f} ms")
+        target = TARGETS.get(name)
+        note = ""
+        if target is not None:
+            note = f"   target at most {target:g} ms: {'met' if t <= target else 'missed'}"
+        print(f"{name:55s} {t:9.3f} ms{note}")
     print()
+    for what, anchor, ours, least in RATIOS:
+        if anchor in m and ours in m:
+            ratio = m[anchor] / m[ours]
+            note = f"   target at least {least:g}x: {'met' if ratio >= least else 'missed'}" if least else ""
+            print(f"{what}: {ratio:.1f}x{note}")
     for scene in (0, 1):
         bullet = m.get(f"BM_BulletRayTest/scene:{scene}/real_time")
         for threads in (1, 2):

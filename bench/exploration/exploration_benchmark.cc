@@ -1,9 +1,12 @@
 // The costs of one exploration step on girder_b: integrating one 640 x 480 depth image into the
 // 0.02 m map (beside OctoMap's insertPointCloud of the same points at the same resolution), one
 // SFNN step (the 14 neighbours: kinematics, eq. 13 and the objective, the swept check of the one
-// taken) and one NN step (the same with the information gain instead of the objective).
-// Targets on the 2-core machine: integration at most 10 ms and at least 5x faster than OctoMap,
-// an SFNN step at most 2 ms (the paper: 400-600 ms), an NN step at most 20 ms.
+// taken), one NN step (the same with the information gain instead of the objective) and one step
+// of the sampled NBV baseline (100 safe poses drawn over the joint space, the gain of each), with
+// its draws through eq. 13 both ways: the whole verdict (the landed code) and the first blocking
+// cell (what a sampler needs). Targets on the 2-core machine: integration at most 10 ms and at
+// least 5x faster than OctoMap, an SFNN step at most 2 ms (the paper: 400-600 ms), an NN step at
+// most 20 ms, a sampled NBV step at most 15 ms.
 //
 //   build/bin/bench/exploration --benchmark_repetitions=9
 //   --benchmark_enable_random_interleaving=true
@@ -120,6 +123,7 @@ void step_with(benchmark::State& state, const char* strategy_name) {
   const auto strategy = exploration::make_strategy(strategy_name, e);
   Rng rng(1);
   int safe = 0;
+  std::size_t candidates = 0;
   for (auto _ : state) {
     exploration::Step step(exploration::Knowledge{f.loaded.model, f.loaded.X_WB, "base", path,
                                                   f.planes, std::nullopt, *f.map, visited, e,
@@ -133,14 +137,49 @@ void step_with(benchmark::State& state, const char* strategy_name) {
                                   return all;
                                 }())
                                 .size());
+    candidates = step.candidates().size();
   }
-  state.SetLabel(std::to_string(safe) + " of 14 candidates safe");
+  state.SetLabel(std::to_string(safe) + " of " + std::to_string(candidates) + " candidates safe");
 }
 
 void BM_SfnnStep(benchmark::State& state) { step_with(state, "sfnn"); }
 BENCHMARK(BM_SfnnStep)->Unit(benchmark::kMillisecond);
 void BM_NnStep(benchmark::State& state) { step_with(state, "nn"); }
 BENCHMARK(BM_NnStep)->Unit(benchmark::kMillisecond);
+void BM_SampledNbvStep(benchmark::State& state) { step_with(state, "sampled_nbv"); }
+BENCHMARK(BM_SampledNbvStep)->Unit(benchmark::kMillisecond);
+
+// 1000 uniform draws over the joint limits through eq. 13 against the step's map: the whole
+// verdict (SafetyCheck::pose, which looks on past an unknown cell for an occupied one: the
+// landed sampler) or the first blocking cell (pose_safe, the sampler now). The same safe count.
+void BM_SampledDraws(benchmark::State& state) {
+  Fixture& f = Fixture::get();
+  const auto& e = f.loaded.scenario.exploration;
+  exploration::SafetyCheck safety(f.loaded.model, f.loaded.X_WB, e.safety, f.map->resolution());
+  const robot::RobotModel& model = f.loaded.model;
+  std::vector<robot::JointVector> draws;
+  Rng rng(3);
+  for (int i = 0; i < 1000; ++i) {
+    robot::JointVector q(model.dof());
+    for (int j = 0; j < model.dof(); ++j) {
+      q[j] = rng.uniform(model.lower_limits()[j], model.upper_limits()[j]);
+    }
+    draws.push_back(q);
+  }
+  const bool first_block = state.range(0) == 1;
+  int safe = 0;
+  for (auto _ : state) {
+    safe = 0;
+    for (const robot::JointVector& q : draws) {
+      safe += first_block ? safety.pose_safe(*f.map, q)
+                          : safety.pose(*f.map, q) == exploration::Verdict::kSafe;
+    }
+    benchmark::DoNotOptimize(safe);
+  }
+  state.SetLabel(std::string(first_block ? "pose_safe" : "pose, the whole verdict") + ", " +
+                 std::to_string(safe) + " of 1000 safe");
+}
+BENCHMARK(BM_SampledDraws)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

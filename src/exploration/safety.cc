@@ -1,6 +1,8 @@
 #include "exploration/safety.h"
 
 #include <cmath>
+#include <deque>
+#include <utility>
 
 #include "robot/kinematics.h"
 
@@ -100,10 +102,20 @@ int SafetyCheck::motion_samples(const robot::JointVector& from,
 
 Verdict SafetyCheck::motion(const mapping::OccupancyMap& map, const robot::JointVector& from,
                             const robot::JointVector& to) {
+  // Every pose k / n (0 < k < n) must be safe, so the order they are checked in changes nothing
+  // but how soon a blocked motion is found: halves first, as OMPL's DiscreteMotionValidator does,
+  // since a motion blocked in its middle is the common case (its ends are safe).
   const int n = motion_samples(from, to);
-  for (int k = 1; k < n; ++k) {
+  std::deque<std::pair<int, int>> halves{{0, n}};
+  while (!halves.empty()) {
+    const auto [lo, hi] = halves.front();
+    halves.pop_front();
+    if (hi - lo < 2) continue;
+    const int k = lo + (hi - lo) / 2;
     const double v = static_cast<double>(k) / n;
     if (!pose_safe(map, from + v * (to - from))) return Verdict::kSweptMotion;
+    halves.emplace_back(lo, k);
+    halves.emplace_back(k, hi);
   }
   return Verdict::kSafe;
 }

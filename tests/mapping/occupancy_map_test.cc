@@ -92,6 +92,30 @@ TEST(OccupancyMap, UnknownCrossingsStopAtTheFirstOccupiedCell) {
   EXPECT_EQ(map.unknown_crossings(eye, -Vec3::UnitX(), 5.0), 0);  // cell 0 free, then outside
 }
 
+// Along a row of free, unknown and mixed stretches the gain counts exactly the unknown cells up to
+// the first occupied one.
+TEST(OccupancyMap, UnknownCrossingsCountTheUnknownCellsOfEveryStretch) {
+  MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  OccupancyMap map(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(4.0, 0.8, 0.8)), params);
+  ASSERT_EQ(map.dims(), CellIndex(40, 8, 8));
+  const auto all = [](const Vec3&) { return true; };
+  const auto cell_box = [&](int x, int y, int z) {
+    const Vec3 c = map.centre_of(CellIndex(x, y, z));
+    return Eigen::AlignedBox3d(c, c);
+  };
+  map.mark_free(Eigen::AlignedBox3d(Vec3(0.01, 0.01, 0.01), Vec3(0.79, 0.79, 0.79)), all);
+  map.mark_free(cell_box(18, 5, 5), all);  // off the ray
+  map.mark_free(cell_box(20, 0, 0), all);  // on it
+  map.mark_occupied(cell_box(35, 0, 0), all);
+  const Vec3 eye = map.centre_of(CellIndex(0, 0, 0));
+  // Cells 0-7 free (0), 8-15 unknown (8), 16-23 unknown but 20 (7), 24-31 unknown (8), then up
+  // to the occupied cell 35 (32, 33, 34).
+  EXPECT_EQ(map.unknown_crossings(eye, Vec3::UnitX(), 5.0), 0 + 8 + 7 + 8 + 3);
+  EXPECT_EQ(map.unknown_crossings(eye, Vec3::UnitX(), 1.0), 0 + 3);  // to x = 1.05: cells 8-10
+}
+
 TEST(OccupancyMap, NonFreeCellsOfABoxAreVisitedAndFreeBlocksSkipped) {
   MapParams params;
   params.resolution = 0.1;
