@@ -421,6 +421,8 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
   // One workspace per thread and scene, built on first use.
   std::vector<std::map<std::string, std::unique_ptr<TrialWorkspace>>> workspaces(
       static_cast<std::size_t>(threads));
+  // And one spent map per thread, which the thread's next trial clears and starts from.
+  std::vector<std::unique_ptr<mapping::OccupancyMap>> spare_maps(static_cast<std::size_t>(threads));
   const Snapshots snapshots = options.snapshots.value_or(config.snapshots);
   parallel_for(static_cast<int>(tasks.size()), threads, [&](int i, int worker) {
     const TrialTask& task = tasks[static_cast<std::size_t>(i)];
@@ -436,6 +438,7 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
     trial_options.out_dir = folder;
     trial_options.variant = variant.name;
     trial_options.snapshots = snapshots;
+    trial_options.spare_map = &spare_maps[static_cast<std::size_t>(worker)];
     const StartPose& start = starts[m][static_cast<std::size_t>(task.start)];
     const TrialRun run = run_trial(loaded, *workspace, variant.strategy, task.start, start.q,
                                    config.seed, trial_options);

@@ -160,6 +160,7 @@ TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
       trial_setup(loaded, strategy, start, q_start, run_seed, options.threads);
   setup.strategy_seed = strategy_seed(loaded, label, start, run_seed);
   if (workspace.threads == options.threads) setup.reuse_perception = &workspace.perception;
+  setup.spare_map = options.spare_map;
   std::unique_ptr<mapping::OccupancyMap> map;
   TrialRun run;
   run.result = exploration::run_trial(setup, world, options.save_map ? &map : nullptr);

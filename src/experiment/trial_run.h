@@ -33,6 +33,8 @@ struct TrialRunOptions {
   Snapshots snapshots = Snapshots::kNone;
   std::string out_dir;  // where the pictures and the map go
   int threads = 0;
+  // Where this thread's spent map waits for its next trial (exploration::TrialSetup::spare_map).
+  std::unique_ptr<mapping::OccupancyMap>* spare_map = nullptr;
 };
 
 struct TrialRun {

@@ -45,7 +45,15 @@ void free_body(mapping::OccupancyMap& map, const robot::RobotModel& model, const
 
 std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
   const robot::RobotModel& model = *setup.model;
-  auto map = std::make_unique<mapping::OccupancyMap>(setup.map_bounds, setup.map);
+  std::unique_ptr<mapping::OccupancyMap> map;
+  if (setup.spare_map && *setup.spare_map &&
+      (*setup.spare_map)->same_grid(setup.map_bounds, setup.map)) {
+    map = std::move(*setup.spare_map);
+    map->clear();
+  } else {
+    if (setup.spare_map) setup.spare_map->reset();  // not two grids at once
+    map = std::make_unique<mapping::OccupancyMap>(setup.map_bounds, setup.map);
+  }
   const PriorFilter& keep = setup.prior_is_free;
   free_body(*map, model, setup.X_WB, setup.start, setup.start_margin, keep);
   if (setup.swept_from) {
@@ -144,7 +152,11 @@ class Trial {
       ++result.scans;
     }
     result.map_counts = map_->counts();
-    if (map_out) *map_out = std::move(map_);
+    if (map_out) {
+      *map_out = std::move(map_);
+    } else if (setup_.spare_map) {
+      *setup_.spare_map = std::move(map_);
+    }
     return result;
   }
 

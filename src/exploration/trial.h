@@ -81,6 +81,10 @@ struct TrialSetup {
   // A Perception built with `perception` and `threads` to reuse (its PCL estimators take some
   // 60 ms to build); none: the trial builds its own. Its output depends on the image only.
   perception::Perception* reuse_perception = nullptr;
+  // Where a spent map waits for the next trial (one per thread): the trial starts from it, reset,
+  // when its grid is the one the trial needs (a fresh map of a large grid costs its page faults),
+  // and leaves its own there at its end. None: each trial allocates its own.
+  std::unique_ptr<mapping::OccupancyMap>* spare_map = nullptr;
 };
 
 // Wall-clock time of a step's stages, milliseconds.

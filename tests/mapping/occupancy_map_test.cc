@@ -116,6 +116,50 @@ TEST(OccupancyMap, UnknownCrossingsCountTheUnknownCellsOfEveryStretch) {
   EXPECT_EQ(map.unknown_crossings(eye, Vec3::UnitX(), 1.0), 0 + 3);  // to x = 1.05: cells 8-10
 }
 
+// A spent map cleared is the map built anew: every cell unknown, every block's count restored (a
+// block left counted free would be skipped by the safety check's walk).
+TEST(OccupancyMap, AClearedMapIsTheMapBuiltAnew) {
+  MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0), Vec3(2, 2, 2));
+  OccupancyMap map(bounds, params);
+  map.mark_free(bounds, [](const Vec3&) { return true; });
+  map.mark_occupied(Eigen::AlignedBox3d(Vec3(1, 1, 1), Vec3(1.05, 1.05, 1.05)),
+                    [](const Vec3&) { return true; });
+  ASSERT_EQ(map.counts()[0], 0u);
+  EXPECT_TRUE(map.same_grid(bounds, params));
+  map.clear();
+  EXPECT_EQ(map.counts()[0], map.cell_count());
+  EXPECT_EQ(map.log_odds(CellIndex(10, 10, 10)), 0.0f);
+  std::size_t visited = 0;
+  map.for_each_non_free(bounds, [&](const Vec3& p, CellState state) {
+    visited += map.contains(p) && state == CellState::kUnknown;
+    return true;
+  });
+  EXPECT_EQ(visited, map.cell_count());
+  // A scan afterwards gives what it gives a new map.
+  OccupancyMap fresh(bounds, params);
+  const auto ray = [](OccupancyMap& m) {
+    sensor::DepthImage image;
+    image.intrinsics = sensor::Intrinsics::from_horizontal_fov(8, 6, deg_to_rad(60), 0.1, 3.0);
+    image.X_WC = look_at(Vec3(0.3, 1, 1), Vec3(2, 1, 1));
+    image.depth.assign(image.intrinsics.pixel_count(), 1.2f);
+    m.integrate(image, 1);
+  };
+  ray(map);
+  ray(fresh);
+  EXPECT_EQ(map.counts(), fresh.counts());
+  // Another cell size, extent or sensor model is another grid.
+  MapParams other = params;
+  other.resolution = 0.05;
+  EXPECT_FALSE(map.same_grid(bounds, other));
+  other = params;
+  other.p_hit = 0.8;
+  EXPECT_FALSE(map.same_grid(bounds, other));
+  EXPECT_FALSE(map.same_grid(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(3, 2, 2)), params));
+}
+
 TEST(OccupancyMap, NonFreeCellsOfABoxAreVisitedAndFreeBlocksSkipped) {
   MapParams params;
   params.resolution = 0.1;
