@@ -33,6 +33,7 @@ RATIOS = [
      "BM_OctoMapInsertPointCloud/2/iterations:3", "BM_IntegrateScan/1/2", 25.0),
     ("sampled draws, the whole verdict / the first blocking cell",
      "BM_SampledDraws/0", "BM_SampledDraws/1", None),
+    ("a trial's map, built anew / cleared", "BM_TrialMap/0", "BM_TrialMap/1", None),
 ]
 
 

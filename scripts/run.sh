@@ -57,7 +57,7 @@ report() {
   cp "$work/evidence.md" "$keep/"
 }
 
-announce "Table II, at the paper's start protocol and from uniform starts (600 trials)" 7
+announce "Table II, at the paper's start protocol and from uniform starts (600 trials)" 5
 run_config table2
 report table2
 
@@ -79,7 +79,7 @@ done
 echo "run: Table II in results/table2/table2.md (every file in results/latest/table2/)"
 [[ "${1:-}" == --table2-only ]] && exit 0
 
-announce "the fidelity study: the difficulty curve and the factors (1880 trials)" 12
+announce "the fidelity study: the difficulty curve and the factors (1880 trials)" 10
 run_config fidelity
 "$python" scripts/plot_fidelity.py results/latest/fidelity
 cp results/latest/fidelity/difficulty.png results/fidelity/

@@ -83,6 +83,26 @@ BENCHMARK(BM_IntegrateScan)
     ->Args({2, 1})
     ->Unit(benchmark::kMillisecond);
 
+// A trial's empty map for girder_b: built anew (the landed code: 7 M cells allocated, zeroed and
+// page-faulted every trial) or a spent one cleared (a thread's trials now share one).
+void BM_TrialMap(benchmark::State& state) {
+  Fixture& f = Fixture::get();
+  const mapping::MapParams& params = f.loaded.scenario.map;
+  const Eigen::AlignedBox3d bounds = f.loaded.scene.mesh.bounds();
+  mapping::OccupancyMap spare(bounds, params);
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      mapping::OccupancyMap map(bounds, params);
+      benchmark::DoNotOptimize(map.cell_count());
+    } else {
+      spare.clear();
+      benchmark::DoNotOptimize(spare.cell_count());
+    }
+  }
+  state.SetLabel(state.range(0) == 0 ? "built anew" : "cleared");
+}
+BENCHMARK(BM_TrialMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 // OctoMap (single-threaded) on the same points as the project's map at that stride.
 void BM_OctoMapInsertPointCloud(benchmark::State& state) {
   Fixture& f = Fixture::get();

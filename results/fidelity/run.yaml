@@ -7,7 +7,7 @@ run:
   trials_in_shard: 1880
   trials_run_now: 1880
   threads: 2
-  commit: 7afde41f4889f61e9cabaf1b4639d62f1c972c15
+  commit: 5f1140a9e05bf9c7c5827663eb17e54d811cbbf1
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -220,6 +220,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-17T18:57:13Z
-  wall_time_s: 730.941368476
-  peak_memory_mib: 1251.890625
+  started_utc: 2026-12-17T21:00:19Z
+  wall_time_s: 604.489739108
+  peak_memory_mib: 1214.2734375

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 600
   trials_run_now: 600
   threads: 2
-  commit: 7afde41f4889f61e9cabaf1b4639d62f1c972c15
+  commit: 5f1140a9e05bf9c7c5827663eb17e54d811cbbf1
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -259,6 +259,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-17T18:50:08Z
-  wall_time_s: 406.674860533
-  peak_memory_mib: 853.40234375
+  started_utc: 2026-12-17T20:53:36Z
+  wall_time_s: 269.085739354
+  peak_memory_mib: 816.15234375
