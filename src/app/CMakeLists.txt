@@ -18,6 +18,7 @@ set(SFNN_APP_SOURCES
   validate_command.cc
 )
 add_executable(sfnn-bench ${SFNN_APP_SOURCES})
+sfnn_unity(sfnn-bench)  # each file parses CLI11, a header-only library, again: 80 s of the build
 target_compile_options(sfnn-bench PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sfnn-bench PRIVATE CLI11::CLI11 sfnn::core sfnn::world sfnn::sensor
                       sfnn::perception sfnn::detection sfnn::detection_scoring

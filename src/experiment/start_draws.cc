@@ -113,7 +113,10 @@ std::string draws_key(const LoadedScenario& loaded, int index) {
          std::to_string(index);
 }
 
-// One start index's stream of detecting poses, drawn as far as asked.
+}  // namespace
+
+// One start index's stream of detecting poses, drawn as far as asked. Outside the anonymous
+// namespace: StartCache::Impl, which has external linkage, holds them.
 struct SourceStream {
   explicit SourceStream(std::uint64_t seed) : rng(seed) {}
   std::mutex mutex;
@@ -121,10 +124,8 @@ struct SourceStream {
   int draws = 0;       // uniform draws taken so far
   int not_shown = 0;   // of them, free poses whose scan did not show the feature
   bool spent = false;  // max_draws reached
-  std::vector<std::pair<Degrees, int>> found;  // the detecting poses and the draws to each
+  std::vector<std::pair<std::vector<double>, int>> found;  // detecting poses, the draws to each
 };
-
-}  // namespace
 
 struct StartCache::Impl {
   std::mutex mutex;
