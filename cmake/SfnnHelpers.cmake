@@ -12,8 +12,9 @@ function(sfnn_library name)
 endfunction()
 
 # A target's sources compiled in batches of 8, each batch one translation unit (CMake's unity
-# build), so that Eigen, PCL, CLI11 and the rest are parsed once a batch rather than once a file:
-# half the build's time. Sources with their own compile options stay apart (CMake's rule).
+# build), so that Eigen, PCL, CLI11, GoogleTest and the rest are parsed once a batch rather than
+# once a file. Sources with their own compile options stay apart (CMake's rule). The files of a
+# batch share their anonymous namespaces, so two files of a target may not define one name there.
 function(sfnn_unity target)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 endfunction()
@@ -25,6 +26,7 @@ function(sfnn_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} sfnn_test_support GTest::gtest GTest::gtest_main)
+  sfnn_unity(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

@@ -5,6 +5,7 @@
 
 #include "core/random.h"
 #include "exploration/step.h"
+#include "hand_built.h"
 #include "robot/ellipsoids.h"
 #include "robot/kinematics.h"
 #include "support/name_tables.h"
@@ -13,21 +14,16 @@
 namespace sfnn::exploration {
 namespace {
 
-robot::RobotModel climber() { return robot::load_robot(test::source_path("robots/climber.urdf")); }
+using hand_built::climber;
+using hand_built::coarse;
+using hand_built::deg;
 
-mapping::MapParams coarse() {
-  mapping::MapParams p;
-  p.resolution = 0.05;
-  p.margin = 0.0;
-  return p;
-}
-
-const Eigen::AlignedBox3d kBounds(Vec3(-2, -2, -0.5), Vec3(2, 2, 2));
+const Eigen::AlignedBox3d kStepBounds(Vec3(-2, -2, -0.5), Vec3(2, 2, 2));
 
 // Everything known free.
 std::unique_ptr<mapping::OccupancyMap> free_map() {
-  auto map = std::make_unique<mapping::OccupancyMap>(kBounds, coarse());
-  map->mark_free(kBounds, [](const Vec3&) { return true; });
+  auto map = std::make_unique<mapping::OccupancyMap>(kStepBounds, coarse());
+  map->mark_free(kStepBounds, [](const Vec3&) { return true; });
   return map;
 }
 
@@ -50,8 +46,6 @@ struct Harness {
                           visited, params, safety, objective, gain, rng});
   }
 };
-
-robot::JointVector deg(std::vector<double> d) { return robot::q_from_degrees(d); }
 
 TEST(Safety, VerdictNamesBothWays) {
   test::expect_two_way_names(verdicts(), Verdict::kSweptMotion,
@@ -126,8 +120,8 @@ TEST(Step, Eq13RejectsOccupiedAndUnknownCellsInsideAnEllipsoid) {
     if (state == mapping::CellState::kOccupied) {
       h.map->mark_occupied(around, near_hand);
     } else {
-      h.map = std::make_unique<mapping::OccupancyMap>(kBounds, coarse());
-      h.map->mark_free(kBounds, [&](const Vec3& p) { return !near_hand(p); });
+      h.map = std::make_unique<mapping::OccupancyMap>(kStepBounds, coarse());
+      h.map->mark_free(kStepBounds, [&](const Vec3& p) { return !near_hand(p); });
     }
     Step step = h.step();
     const std::vector<int> n = step.neighbours(0);
@@ -156,8 +150,8 @@ TEST(Step, UnknownCellsOutsideEveryViewDoNotBlockUnderTheObservedRegionReading) 
     h.params.safety.unknown_cells = reading;
     SafetyCheck safety(h.model, Pose::Identity(), h.params.safety, 0.05);
     if (view) safety.add_view(*view, sensor::Intrinsics::structure_sensor());
-    h.map = std::make_unique<mapping::OccupancyMap>(kBounds, coarse());
-    h.map->mark_free(kBounds, [&](const Vec3& p) { return !near_hand(p); });
+    h.map = std::make_unique<mapping::OccupancyMap>(kStepBounds, coarse());
+    h.map->mark_free(kStepBounds, [&](const Vec3& p) { return !near_hand(p); });
     Step step(Knowledge{h.model, Pose::Identity(), "base", h.path, h.planes, std::nullopt, *h.map,
                         h.visited, h.params, safety, h.objective, h.gain, h.rng});
     return step.candidate(step.neighbours(0)[0]).verdict;
@@ -187,8 +181,8 @@ TEST(Step, AnOccupiedCellOutweighsAnUnknownOne) {
   const Vec3 hand = X_WL[7] * model.ellipsoids()[7].centre;
   const Vec3 shank = X_WL[2] * model.ellipsoids()[2].centre;
   Harness h(q);
-  h.map = std::make_unique<mapping::OccupancyMap>(kBounds, coarse());
-  h.map->mark_free(kBounds, [&](const Vec3& p) { return (p - shank).norm() > 0.05; });
+  h.map = std::make_unique<mapping::OccupancyMap>(kStepBounds, coarse());
+  h.map->mark_free(kStepBounds, [&](const Vec3& p) { return (p - shank).norm() > 0.05; });
   h.map->mark_occupied(
       Eigen::AlignedBox3d(hand - Vec3::Constant(0.06), hand + Vec3::Constant(0.06)),
       [&](const Vec3& p) { return (p - hand).norm() < 0.05; });

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "exploration/strategy.h"
+#include "hand_built.h"
 #include "planes_fixture.h"
 #include "robot/kinematics.h"
 #include "support/test_support.h"
@@ -16,19 +17,13 @@
 namespace sfnn::exploration {
 namespace {
 
-const Eigen::AlignedBox3d kBounds(Vec3(-2, -2, -0.5), Vec3(3, 2, 2));
+using hand_built::climber;
+using hand_built::coarse;
+using hand_built::deg;
 
-mapping::MapParams coarse() {
-  mapping::MapParams p;
-  p.resolution = 0.05;
-  p.margin = 0.0;
-  return p;
-}
+const Eigen::AlignedBox3d kStrategyBounds(Vec3(-2, -2, -0.5), Vec3(3, 2, 2));
 
-robot::JointVector deg(std::vector<double> d) { return robot::q_from_degrees(d); }
 robot::JointVector yawed(double degrees) { return deg({degrees, 0, 0, 45, 50, 0, 0}); }
-
-robot::RobotModel climber() { return robot::load_robot(test::source_path("robots/climber.urdf")); }
 
 // A narrow camera for the gain (8 x 6 rays over 5 degrees), so that only a view pointing at a
 // region sees it.
@@ -47,7 +42,7 @@ std::function<bool(const Vec3&)> unknown_ball_ahead_of(const robot::JointVector&
 
 struct World {
   robot::RobotModel model = climber();
-  mapping::OccupancyMap map{kBounds, coarse()};
+  mapping::OccupancyMap map{kStrategyBounds, coarse()};
   ExplorationParams params;
   std::vector<robot::JointVector> path;
   std::vector<perception::Plane> planes;
@@ -60,7 +55,7 @@ struct World {
   // Everything free but where `unknown` says.
   explicit World(const std::function<bool(const Vec3&)>& unknown = {}, std::uint64_t seed = 1)
       : rng(seed) {
-    map.mark_free(kBounds, [&](const Vec3& p) { return !(unknown && unknown(p)); });
+    map.mark_free(kStrategyBounds, [&](const Vec3& p) { return !(unknown && unknown(p)); });
   }
   void walk(const std::vector<robot::JointVector>& poses) {
     path = poses;
