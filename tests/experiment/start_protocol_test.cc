@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "core/files.h"
 #include "experiment/internal_setup_checks.h"
 #include "experiment/scenario.h"
 #include "experiment/view_pipeline.h"
@@ -92,12 +93,53 @@ TEST(StartProtocol, NearFeatureStartsAreKMovesFromADetectingViewThatTheyDoNotSho
   }
 }
 
+// girder_b narrowed to 1.45 x 1.3 m, its diaphragm moved to 4.1 m with a 0.45 m hole, other
+// plates and another seed: a girder the bounds were not written against.
+LoadedScenario narrow_girder() {
+  const std::string dir = test::fresh_temp_dir();
+  std::string scene = read_text_file(test::source_path("scenes/girder_b.yaml"), "scene");
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"name: girder_b", "name: girder_narrow"},
+                                                        {"width: 1.8", "width: 1.45"},
+                                                        {"height: 1.5", "height: 1.3"},
+                                                        {"- x: 4.5", "- x: 4.1"},
+                                                        {"hole_width: 0.5", "hole_width: 0.45"},
+                                                        {"seed: 7", "seed: 11"}}) {
+    const std::size_t at = scene.find(from);
+    EXPECT_NE(at, std::string::npos) << from;  // girder_b's file still says so
+    if (at != std::string::npos) scene.replace(at, from.size(), to);
+  }
+  write_text_file(dir + "/scene.yaml", scene);
+  std::string scenario =
+      read_text_file(test::source_path("configs/scenarios/girder_b.yaml"), "scenario");
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"../../scenes/girder_b.yaml", "scene.yaml"},
+           {"../../robots/climber.urdf", test::source_path("robots/climber.urdf")},
+           {"name: girder_b", "name: girder_narrow"},
+           {"seed: 1\n", "seed: 5\n"}}) {
+    const std::size_t at = scenario.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) scenario.replace(at, from.size(), to);
+  }
+  write_text_file(dir + "/scenario.yaml", scenario);
+  const ConfigNode node = ConfigNode::parse_string(
+      "set: {starts.near_feature.steps: 1, starts.difficulty_depth: 0}\n", "set.yaml");
+  return load_all(
+      load_scenario(dir + "/scenario.yaml", read_overrides(MapReader(node).get("set"))));
+}
+
 // The searches skip the render of a view the frustum's bounds rule out (detection/scoring.h):
-// never one whose render the truth scores correct. Checked on each shipped map at a detecting
-// pose (near_feature's first source), its 14 neighbours and random free poses.
+// never one whose render the truth scores correct. Checked on each shipped map and on a narrower
+// girder at a detecting pose (near_feature's first source), its 14 neighbours and random free
+// poses.
 TEST(StartProtocol, TheViewBoundsNeverRuleOutADetectingView) {
+  std::vector<LoadedScenario> maps;
   for (const char* name : {"tunnel_a", "girder_b", "lab_c", "replica_d"}) {
-    const LoadedScenario l = near_feature(name, 1, 0);
+    maps.push_back(near_feature(name, 1, 0));
+  }
+  maps.push_back(narrow_girder());
+  for (const LoadedScenario& l : maps) {
+    const std::string& name = l.scenario.name;
     internal::SetupChecks checks(l);
     std::vector<std::vector<double>> poses;
     const std::vector<double> source = *start_pose(l, 0).source_deg;
