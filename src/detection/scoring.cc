@@ -20,14 +20,18 @@ constexpr double kMinRingOnPlate = 0.9;
 // stand metres apart.
 constexpr double kRingDepthTolerance = 0.1;  // m
 
+// From the centre line towards each wall, in Visibility's order.
+std::array<Vec3, kWalls> wall_directions(const world::GtTunnel& t) {
+  const Vec3 h = t.axis.cross(t.width_axis).normalized();
+  return {t.width_axis, -t.width_axis, h, -h};
+}
+
 // Wall of each wall plate (index into the Visibility order), -1 for other parts: the direction
 // its plane's normal is closest to, within 10 degrees.
 std::vector<int> walls_of_parts(const world::GroundTruth& truth) {
   std::vector<int> wall_of(truth.parts.size() + 1, -1);
   if (!truth.tunnel) return wall_of;
-  const world::GtTunnel& t = *truth.tunnel;
-  const Vec3 h = t.axis.cross(t.width_axis).normalized();
-  const Vec3 directions[kWalls] = {t.width_axis, -t.width_axis, h, -h};
+  const std::array<Vec3, kWalls> directions = wall_directions(*truth.tunnel);
   for (const world::Part& part : truth.parts) {
     const world::GtPlane* plane = truth.plane(part.plane_id);
     if (part.kind != world::PartKind::kWallPlate || !plane) continue;
@@ -150,8 +154,7 @@ std::vector<HalfSpace> frustum(const Pose& X_WC, const sensor::Intrinsics& k) {
 
 bool tunnel_may_be_correct(const Pose& X_WC, const sensor::Intrinsics& k,
                            const world::GtTunnel& t) {
-  const Vec3 h = t.axis.cross(t.width_axis).normalized();
-  const Vec3 out[kWalls] = {t.width_axis, -t.width_axis, h, -h};  // Visibility's order
+  const std::array<Vec3, kWalls> out = wall_directions(t);
   const double span[kWalls] = {t.width, t.width, t.height, t.height};
   const Vec3 eye = X_WC.translation() - t.centre;
   for (int w = 0; w < kWalls; ++w) {

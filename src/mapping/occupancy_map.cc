@@ -68,7 +68,7 @@ OccupancyMap::OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& p
   l_min_ = log_odds_of(params.p_min);
   l_max_ = log_odds_of(params.p_max);
   l_occupied_ = log_odds_of(params.p_occupied);
-  set_all_unknown();
+  clear();
   free_mark_.reset(new std::atomic<std::uint8_t>[n]);
   hit_mark_.reset(new std::atomic<std::uint8_t>[n]);
   for (std::size_t i = 0; i < n; ++i) {
@@ -79,7 +79,7 @@ OccupancyMap::OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& p
 
 OccupancyMap::~OccupancyMap() = default;
 
-void OccupancyMap::set_all_unknown() {
+void OccupancyMap::clear() {
   const std::size_t n = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
   log_odds_.assign(n, 0.0f);
   state_.assign(n, CellState::kUnknown);
@@ -100,15 +100,8 @@ void OccupancyMap::set_all_unknown() {
 
 bool OccupancyMap::same_grid(const Eigen::AlignedBox3d& bounds, const MapParams& params) const {
   const GridGeometry g = grid_geometry(bounds, params);
-  const MapParams& p = params_;
-  return g.origin == origin_ && g.dims == dims_ && params.resolution == p.resolution &&
-         params.margin == p.margin && params.p_hit == p.p_hit && params.p_miss == p.p_miss &&
-         params.p_min == p.p_min && params.p_max == p.p_max && params.p_occupied == p.p_occupied &&
-         params.ray_stride == p.ray_stride;
+  return g.origin == origin_ && g.dims == dims_ && same_params(params, params_);
 }
-
-// The scan marks are all clear between scans (apply_marks clears what integrate set).
-void OccupancyMap::clear() { set_all_unknown(); }
 
 bool OccupancyMap::in_grid(const CellIndex& c) const {
   return c.x() >= 0 && c.y() >= 0 && c.z() >= 0 && c.x() < dims_.x() && c.y() < dims_.y() &&

@@ -122,7 +122,8 @@ class OccupancyMap {
   // so that clear() makes this map that one.
   bool same_grid(const Eigen::AlignedBox3d& bounds, const MapParams& params) const;
   // Every cell unknown again, as the map was built: its memory is kept (a new map of a large grid
-  // costs its allocation's page faults, about as much as a scan's integration).
+  // costs its allocation's page faults). The scan marks need nothing: apply_marks clears what
+  // integrate set.
   void clear();
 
   // Integrates one depth image taken from image.X_WC. threads <= 0: OpenMP's default. The map
@@ -173,7 +174,6 @@ class OccupancyMap {
            c.x() / kBlock;
   }
   void set_state(std::size_t index, const CellIndex& c, CellState next);
-  void set_all_unknown();
   // Amanatides and Woo's traversal of the cells from `a` (grid coordinates, cell units from the
   // origin; inside the grid) towards `b`, clipped to the grid: visit(index, last) for each cell
   // in order, `last` for the final one; a visit returning false stops the walk. Returns true
