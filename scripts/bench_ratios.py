@@ -33,7 +33,8 @@ RATIOS = [
      "BM_OctoMapInsertPointCloud/2/iterations:3", "BM_IntegrateScan/1/2", 25.0),
     ("sampled draws, the whole verdict / the first blocking cell",
      "BM_SampledDraws/0", "BM_SampledDraws/1", None),
-    ("a trial's map, built anew / cleared", "BM_TrialMap/0", "BM_TrialMap/1", None),
+    ("a step on the 10 m tunnel / on the 200 m tunnel (the map block-sparse)",
+     "BM_LongTunnelStep/10", "BM_LongTunnelStep/200", 0.9),
 ]
 
 
@@ -52,6 +53,11 @@ def main():
             ratio = m[anchor] / m[ours]
             note = f"   target at least {least:g}x: {'met' if ratio >= least else 'missed'}" if least else ""
             print(f"{what}: {ratio:.1f}x{note}")
+    for b in report["benchmarks"]:
+        if b.get("run_type") == "iteration" and b.get("repetition_index", 0) == 0 and "map_MB" in b:
+            print(f"{b['run_name']}: map {b['map_MB']:.1f} MB (dense {b['dense_MB']:.0f} MB), "
+                  f"{b['blocks']:.0f} blocks, trial set-up {b['setup_ms']:.0f} ms, "
+                  f"the scene's truth {b['truth_ms']:.0f} ms")
     for scene in (0, 1):
         bullet = m.get(f"BM_BulletRayTest/scene:{scene}/real_time")
         for threads in (1, 2):

@@ -4,9 +4,10 @@
 // taken), one NN step (the same with the information gain instead of the objective) and one step
 // of the sampled NBV baseline (100 safe poses drawn over the joint space, the gain of each), with
 // its draws through eq. 13 both ways: the whole verdict (the landed code) and the first blocking
-// cell (what a sampler needs). Targets on the 2-core machine: integration at most 10 ms and at
-// least 5x faster than OctoMap, an SFNN step at most 2 ms (the paper: 400-600 ms), an NN step at
-// most 20 ms, a sampled NBV step at most 15 ms.
+// cell (what a sampler needs); and a trial's step on tunnels 10, 50 and 200 m long. Targets on
+// the 2-core machine (the speed issue): integration at most 5 ms on one thread and at least 25x
+// faster than OctoMap, an SFNN step at most 2 ms (the paper: 400-600 ms), an NN step at most
+// 20 ms, a sampled NBV step at most 15 ms, the same step on any tunnel length.
 //
 //   build/bin/bench/exploration --benchmark_repetitions=9
 //   --benchmark_enable_random_interleaving=true
@@ -14,8 +15,16 @@
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
 
+#include <chrono>
+#include <filesystem>
+#include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "core/files.h"
 #include "experiment/scenario.h"
 #include "exploration/step.h"
 #include "exploration/strategy.h"
@@ -82,26 +91,6 @@ BENCHMARK(BM_IntegrateScan)
     ->Args({1, 1})
     ->Args({2, 1})
     ->Unit(benchmark::kMillisecond);
-
-// A trial's empty map for girder_b: built anew (the landed code: 7 M cells allocated, zeroed and
-// page-faulted every trial) or a spent one cleared (a thread's trials now share one).
-void BM_TrialMap(benchmark::State& state) {
-  Fixture& f = Fixture::get();
-  const mapping::MapParams& params = f.loaded.scenario.map;
-  const Eigen::AlignedBox3d bounds = f.loaded.scene.mesh.bounds();
-  mapping::OccupancyMap spare(bounds, params);
-  for (auto _ : state) {
-    if (state.range(0) == 0) {
-      mapping::OccupancyMap map(bounds, params);
-      benchmark::DoNotOptimize(map.cell_count());
-    } else {
-      spare.clear();
-      benchmark::DoNotOptimize(spare.cell_count());
-    }
-  }
-  state.SetLabel(state.range(0) == 0 ? "built anew" : "cleared");
-}
-BENCHMARK(BM_TrialMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // OctoMap (single-threaded) on the same points as the project's map at that stride.
 void BM_OctoMapInsertPointCloud(benchmark::State& state) {
@@ -200,6 +189,105 @@ void BM_SampledDraws(benchmark::State& state) {
                  std::to_string(safe) + " of 1000 safe");
 }
 BENCHMARK(BM_SampledDraws)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// One step of a trial on tunnel_a made 10, 50 and 200 m long, the robot at the same place (its
+// base 5 m from the open start, the same prior): render the scan at the pose, integrate it, and
+// NN's choice among its neighbours (the gain's rays and eq. 13). The map is block-sparse, so the
+// step costs the same and the map's memory follows what the robot has seen; `dense_MB` is what
+// the landed dense grid took (4 bytes of log-odds, a state byte and two scan marks a cell).
+struct LongTunnel {
+  experiment::LoadedScenario loaded;
+  std::unique_ptr<mapping::OccupancyMap> map;
+  robot::JointVector q;
+  double truth_ms = 0, setup_ms = 0;  // the first trial's map and every later one's
+
+  static LongTunnel& get(int length) {
+    static std::map<int, std::unique_ptr<LongTunnel>> made;
+    auto& t = made[length];
+    if (!t) t.reset(new LongTunnel(length));
+    return *t;
+  }
+
+ private:
+  static std::string edited(const std::string& path,
+                            const std::vector<std::pair<std::string, std::string>>& edits) {
+    std::string text = read_text_file(path, "bench input");
+    for (const auto& [from, to] : edits) {
+      const std::size_t at = text.find(from);
+      if (at == std::string::npos) throw std::runtime_error(path + " no longer says " + from);
+      text.replace(at, from.size(), to);
+    }
+    return text;
+  }
+  explicit LongTunnel(int length) : loaded(load(length)) {
+    q = loaded.model.default_q();
+    const exploration::TrialSetup setup = experiment::trial_setup(loaded, "nn", 0, q, 1, 0);
+    const auto ms_since = [](std::chrono::steady_clock::time_point start) {
+      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+          .count();
+    };
+    // The first map also rasterises the scene's steel for the prior's truth (once a scene).
+    auto start = std::chrono::steady_clock::now();
+    map = exploration::initial_map(setup);
+    truth_ms = ms_since(start);
+    start = std::chrono::steady_clock::now();
+    map = exploration::initial_map(setup);
+    setup_ms = ms_since(start);
+  }
+  static experiment::LoadedScenario load(int length) {
+    const std::string dir = "/tmp/sfnn_bench_tunnel_" + std::to_string(length);
+    std::filesystem::create_directories(dir);
+    write_text_file(dir + "/scene.yaml",
+                    edited(SFNN_SOURCE_DIR "/scenes/tunnel_a.yaml",
+                           {{"length: 10.0", "length: " + std::to_string(length) + ".0"}}));
+    write_text_file(
+        dir + "/scenario.yaml",
+        edited(SFNN_SOURCE_DIR "/configs/scenarios/tunnel_a.yaml",
+               {{"../../scenes/tunnel_a.yaml", "scene.yaml"},
+                {"../../robots/climber.urdf", SFNN_SOURCE_DIR "/robots/climber.urdf"}}));
+    return experiment::load_all(experiment::load_scenario(dir + "/scenario.yaml"));
+  }
+};
+
+void BM_LongTunnelStep(benchmark::State& state) {
+  LongTunnel& t = LongTunnel::get(static_cast<int>(state.range(0)));
+  const auto& e = t.loaded.scenario.exploration;
+  const sensor::RayCaster caster(t.loaded.scene.mesh);
+  const Pose X_WC = robot::camera_pose(t.loaded.model, t.loaded.X_WB, t.q);
+  exploration::VisitedSet visited;
+  visited.add("base", t.q);
+  const std::vector<robot::JointVector> path{t.q};
+  exploration::SafetyCheck safety(t.loaded.model, t.loaded.X_WB, e.safety, t.map->resolution());
+  const auto objective = exploration::make_objective(e.objective, e.objectives);
+  const exploration::InformationGain gain(t.loaded.intrinsics, e.gain.ray_stride);
+  const auto strategy = exploration::make_strategy("nn", e);
+  Rng rng(1);
+  for (auto _ : state) {
+    const sensor::Scan scan = caster.render(t.loaded.intrinsics, X_WC, 1);
+    t.map->integrate(scan.image, 1);
+    exploration::Step step(exploration::Knowledge{t.loaded.model,
+                                                  t.loaded.X_WB,
+                                                  "base",
+                                                  path,
+                                                  {},
+                                                  std::nullopt,
+                                                  *t.map,
+                                                  visited,
+                                                  e,
+                                                  safety,
+                                                  *objective,
+                                                  gain,
+                                                  rng});
+    benchmark::DoNotOptimize(strategy->choose(step));
+  }
+  state.counters["map_MB"] = static_cast<double>(t.map->bytes()) / 1e6;
+  state.counters["dense_MB"] = static_cast<double>(t.map->cell_count()) * 7 / 1e6;
+  state.counters["blocks"] = static_cast<double>(t.map->block_count());
+  state.counters["truth_ms"] = t.truth_ms;
+  state.counters["setup_ms"] = t.setup_ms;
+  state.SetLabel(std::to_string(state.range(0)) + " m tunnel, one thread");
+}
+BENCHMARK(BM_LongTunnelStep)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -48,7 +48,7 @@ GridGeometry grid_geometry(const Eigen::AlignedBox3d& bounds, const MapParams& p
     char text[200];
     std::snprintf(text, sizeof text,
                   "a %g m grid over %.3g x %.3g x %.3g m is %.3g cells, more than the limit of "
-                  "2^28 (about 1.3 GB); use coarser cells",
+                  "2^32 (a 64 MB block index); use coarser cells",
                   g.cell, span.x(), span.y(), span.z(), cells);
     throw std::invalid_argument(text);
   }
@@ -60,42 +60,56 @@ OccupancyMap::OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& p
   const GridGeometry g = grid_geometry(bounds, params);
   origin_ = g.origin;
   dims_ = g.dims;
-  const double cells = static_cast<double>(dims_.x()) * dims_.y() * dims_.z();
   for (int k = 0; k < 3; ++k) blocks_[k] = (dims_[k] + kBlock - 1) / kBlock;
-  const auto n = static_cast<std::size_t>(cells);
   l_hit_ = log_odds_of(params.p_hit);
   l_miss_ = log_odds_of(params.p_miss);
   l_min_ = log_odds_of(params.p_min);
   l_max_ = log_odds_of(params.p_max);
   l_occupied_ = log_odds_of(params.p_occupied);
-  clear();
-  free_mark_.reset(new std::atomic<std::uint8_t>[n]);
-  hit_mark_.reset(new std::atomic<std::uint8_t>[n]);
-  for (std::size_t i = 0; i < n; ++i) {
-    free_mark_[i].store(0, std::memory_order_relaxed);
-    hit_mark_[i].store(0, std::memory_order_relaxed);
-  }
+  unknown_ = std::make_unique<Block>();
+  unknown_block_ = unknown_.get();
+  reset(*unknown_block_, 0);
+  const auto n = static_cast<std::size_t>(blocks_.prod());
+  slots_.reset(new std::atomic<Block*>[n]);
+  for (std::size_t i = 0; i < n; ++i) slots_[i].store(unknown_block_, std::memory_order_relaxed);
 }
 
 OccupancyMap::~OccupancyMap() = default;
 
 void OccupancyMap::clear() {
-  const std::size_t n = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
-  log_odds_.assign(n, 0.0f);
-  state_.assign(n, CellState::kUnknown);
-  // Every cell starts unknown: a block's count is its number of cells (edge blocks are partial).
-  block_non_free_.assign(static_cast<std::size_t>(blocks_.prod()), 0);
-  const auto extent = [this](int axis, int block) {
-    return std::min(kBlock, dims_[axis] - block * kBlock);
-  };
-  for (int bz = 0; bz < blocks_.z(); ++bz) {
-    for (int by = 0; by < blocks_.y(); ++by) {
-      for (int bx = 0; bx < blocks_.x(); ++bx) {
-        block_non_free_[(static_cast<std::size_t>(bz) * blocks_.y() + by) * blocks_.x() + bx] =
-            static_cast<std::uint16_t>(extent(0, bx) * extent(1, by) * extent(2, bz));
-      }
-    }
+  for (std::size_t i = 0; i < in_use_; ++i) {
+    slots_[pool_[i]->id].store(unknown_block_, std::memory_order_relaxed);
   }
+  in_use_ = 0;
+}
+
+std::size_t OccupancyMap::bytes() const {
+  return static_cast<std::size_t>(blocks_.prod()) * sizeof(std::atomic<Block*>) +
+         (pool_.size() + 1) * sizeof(Block) + 2 * window_capacity_;
+}
+
+void OccupancyMap::reset(Block& b, std::size_t id) {
+  std::fill(std::begin(b.log_odds), std::end(b.log_odds), 0.0f);
+  std::fill(std::begin(b.state), std::end(b.state), CellState::kUnknown);
+  b.free = b.occupied = 0;
+  b.in_grid = kBlockCells;
+  b.id = id;
+}
+
+OccupancyMap::Block* OccupancyMap::make_block(std::size_t id) {
+  const std::lock_guard<std::mutex> lock(pool_mutex_);
+  Block* b = slots_[id].load(std::memory_order_relaxed);
+  if (b != unknown_block_) return b;  // another thread made it meanwhile
+  if (in_use_ == pool_.size()) pool_.push_back(std::make_unique<Block>());
+  b = pool_[in_use_++].get();
+  reset(*b, id);
+  const std::size_t bx = id % blocks_.x(), by = id / blocks_.x() % blocks_.y(),
+                    bz = id / blocks_.x() / blocks_.y();
+  const CellIndex corner(static_cast<int>(bx), static_cast<int>(by), static_cast<int>(bz));
+  const CellIndex extent = (dims_ - corner * kBlock).cwiseMin(CellIndex::Constant(kBlock));
+  b->in_grid = static_cast<std::uint16_t>(extent.prod());
+  slots_[id].store(b, std::memory_order_release);
+  return b;
 }
 
 bool OccupancyMap::same_grid(const Eigen::AlignedBox3d& bounds, const MapParams& params) const {
@@ -126,23 +140,26 @@ Vec3 OccupancyMap::centre_of(const CellIndex& c) const {
 }
 
 CellState OccupancyMap::state(const CellIndex& c) const {
-  return in_grid(c) ? state_[linear(c)] : CellState::kUnknown;
+  if (!in_grid(c)) return CellState::kUnknown;
+  return block(block_id(c.x(), c.y(), c.z()))->state[offset(c.x(), c.y(), c.z())];
 }
 
 float OccupancyMap::log_odds(const CellIndex& c) const {
-  return in_grid(c) ? log_odds_[linear(c)] : 0.0f;
+  if (!in_grid(c)) return 0.0f;
+  return block(block_id(c.x(), c.y(), c.z()))->log_odds[offset(c.x(), c.y(), c.z())];
 }
 
-void OccupancyMap::set_state(std::size_t index, const CellIndex& c, CellState next) {
-  const CellState before = state_[index];
+void OccupancyMap::set_state(Block& b, int offset, CellState next) {
+  const CellState before = b.state[offset];
   if (before == next) return;
-  state_[index] = next;
-  const bool was_free = before == CellState::kFree;
-  const bool is_free = next == CellState::kFree;
-  if (was_free != is_free) {
-    std::uint16_t& count = block_non_free_[block_of(c)];
-    count = static_cast<std::uint16_t>(is_free ? count - 1 : count + 1);
-  }
+  b.state[offset] = next;
+  const auto count = [&b](CellState s) -> std::uint16_t* {
+    if (s == CellState::kFree) return &b.free;
+    if (s == CellState::kOccupied) return &b.occupied;
+    return nullptr;
+  };
+  if (std::uint16_t* n = count(before)) --*n;
+  if (std::uint16_t* n = count(next)) ++*n;
 }
 
 void OccupancyMap::integrate(const sensor::DepthImage& image, int threads) {
@@ -156,14 +173,27 @@ void OccupancyMap::integrate(const sensor::DepthImage& image, int threads) {
   const Vec3 eye_grid = (eye - origin_) / r;
   const int stride = params_.ray_stride;
   const int rows = (k.height + stride - 1) / stride;
-  // Every cell a ray can reach lies in the box around the eye and the far corners of the view.
+  // Every cell a ray can reach lies in the box around the eye and the far corners of the view,
+  // grown by a cell against rounding: the marks' window.
   Eigen::AlignedBox3d reach(eye);
   for (const double u : {0.0, k.width - 1.0}) {
     for (const double v : {0.0, k.height - 1.0})
       reach.extend(eye + R * (k.ray(u, v) * k.max_range));
   }
-  const CellIndex lo = cell_of(reach.min()).cwiseMax(CellIndex::Zero());
-  const CellIndex hi = cell_of(reach.max()).cwiseMin(dims_ - CellIndex::Ones());
+  window_lo_ = (cell_of(reach.min()) - CellIndex::Ones()).cwiseMax(CellIndex::Zero());
+  const CellIndex hi =
+      (cell_of(reach.max()) + CellIndex::Ones()).cwiseMin(dims_ - CellIndex::Ones());
+  window_dims_ = (hi - window_lo_ + CellIndex::Ones()).cwiseMax(CellIndex::Zero());
+  const auto cells = static_cast<std::size_t>(window_dims_.prod());
+  if (cells > window_capacity_) {
+    free_mark_.reset(new std::atomic<std::uint8_t>[cells]);
+    hit_mark_.reset(new std::atomic<std::uint8_t>[cells]);
+    for (std::size_t i = 0; i < cells; ++i) {
+      free_mark_[i].store(0, std::memory_order_relaxed);
+      hit_mark_[i].store(0, std::memory_order_relaxed);
+    }
+    window_capacity_ = cells;
+  }
   const int team = thread_team(threads);
 #pragma omp parallel for num_threads(team) schedule(dynamic, 4)
   for (int row = 0; row < rows; ++row) {
@@ -173,32 +203,40 @@ void OccupancyMap::integrate(const sensor::DepthImage& image, int threads) {
       if (!(depth > 0.0f) || depth > k.max_range) continue;  // no reading: no evidence
       const Vec3 hit = eye + R * (k.ray(u, v) * static_cast<double>(depth));
       // The last cell holds the hit when it lies inside the grid; else the ray left the grid.
-      walk(eye_grid, (hit - origin_) / r, [this](std::size_t i, bool last) {
+      walk_window(eye_grid, (hit - origin_) / r, [this](std::size_t i, bool last) {
         (last ? hit_mark_ : free_mark_)[i].store(1, std::memory_order_relaxed);
-        return true;
       });
     }
   }
-  apply_marks(lo, hi, team);
+  apply_marks(team);
 }
 
-void OccupancyMap::apply_marks(const CellIndex& lo, const CellIndex& hi, int threads) {
-  // Whole blocks of z per thread, so that no two threads update one block's count.
+void OccupancyMap::apply_marks(int threads) {
+  const CellIndex& lo = window_lo_;
+  const CellIndex hi = window_lo_ + window_dims_ - CellIndex::Ones();
+  // Whole blocks of z per thread, so that no two threads update one block's counts.
   const int first_block = lo.z() / kBlock, last_block = hi.z() / kBlock;
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int bz = first_block; bz <= last_block; ++bz) {
     const int z0 = std::max(lo.z(), bz * kBlock), z1 = std::min(hi.z(), bz * kBlock + kBlock - 1);
     for (int z = z0; z <= z1; ++z) {
       for (int y = lo.y(); y <= hi.y(); ++y) {
+        std::size_t last_id = std::numeric_limits<std::size_t>::max();
+        Block* b = nullptr;
         for (int x = lo.x(); x <= hi.x(); ++x) {
-          const CellIndex c(x, y, z);
-          const std::size_t i = linear(c);
+          const std::size_t i = window_index(x, y, z);
           const bool hit = hit_mark_[i].load(std::memory_order_relaxed) != 0;
           const bool crossed = free_mark_[i].load(std::memory_order_relaxed) != 0;
           if (!hit && !crossed) continue;
-          float& l = log_odds_[i];
+          const std::size_t id = block_id(x, y, z);
+          if (id != last_id) {
+            last_id = id;
+            b = acquire(id);
+          }
+          const int o = offset(x, y, z);
+          float& l = b->log_odds[o];
           l = hit ? std::min(l + l_hit_, l_max_) : std::max(l + l_miss_, l_min_);
-          set_state(i, c, l > l_occupied_ ? CellState::kOccupied : CellState::kFree);
+          set_state(*b, o, l > l_occupied_ ? CellState::kOccupied : CellState::kFree);
           hit_mark_[i].store(0, std::memory_order_relaxed);
           free_mark_[i].store(0, std::memory_order_relaxed);
         }
@@ -214,8 +252,8 @@ int OccupancyMap::unknown_crossings(const Vec3& origin, const Vec3& direction,
   const Vec3 b = (origin + direction * max_range - origin_) / r;
   int unknown = 0;
   if (!in_grid(cell_of(origin))) return 0;
-  walk(a, b, [&](std::size_t i, bool /*last*/) {
-    const CellState s = state_[i];
+  walk(a, b, [&](std::size_t id, int o, bool /*last*/) {
+    const CellState s = block(id)->state[o];
     if (s == CellState::kOccupied) return false;
     unknown += s == CellState::kUnknown;
     return true;
@@ -224,9 +262,12 @@ int OccupancyMap::unknown_crossings(const Vec3& origin, const Vec3& direction,
 }
 
 std::array<std::size_t, 3> OccupancyMap::counts() const {
-  std::array<std::size_t, 3> n{};
-  for (const CellState s : state_) ++n[static_cast<std::size_t>(s)];
-  return n;
+  std::size_t free = 0, occupied = 0;
+  for (std::size_t i = 0; i < in_use_; ++i) {
+    free += pool_[i]->free;
+    occupied += pool_[i]->occupied;
+  }
+  return {cell_count() - free - occupied, free, occupied};
 }
 
 std::string OccupancyMap::ply(bool frontier) const {
@@ -244,7 +285,7 @@ std::string OccupancyMap::ply(bool frontier) const {
     for (int y = 0; y < dims_.y(); ++y) {
       for (int x = 0; x < dims_.x(); ++x) {
         const CellIndex c(x, y, z);
-        const CellState s = state_[linear(c)];
+        const CellState s = state(c);
         if (s == CellState::kOccupied) {
           add(c, 160, 160, 160);
         } else if (frontier && s == CellState::kUnknown) {
@@ -253,7 +294,7 @@ std::string OccupancyMap::ply(bool frontier) const {
             for (const int d : {-1, 1}) {
               CellIndex n = c;
               n[k] += d;
-              if (in_grid(n) && state_[linear(n)] == CellState::kFree) next_to_free = true;
+              if (state(n) == CellState::kFree) next_to_free = true;
             }
           }
           if (next_to_free) add(c, 255, 140, 0);

@@ -1,10 +1,13 @@
 #pragma once
 
-// The robot's occupancy map: a dense grid of cubic cells, each unknown, free or occupied, built
-// from its own depth images only. A scan is integrated by 3D DDA (Amanatides and Woo 1987) along
-// the ray of every (ray_stride-th) pixel, with OctoMap's sensor model (Hornung et al. 2013):
-// log-odds updates, clamped, each cell updated once per scan (a hit wins over a miss in the same
-// scan), so that one noisy scan can neither erase a wall nor punch a hole in it.
+// The robot's occupancy map: a grid of cubic cells, each unknown, free or occupied, built from
+// its own depth images only. The grid spans the scene's bounds but is stored block-sparse: a block
+// of 8^3 cells exists once a scan or the prior has touched it, and a cell of a missing block is
+// unknown, so memory and set-up follow what the robot has seen, not the length of the girder. A
+// scan is integrated by 3D DDA (Amanatides and Woo 1987) along the ray of every (ray_stride-th)
+// pixel, with OctoMap's sensor model (Hornung et al. 2013): log-odds updates, clamped, each cell
+// updated once per scan (a hit wins over a miss in the same scan), so that one noisy scan can
+// neither erase a wall nor punch a hole in it.
 //
 // What a pixel says:
 // - a valid reading at depth d: the cells from the camera centre to the hit are free (the space
@@ -21,6 +24,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -95,8 +99,9 @@ struct GridGeometry {
   double cell = 0.0;
   CellIndex dims = CellIndex::Zero();
 };
-// The most cells a map may have (README "Limits"): 5 bytes a cell, so about 1.3 GB.
-constexpr double kMaxMapCells = 268435456.0;  // 2^28
+// The most cells a map's grid may span (README "Limits"): its block index takes 8 bytes for every
+// 512 cells, so 64 MB at most; the blocks themselves take 7 bytes a cell seen.
+constexpr double kMaxMapCells = 4294967296.0;  // 2^32
 
 // The grid over `bounds` grown by params.margin, as OccupancyMap lays it out. Throws
 // std::invalid_argument for bad params, empty bounds or more than kMaxMapCells cells.
@@ -104,8 +109,8 @@ GridGeometry grid_geometry(const Eigen::AlignedBox3d& bounds, const MapParams& p
 
 class OccupancyMap {
  public:
-  // A grid over `bounds` grown by params.margin. Throws std::invalid_argument for bad params or
-  // a grid of more than kMaxMapCells cells.
+  // A grid over `bounds` grown by params.margin, every cell unknown. Throws std::invalid_argument
+  // for bad params or a grid of more than kMaxMapCells cells.
   OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& params = {});
   ~OccupancyMap();
   OccupancyMap(const OccupancyMap&) = delete;
@@ -116,14 +121,19 @@ class OccupancyMap {
   double resolution() const { return params_.resolution; }
   const Vec3& origin() const { return origin_; }  // corner of cell (0, 0, 0)
   const CellIndex& dims() const { return dims_; }
-  std::size_t cell_count() const { return state_.size(); }
+  std::size_t cell_count() const {
+    return static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
+  }
+  // Blocks of 8^3 cells in use (touched by a scan or the prior since the map was built or
+  // cleared), and the bytes the map holds: its block index and every block it has allocated.
+  std::size_t block_count() const { return in_use_; }
+  std::size_t bytes() const;
 
   // Whether a map built from `bounds` and `params` would have this one's grid and sensor model,
   // so that clear() makes this map that one.
   bool same_grid(const Eigen::AlignedBox3d& bounds, const MapParams& params) const;
-  // Every cell unknown again, as the map was built: its memory is kept (a new map of a large grid
-  // costs its allocation's page faults). The scan marks need nothing: apply_marks clears what
-  // integrate set.
+  // Every cell unknown again, as the map was built. The blocks are kept for the next scans to
+  // reuse (a new block costs its allocation's page faults).
   void clear();
 
   // Integrates one depth image taken from image.X_WC. threads <= 0: OpenMP's default. The map
@@ -148,8 +158,8 @@ class OccupancyMap {
   float log_odds(const CellIndex& c) const;
 
   // Calls visit(centre, state) for every cell that is not free among those overlapping `box`
-  // (cells outside the grid count as unknown and are visited too); stops early when visit
-  // returns false. For the safety check of eq. 13.
+  // (cells outside the grid count as unknown and are visited too), in the order z, y, x; stops
+  // early when visit returns false. For the safety check of eq. 13.
   template <typename Visit>
   void for_each_non_free(const Eigen::AlignedBox3d& box, Visit&& visit) const;
 
@@ -164,35 +174,84 @@ class OccupancyMap {
   std::string ply(bool frontier) const;
 
  private:
-  static constexpr int kBlock = 8;  // cells per block edge, for skipping free space
+  static constexpr int kShift = 3;
+  static constexpr int kBlock = 1 << kShift;  // cells per block edge
+  static constexpr int kBlockCells = kBlock * kBlock * kBlock;
+  static constexpr int kLocal = kBlock - 1;
 
-  std::size_t linear(const CellIndex& c) const {
-    return (static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x();
+  struct Block {
+    float log_odds[kBlockCells];
+    CellState state[kBlockCells];
+    std::uint16_t free = 0, occupied = 0;
+    std::uint16_t in_grid = 0;  // cells inside the grid (edge blocks are partial)
+    std::size_t id = 0;         // its place in the block index
+  };
+
+  // A segment's cells, clipped to the grid (Amanatides and Woo): its first cell, the crossings
+  // left and the direction along each axis, the ray parameter of the next crossing and between
+  // crossings, and whether its end lies inside the grid.
+  struct Traversal {
+    CellIndex first;
+    int left[3], step[3];
+    double next[3], gap[3];
+    bool inside;
+  };
+  std::size_t block_id(int x, int y, int z) const {
+    return (static_cast<std::size_t>(z >> kShift) * blocks_.y() + (y >> kShift)) * blocks_.x() +
+           (x >> kShift);
   }
-  std::size_t block_of(const CellIndex& c) const {
-    return (static_cast<std::size_t>(c.z() / kBlock) * blocks_.y() + c.y() / kBlock) * blocks_.x() +
-           c.x() / kBlock;
+  static int offset(int x, int y, int z) {
+    return ((z & kLocal) << (2 * kShift)) | ((y & kLocal) << kShift) | (x & kLocal);
   }
-  void set_state(std::size_t index, const CellIndex& c, CellState next);
-  // Amanatides and Woo's traversal of the cells from `a` (grid coordinates, cell units from the
-  // origin; inside the grid) towards `b`, clipped to the grid: visit(index, last) for each cell
-  // in order, `last` for the final one; a visit returning false stops the walk. Returns true
-  // when `b` lies inside the grid, so that the last cell holds it.
+  const Block* block(std::size_t id) const { return slots_[id].load(std::memory_order_acquire); }
+  // The block at `id`, made (every cell unknown) if missing; any thread may call it.
+  Block* acquire(std::size_t id) {
+    Block* b = slots_[id].load(std::memory_order_acquire);
+    return b != unknown_block_ ? b : make_block(id);
+  }
+  Block* make_block(std::size_t id);
+  static void reset(Block& b, std::size_t id);  // every cell unknown
+  void set_state(Block& b, int offset, CellState next);
+  // The traversal of the cells from `a` (grid coordinates, cell units from the origin; inside the
+  // grid) towards `b`, clipped to the grid.
+  Traversal traversal(const Vec3& a, const Vec3& b) const;
+  // Walks a traversal: visit(block id, offset in the block, last) for each cell in order, `last`
+  // for the final one; a visit returning false stops the walk. Returns true when `b` lies inside
+  // the grid, so that the last cell holds it.
   template <typename Visit>
   bool walk(const Vec3& a, const Vec3& b, Visit&& visit) const;
+  // The same cells for the scan's marks: visit(index in the window, last).
+  template <typename Visit>
+  void walk_window(const Vec3& a, const Vec3& b, Visit&& visit) const;
   template <typename Inside>
   void mark(const Eigen::AlignedBox3d& box, Inside&& inside, CellState state);
-  void apply_marks(const CellIndex& lo, const CellIndex& hi, int threads);
+  void apply_marks(int threads);
+  std::size_t window_index(int x, int y, int z) const {
+    return (static_cast<std::size_t>(z - window_lo_.z()) * window_dims_.y() +
+            (y - window_lo_.y())) *
+               window_dims_.x() +
+           (x - window_lo_.x());
+  }
 
   MapParams params_;
   Vec3 origin_ = Vec3::Zero();
   CellIndex dims_ = CellIndex::Zero();
   CellIndex blocks_ = CellIndex::Zero();
   float l_hit_ = 0, l_miss_ = 0, l_min_ = 0, l_max_ = 0, l_occupied_ = 0;
-  std::vector<float> log_odds_;
-  std::vector<CellState> state_;
-  std::vector<std::uint16_t> block_non_free_;  // cells of each block that are not free
-  // Marks of the scan being integrated, set by any thread (relaxed stores of a constant).
+  // The block index over the grid, and every block allocated: pool_[0, in_use_) are in the
+  // index, the rest wait for reuse. A block not in use is unknown_block_, whose cells are all
+  // unknown and never written, so that a query reads a cell without testing for its block.
+  std::unique_ptr<std::atomic<Block*>[]> slots_;
+  std::unique_ptr<Block> unknown_;
+  Block* unknown_block_ = nullptr;
+  std::vector<std::unique_ptr<Block>> pool_;
+  std::size_t in_use_ = 0;
+  std::mutex pool_mutex_;
+  // The scan being integrated marks the cells its rays cross and end in, set by any thread
+  // (relaxed stores of a constant), in a dense window over the cells the view can reach: its
+  // size follows the camera's range, not the scene. Kept between scans, all zero.
+  CellIndex window_lo_ = CellIndex::Zero(), window_dims_ = CellIndex::Zero();
+  std::size_t window_capacity_ = 0;
   std::unique_ptr<std::atomic<std::uint8_t>[]> free_mark_;
   std::unique_ptr<std::atomic<std::uint8_t>[]> hit_mark_;
 };
@@ -203,17 +262,20 @@ template <typename Inside>
 void OccupancyMap::mark(const Eigen::AlignedBox3d& box, Inside&& inside, CellState state) {
   const CellIndex lo = cell_of(box.min()).cwiseMax(CellIndex::Zero());
   const CellIndex hi = cell_of(box.max()).cwiseMin(dims_ - CellIndex::Ones());
+  const float l = state == CellState::kFree ? l_min_ : l_max_;
   for (int z = lo.z(); z <= hi.z(); ++z) {
     for (int y = lo.y(); y <= hi.y(); ++y) {
       for (int x = lo.x(); x <= hi.x(); ++x) {
-        const CellIndex c(x, y, z);
-        const std::size_t i = linear(c);
-        const float l = state == CellState::kFree ? l_min_ : l_max_;
+        const std::size_t id = block_id(x, y, z);
+        const int o = offset(x, y, z);
+        Block* b = slots_[id].load(std::memory_order_relaxed);
         // Already so marked (overlapping regions, as a body's sweep makes): nothing to test.
-        if (state_[i] == state && log_odds_[i] == l) continue;
+        if (b->state[o] == state && b->log_odds[o] == l) continue;
+        const CellIndex c(x, y, z);
         if (!inside(centre_of(c))) continue;
-        log_odds_[i] = l;
-        set_state(i, c, state);
+        if (b == unknown_block_) b = acquire(id);
+        b->log_odds[o] = l;
+        set_state(*b, o, state);
       }
     }
   }
@@ -229,8 +291,7 @@ void OccupancyMap::mark_occupied(const Eigen::AlignedBox3d& box, Inside&& inside
   mark(box, inside, CellState::kOccupied);
 }
 
-template <typename Visit>
-bool OccupancyMap::walk(const Vec3& a, const Vec3& b, Visit&& visit) const {
+inline OccupancyMap::Traversal OccupancyMap::traversal(const Vec3& a, const Vec3& b) const {
   const Vec3 d = b - a;
   const Vec3 size = dims_.cast<double>();
   // The part of the segment inside the grid: it starts inside, so only its end may be cut.
@@ -239,37 +300,82 @@ bool OccupancyMap::walk(const Vec3& a, const Vec3& b, Visit&& visit) const {
     if (d[k] > 0 && b[k] >= size[k]) t_end = std::min(t_end, (size[k] - a[k]) / d[k]);
     if (d[k] < 0 && b[k] < 0) t_end = std::min(t_end, -a[k] / d[k]);
   }
-  const bool inside = t_end >= 1.0;
-  CellIndex c;
-  CellIndex end;
-  for (int k = 0; k < 3; ++k) {
-    c[k] = std::clamp(static_cast<int>(std::floor(a[k])), 0, dims_[k] - 1);
-    end[k] = std::clamp(static_cast<int>(std::floor(a[k] + t_end * d[k])), 0, dims_[k] - 1);
-  }
-  const long stride[3] = {1, dims_.x(), static_cast<long>(dims_.x()) * dims_.y()};
-  long index = static_cast<long>(linear(c));
-  // Per axis: crossings left, the index step, the ray parameter of the next crossing and between
-  // crossings. Scalars, not arrays, so that the loop keeps them in registers.
+  Traversal t;
+  t.inside = t_end >= 1.0;
   constexpr double kNever = std::numeric_limits<double>::infinity();
-  int left[3];
-  long delta[3];
-  double next[3];
-  double gap[3];
   for (int k = 0; k < 3; ++k) {
-    left[k] = std::abs(end[k] - c[k]);
-    const int step = end[k] > c[k] ? 1 : -1;
-    delta[k] = step * stride[k];
-    gap[k] = d[k] != 0 ? 1.0 / std::abs(d[k]) : kNever;
-    const double face = step > 0 ? c[k] + 1 - a[k] : a[k] - c[k];
-    // An axis with no crossing left never wins, so the walk cannot leave [c, end].
-    next[k] = left[k] > 0 ? face * gap[k] : kNever;
+    const int c = std::clamp(static_cast<int>(std::floor(a[k])), 0, dims_[k] - 1);
+    const int end = std::clamp(static_cast<int>(std::floor(a[k] + t_end * d[k])), 0, dims_[k] - 1);
+    t.first[k] = c;
+    t.left[k] = std::abs(end - c);
+    t.step[k] = end > c ? 1 : -1;
+    t.gap[k] = d[k] != 0 ? 1.0 / std::abs(d[k]) : kNever;
+    const double face = t.step[k] > 0 ? c + 1 - a[k] : a[k] - c;
+    // An axis with no crossing left never wins, so the walk cannot leave [first, end].
+    t.next[k] = t.left[k] > 0 ? face * t.gap[k] : kNever;
   }
-  int lx = left[0], ly = left[1], lz = left[2];
-  const long dx = delta[0], dy = delta[1], dz = delta[2];
-  double nx = next[0], ny = next[1], nz = next[2];
-  const double gx = gap[0], gy = gap[1], gz = gap[2];
+  return t;
+}
+
+template <typename Visit>
+bool OccupancyMap::walk(const Vec3& a, const Vec3& b, Visit&& visit) const {
+  const Traversal t = traversal(a, b);
+  // The cell is tracked as its block's id and its offset in the block, the offset mirrored along
+  // each axis the ray goes down, so that every step goes up: it adds the axis' stride to the
+  // offset, or, at the block's far face, moves the id to the next block and the offset back
+  // across the block. (Few values, so that the loop keeps them all in registers, and no branch,
+  // since a block's face comes too irregularly to predict.)
+  const CellIndex& c = t.first;
+  long id = static_cast<long>(block_id(c.x(), c.y(), c.z()));
+  int flip = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (t.step[k] < 0) flip |= kLocal << (k * kShift);
+  }
+  int o = offset(c.x(), c.y(), c.z()) ^ flip;
+  constexpr int kFaceX = kLocal, kFaceY = kLocal << kShift, kFaceZ = kLocal << (2 * kShift);
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  int lx = t.left[0], ly = t.left[1], lz = t.left[2];
+  const long ix = t.step[0], iy = t.step[1] * static_cast<long>(blocks_.x()),
+             iz = t.step[2] * static_cast<long>(blocks_.x()) * blocks_.y();
+  double nx = t.next[0], ny = t.next[1], nz = t.next[2];
+  const double gx = t.gap[0], gy = t.gap[1], gz = t.gap[2];
   for (int n = lx + ly + lz; n > 0; --n) {
-    if (!visit(static_cast<std::size_t>(index), false)) return inside;
+    if (!visit(static_cast<std::size_t>(id), o ^ flip, false)) return t.inside;
+    if (nx < ny && nx < nz) {
+      const int wrap = -static_cast<int>((o & kFaceX) == kFaceX);  // 0 or all ones
+      o += 1 + (wrap & (-kFaceX - 1));
+      id += wrap & ix;
+      nx = --lx > 0 ? nx + gx : kNever;
+    } else if (ny < nz) {
+      const int wrap = -static_cast<int>((o & kFaceY) == kFaceY);
+      o += (1 << kShift) + (wrap & (-kFaceY - (1 << kShift)));
+      id += wrap & iy;
+      ny = --ly > 0 ? ny + gy : kNever;
+    } else {
+      const int wrap = -static_cast<int>((o & kFaceZ) == kFaceZ);
+      o += (1 << (2 * kShift)) + (wrap & (-kFaceZ - (1 << (2 * kShift))));
+      id += wrap & iz;
+      nz = --lz > 0 ? nz + gz : kNever;
+    }
+  }
+  visit(static_cast<std::size_t>(id), o ^ flip, t.inside);
+  return t.inside;
+}
+
+template <typename Visit>
+void OccupancyMap::walk_window(const Vec3& a, const Vec3& b, Visit&& visit) const {
+  const Traversal t = traversal(a, b);
+  const CellIndex& c = t.first;
+  long index = static_cast<long>(window_index(c.x(), c.y(), c.z()));
+  // Scalars, not arrays, so that the loop keeps them in registers.
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  int lx = t.left[0], ly = t.left[1], lz = t.left[2];
+  const long dx = t.step[0], dy = t.step[1] * static_cast<long>(window_dims_.x()),
+             dz = t.step[2] * static_cast<long>(window_dims_.x()) * window_dims_.y();
+  double nx = t.next[0], ny = t.next[1], nz = t.next[2];
+  const double gx = t.gap[0], gy = t.gap[1], gz = t.gap[2];
+  for (int n = lx + ly + lz; n > 0; --n) {
+    visit(static_cast<std::size_t>(index), false);
     if (nx < ny && nx < nz) {
       index += dx;
       nx = --lx > 0 ? nx + gx : kNever;
@@ -281,8 +387,7 @@ bool OccupancyMap::walk(const Vec3& a, const Vec3& b, Visit&& visit) const {
       nz = --lz > 0 ? nz + gz : kNever;
     }
   }
-  visit(static_cast<std::size_t>(index), inside);
-  return inside;
+  visit(static_cast<std::size_t>(index), t.inside);
 }
 
 template <typename Visit>
@@ -299,12 +404,13 @@ void OccupancyMap::for_each_non_free(const Eigen::AlignedBox3d& box, Visit&& vis
           ++x;
           continue;
         }
-        // A block with no non-free cell is skipped to its end along x.
-        if (block_non_free_[block_of(c)] == 0) {
+        const Block* b = block(block_id(x, y, z));
+        // A block whose cells are all free is skipped to its end along x.
+        if (b->free == b->in_grid) {
           x = (x / kBlock + 1) * kBlock;
           continue;
         }
-        const CellState s = state_[linear(c)];
+        const CellState s = b->state[offset(x, y, z)];
         if (s != CellState::kFree && !visit(centre_of(c), s)) return;
         ++x;
       }

@@ -162,7 +162,7 @@ TEST(HostileInputCli, GeneratedDetailAndMapsAreBoundedBeforeWorkStarts) {
   EXPECT_TRUE(std::regex_search(first_line(map.output),
                                 std::regex("^" + scenario +
                                            ": key 'scenario.map.resolution': a 0.0[0-9]+ "
-                                           "m grid over .* cells, more than the limit of 2\\^28")))
+                                           "m grid over .* cells, more than the limit of 2\\^32")))
       << map.output;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/random.h"
 #include "sensor/noise.h"
 #include "sensor/ray_caster.h"
 #include "support/error_matchers.h"
@@ -257,6 +258,68 @@ TEST(OccupancyMap, TheMapIsTheSameForAnyThreadCount) {
   }
   EXPECT_EQ(differ, 0u);
   EXPECT_EQ(one.ply(true), two.ply(true));
+}
+
+// The map is block-sparse (8^3 cells a block): a scan's result does not depend on where the
+// grid's blocks fall or how far the grid reaches. A grid grown by 3 cells below (so that every
+// block boundary moves) and by 50 m along the tunnel holds, cell for cell, what the scene's own
+// grid holds, and the rays of the gain count the same unknown cells in every direction, with
+// memory for the blocks the scan touched only.
+TEST(OccupancyMap, TheSameScanGivesTheSameCellsWhereverTheBlocksFallAndHoweverFarTheGridReaches) {
+  const TunnelScan t = tunnel_scan("structured_light", 4);
+  const Eigen::AlignedBox3d bounds = t.scene.mesh.bounds();
+  OccupancyMap near(bounds);
+  const double cell = near.resolution();
+  OccupancyMap far(Eigen::AlignedBox3d(bounds.min() - Vec3::Constant(3 * cell),
+                                       bounds.max() + Vec3(50.0, 0.0, 0.0)));
+  EXPECT_EQ(near.block_count(), 0u);
+  near.integrate(t.scan.image, 2);
+  far.integrate(t.scan.image, 1);
+  EXPECT_EQ(near.counts()[1], far.counts()[1]);
+  EXPECT_EQ(near.counts()[2], far.counts()[2]);
+  ASSERT_GT(near.counts()[2], 1000u);
+  std::size_t differ = 0;
+  for (int z = 0; z < near.dims().z(); ++z) {
+    for (int y = 0; y < near.dims().y(); ++y) {
+      for (int x = 0; x < near.dims().x(); ++x) {
+        const CellIndex c(x, y, z);
+        const CellIndex f = far.cell_of(near.centre_of(c));
+        differ += near.state(c) != far.state(f) || near.log_odds(c) != far.log_odds(f);
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0u);
+  const Vec3 eye = t.scan.image.X_WC.translation();
+  Rng rng(9);
+  int rays = 0, rays_through_unknown = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 direction =
+        Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    const double range = rng.uniform(0.2, 3.5);
+    // Only rays that end inside the smaller grid: the larger one continues the others.
+    if (!near.contains(eye + range * direction)) continue;
+    ++rays;
+    const int n = near.unknown_crossings(eye, direction, range);
+    EXPECT_EQ(n, far.unknown_crossings(eye, direction, range)) << direction.transpose();
+    rays_through_unknown += n > 0;
+  }
+  EXPECT_GT(rays, 500);
+  EXPECT_GT(rays_through_unknown, rays / 10);  // behind the camera and beyond the walls
+  // The far grid spans 13 times the cells, in less than a byte a cell (a dense grid takes 7): the
+  // same scan touches about as many blocks (more where the shifted boundaries cut its surfaces).
+  EXPECT_GT(far.cell_count(), 13 * near.cell_count());
+  EXPECT_LT(far.bytes(), far.cell_count());
+  EXPECT_LT(far.bytes(), 2 * near.bytes());
+  EXPECT_LT(far.block_count(), near.block_count() + near.block_count() / 2);
+  // Cleared, no block is in use and every cell is unknown; the blocks wait for reuse.
+  const std::size_t bytes = far.bytes();
+  far.clear();
+  EXPECT_EQ(far.block_count(), 0u);
+  EXPECT_EQ(far.counts()[0], far.cell_count());
+  EXPECT_EQ(far.bytes(), bytes);
+  far.integrate(t.scan.image, 2);
+  EXPECT_EQ(far.counts()[2], near.counts()[2]);
+  EXPECT_EQ(far.bytes(), bytes);
 }
 
 // Structured-light noise (axial noise, grazing and rust dropout, quantisation) neither erases a
