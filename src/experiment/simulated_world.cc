@@ -22,6 +22,15 @@ SimulatedWorld::SimulatedWorld(const LoadedScenario& loaded, const sensor::RayCa
   start_audit_ = audit_.check(loaded.X_WB, start);
 }
 
+void SimulatedWorld::place(const robot::JointVector& q) {
+  if (moves_made_ == 0 && truths_.empty() && q == executed_) return;  // already so, audited
+  executed_ = q;
+  moves_made_ = 0;
+  moves_.clear();
+  truths_.clear();
+  start_audit_ = audit_.check(loaded_.X_WB, q);
+}
+
 robot::JointVector SimulatedWorld::executed_pose(const robot::JointVector& commanded, int move) {
   const double sd = loaded_.scenario.encoder_error_deg;
   if (!(sd > 0.0)) return commanded;

@@ -43,6 +43,7 @@ class SimulatedWorld final : public exploration::RobotWorld {
                  robot::CollisionWorld& audit, const robot::JointVector& start,
                  const std::string& strategy, int start_index, std::uint64_t run_seed, int threads);
 
+  void place(const robot::JointVector& q) override;
   void move(const robot::JointVector& from, const robot::JointVector& to) override;
   sensor::DepthImage scan(const robot::JointVector& q, int scan) override;
   void observed(int scan, const perception::PlaneFrame& frame,

@@ -3,6 +3,7 @@
 # planes and detections made from them, and its map (never world/ or robot/collision/).
 sfnn_library(exploration
   SOURCES
+    episode.cc
     exploration_params.cc
     information_gain.cc
     nn.cc

@@ -34,6 +34,9 @@ namespace sfnn::exploration {
 class RobotWorld {
  public:
   virtual ~RobotWorld() = default;
+  // Puts the robot at `q` for a new episode, as a simulator's reset does: no motion, nothing
+  // learned, the world's records of moves and scans started over.
+  virtual void place(const robot::JointVector& q) = 0;
   // Moves the robot along the straight joint-space line from `from` to `to`. The robot learns
   // nothing from it.
   virtual void move(const robot::JointVector& from, const robot::JointVector& to) = 0;
