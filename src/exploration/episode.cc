@@ -40,10 +40,9 @@ Episode::Episode(const TrialSetup& setup, RobotWorld& world)
     : setup_(checked(setup)),
       model_(*setup.model),
       world_(world),
-      own_perception_(setup.reuse_perception
-                          ? nullptr
-                          : std::make_unique<perception::Perception>(setup.perception,
-                                                                     setup.threads)),
+      own_perception_(setup.reuse_perception ? nullptr
+                                             : std::make_unique<perception::Perception>(
+                                                   setup.perception, setup.threads)),
       perception_(setup.reuse_perception ? *setup.reuse_perception : *own_perception_),
       plane_set_(plane_set_params(setup)),
       objective_(make_objective(setup.exploration.objective, setup.exploration.objectives)),
@@ -86,8 +85,8 @@ void Episode::check_not_done(const char* what) const {
 Step Episode::begin_step() {
   check_not_done("begin_step");
   return Step(Knowledge{model_, setup_.X_WB, setup_.base, path_, plane_set_.planes(),
-                        manhole_centre_, *map_, visited_, setup_.exploration, *safety_,
-                        *objective_, gain_, rng_});
+                        manhole_centre_, *map_, visited_, setup_.exploration, *safety_, *objective_,
+                        gain_, rng_});
 }
 
 std::vector<Candidate> Episode::candidates() {
@@ -105,15 +104,13 @@ void Episode::step(Step& step, const Decision& decision, double choose_ms) {
   const int n = static_cast<int>(step.candidates().size());
   if (decision.candidate < 0 || decision.candidate >= n) {
     throw std::invalid_argument("Episode::step: no candidate " +
-                                std::to_string(decision.candidate) + " among " +
-                                std::to_string(n));
+                                std::to_string(decision.candidate) + " among " + std::to_string(n));
   }
   Candidate& chosen = step.candidate(decision.candidate);
   if (chosen.verdict != Verdict::kSafe || !chosen.motion_checked) {
-    throw std::invalid_argument(std::string("Episode::step: candidate ") +
-                                std::to_string(decision.candidate) + " is " +
-                                to_string(chosen.verdict) +
-                                (chosen.motion_checked ? "" : ", its motion not checked"));
+    throw std::invalid_argument(
+        std::string("Episode::step: candidate ") + std::to_string(decision.candidate) + " is " +
+        to_string(chosen.verdict) + (chosen.motion_checked ? "" : ", its motion not checked"));
   }
   StepRecord record;
   record.times.choose = choose_ms;

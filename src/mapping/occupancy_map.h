@@ -223,6 +223,8 @@ class OccupancyMap {
   // The same cells for the scan's marks: visit(index in the window, last).
   template <typename Visit>
   void walk_window(const Vec3& a, const Vec3& b, Visit&& visit) const;
+  template <typename Cell, typename Visit>
+  static bool each_cell(const Traversal& t, Cell& cell, Visit&& visit);
   template <typename Inside>
   void mark(const Eigen::AlignedBox3d& box, Inside&& inside, CellState state);
   void apply_marks(int threads);
@@ -317,77 +319,87 @@ inline OccupancyMap::Traversal OccupancyMap::traversal(const Vec3& a, const Vec3
   return t;
 }
 
+// Amanatides and Woo's loop over a traversal's cells: `cell` follows them (its x(), y(), z() step
+// it along an axis), visit(cell, last) sees each in order, `last` for the final one; a visit
+// returning false stops the loop. The walk's state is scalars, not arrays, so that the loop
+// keeps them in registers.
+template <typename Cell, typename Visit>
+bool OccupancyMap::each_cell(const Traversal& t, Cell& cell, Visit&& visit) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  int lx = t.left[0], ly = t.left[1], lz = t.left[2];
+  double nx = t.next[0], ny = t.next[1], nz = t.next[2];
+  const double gx = t.gap[0], gy = t.gap[1], gz = t.gap[2];
+  for (int n = lx + ly + lz; n > 0; --n) {
+    if (!visit(cell, false)) return t.inside;
+    if (nx < ny && nx < nz) {
+      cell.x();
+      nx = --lx > 0 ? nx + gx : kNever;
+    } else if (ny < nz) {
+      cell.y();
+      ny = --ly > 0 ? ny + gy : kNever;
+    } else {
+      cell.z();
+      nz = --lz > 0 ? nz + gz : kNever;
+    }
+  }
+  visit(cell, t.inside);
+  return t.inside;
+}
+
 template <typename Visit>
 bool OccupancyMap::walk(const Vec3& a, const Vec3& b, Visit&& visit) const {
   const Traversal t = traversal(a, b);
   // The cell is tracked as its block's id and its offset in the block, the offset mirrored along
   // each axis the ray goes down, so that every step goes up: it adds the axis' stride to the
   // offset, or, at the block's far face, moves the id to the next block and the offset back
-  // across the block. (Few values, so that the loop keeps them all in registers, and no branch,
-  // since a block's face comes too irregularly to predict.)
+  // across the block. No branch: a block's face comes too irregularly to predict.
+  struct BlockCell {
+    long id;
+    int o, flip;
+    long ix, iy, iz;
+    void step(int face, int stride, long id_step) {
+      const int wrap = -static_cast<int>((o & face) == face);  // 0 or all ones
+      o += stride + (wrap & (-face - stride));
+      id += wrap & id_step;
+    }
+    void x() { step(kLocal, 1, ix); }
+    void y() { step(kLocal << kShift, 1 << kShift, iy); }
+    void z() { step(kLocal << (2 * kShift), 1 << (2 * kShift), iz); }
+  };
   const CellIndex& c = t.first;
-  long id = static_cast<long>(block_id(c.x(), c.y(), c.z()));
   int flip = 0;
   for (int k = 0; k < 3; ++k) {
     if (t.step[k] < 0) flip |= kLocal << (k * kShift);
   }
-  int o = offset(c.x(), c.y(), c.z()) ^ flip;
-  constexpr int kFaceX = kLocal, kFaceY = kLocal << kShift, kFaceZ = kLocal << (2 * kShift);
-  constexpr double kNever = std::numeric_limits<double>::infinity();
-  int lx = t.left[0], ly = t.left[1], lz = t.left[2];
-  const long ix = t.step[0], iy = t.step[1] * static_cast<long>(blocks_.x()),
-             iz = t.step[2] * static_cast<long>(blocks_.x()) * blocks_.y();
-  double nx = t.next[0], ny = t.next[1], nz = t.next[2];
-  const double gx = t.gap[0], gy = t.gap[1], gz = t.gap[2];
-  for (int n = lx + ly + lz; n > 0; --n) {
-    if (!visit(static_cast<std::size_t>(id), o ^ flip, false)) return t.inside;
-    if (nx < ny && nx < nz) {
-      const int wrap = -static_cast<int>((o & kFaceX) == kFaceX);  // 0 or all ones
-      o += 1 + (wrap & (-kFaceX - 1));
-      id += wrap & ix;
-      nx = --lx > 0 ? nx + gx : kNever;
-    } else if (ny < nz) {
-      const int wrap = -static_cast<int>((o & kFaceY) == kFaceY);
-      o += (1 << kShift) + (wrap & (-kFaceY - (1 << kShift)));
-      id += wrap & iy;
-      ny = --ly > 0 ? ny + gy : kNever;
-    } else {
-      const int wrap = -static_cast<int>((o & kFaceZ) == kFaceZ);
-      o += (1 << (2 * kShift)) + (wrap & (-kFaceZ - (1 << (2 * kShift))));
-      id += wrap & iz;
-      nz = --lz > 0 ? nz + gz : kNever;
-    }
-  }
-  visit(static_cast<std::size_t>(id), o ^ flip, t.inside);
-  return t.inside;
+  BlockCell cell{static_cast<long>(block_id(c.x(), c.y(), c.z())),
+                 offset(c.x(), c.y(), c.z()) ^ flip,
+                 flip,
+                 t.step[0],
+                 t.step[1] * static_cast<long>(blocks_.x()),
+                 t.step[2] * static_cast<long>(blocks_.x()) * blocks_.y()};
+  return each_cell(t, cell, [&visit](const BlockCell& at, bool last) {
+    return visit(static_cast<std::size_t>(at.id), at.o ^ at.flip, last);
+  });
 }
 
 template <typename Visit>
 void OccupancyMap::walk_window(const Vec3& a, const Vec3& b, Visit&& visit) const {
   const Traversal t = traversal(a, b);
+  struct WindowCell {
+    long index;
+    long dx, dy, dz;
+    void x() { index += dx; }
+    void y() { index += dy; }
+    void z() { index += dz; }
+  };
   const CellIndex& c = t.first;
-  long index = static_cast<long>(window_index(c.x(), c.y(), c.z()));
-  // Scalars, not arrays, so that the loop keeps them in registers.
-  constexpr double kNever = std::numeric_limits<double>::infinity();
-  int lx = t.left[0], ly = t.left[1], lz = t.left[2];
-  const long dx = t.step[0], dy = t.step[1] * static_cast<long>(window_dims_.x()),
-             dz = t.step[2] * static_cast<long>(window_dims_.x()) * window_dims_.y();
-  double nx = t.next[0], ny = t.next[1], nz = t.next[2];
-  const double gx = t.gap[0], gy = t.gap[1], gz = t.gap[2];
-  for (int n = lx + ly + lz; n > 0; --n) {
-    visit(static_cast<std::size_t>(index), false);
-    if (nx < ny && nx < nz) {
-      index += dx;
-      nx = --lx > 0 ? nx + gx : kNever;
-    } else if (ny < nz) {
-      index += dy;
-      ny = --ly > 0 ? ny + gy : kNever;
-    } else {
-      index += dz;
-      nz = --lz > 0 ? nz + gz : kNever;
-    }
-  }
-  visit(static_cast<std::size_t>(index), t.inside);
+  WindowCell cell{static_cast<long>(window_index(c.x(), c.y(), c.z())), t.step[0],
+                  t.step[1] * static_cast<long>(window_dims_.x()),
+                  t.step[2] * static_cast<long>(window_dims_.x()) * window_dims_.y()};
+  each_cell(t, cell, [&visit](const WindowCell& at, bool last) {
+    visit(static_cast<std::size_t>(at.index), last);
+    return true;
+  });
 }
 
 template <typename Visit>

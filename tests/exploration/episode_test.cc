@@ -39,8 +39,7 @@ struct Simulation {
   TrialSetup setup;
   experiment::SimulatedWorld world;
 
-  explicit Simulation(const std::string& name, const std::string& strategy = "sfnn",
-                      int c_max = 20)
+  explicit Simulation(const std::string& name, const std::string& strategy = "sfnn", int c_max = 20)
       : loaded(load(name, c_max)),
         caster(loaded.scene.mesh),
         audit(loaded.model, loaded.scene.mesh, loaded.scene.truth),
@@ -49,8 +48,8 @@ struct Simulation {
         world(loaded, caster, audit, start, strategy, 0, 1, 1) {}
 
   static experiment::LoadedScenario load(const std::string& name, int c_max) {
-    experiment::Scenario s = experiment::load_scenario(
-        test::source_path("configs/scenarios/" + name + ".yaml"));
+    experiment::Scenario s =
+        experiment::load_scenario(test::source_path("configs/scenarios/" + name + ".yaml"));
     s.c_max = c_max;
     return experiment::load_all(s);
   }
@@ -164,7 +163,8 @@ TEST(Episode, AResetStartsOverFromTheSameKnowledge) {
   EXPECT_TRUE(episode.observation().q.isApprox(other));
   robot::JointVector outside = first.q;
   outside[2] = sim.loaded.model.lower_limits()[2] - 0.2;
-  EXPECT_NE(what_of([&] { episode.reset(outside); }).find("Episode::reset: start pose:"), std::string::npos);
+  EXPECT_NE(what_of([&] { episode.reset(outside); }).find("Episode::reset: start pose:"),
+            std::string::npos);
 }
 
 // Driven by its strategy, an episode gives run_trial's record, scan for scan; once ended it
@@ -187,8 +187,9 @@ TEST(Episode, DrivenByTheStrategyItGivesTheTrialsRecordAndEndsForGood) {
       for (int i = 0; i < static_cast<int>(step.candidates().size()); ++i) {
         if (i != decision->candidate && step.candidate(i).verdict == Verdict::kSafe &&
             !step.candidate(i).motion_checked) {
-          EXPECT_NE(what_of([&] { episode.step(step, Decision{i}); }).find("its motion not checked"),
-                    std::string::npos);
+          EXPECT_NE(
+              what_of([&] { episode.step(step, Decision{i}); }).find("its motion not checked"),
+              std::string::npos);
           break;
         }
       }
@@ -203,7 +204,8 @@ TEST(Episode, DrivenByTheStrategyItGivesTheTrialsRecordAndEndsForGood) {
     EXPECT_EQ(driven.end, trial.end) << name;
     EXPECT_EQ(driven.found, trial.found) << name;
     EXPECT_EQ(driven.map_counts, trial.map_counts) << name;
-    EXPECT_NE(what_of([&] { episode.begin_step(); }).find("the episode has ended"), std::string::npos);
+    EXPECT_NE(what_of([&] { episode.begin_step(); }).find("the episode has ended"),
+              std::string::npos);
   }
 }
 
