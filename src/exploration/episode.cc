@@ -145,12 +145,10 @@ Verdict Episode::step_to(const robot::JointVector& q) {
   return Verdict::kChosen;
 }
 
-void Episode::end_without_candidate(const Step& step, double choose_ms) {
+void Episode::end_without_candidate(const Step& step) {
   check_not_done("end_without_candidate");
   result_.last_candidates = step.candidates();
   result_.last_verdicts = count_verdicts(result_.last_candidates);
-  // The choice that found nothing is timed in no step's record, as no scan followed it.
-  (void)choose_ms;
   end_ = TrialEnd::kNoCandidate;
   result_.end = *end_;
   result_.found = "";

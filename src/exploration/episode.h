@@ -73,7 +73,7 @@ class Episode {
   // the verdict that refused it, and the robot does not move.
   Verdict step_to(const robot::JointVector& q);
   // Ends the episode for want of a candidate: `step`'s candidates are its last.
-  void end_without_candidate(const Step& step, double choose_ms = 0.0);
+  void end_without_candidate(const Step& step);
 
   // The record so far (the final one once done()); take_map() hands the map over, after which
   // the episode needs a reset().

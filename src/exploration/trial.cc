@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "core/timer.h"
 #include "exploration/episode.h"
-#include "perception/perception.h"
-#include "perception/plane_set.h"
 #include "robot/ellipsoids.h"
 #include "robot/kinematics.h"
 
@@ -89,7 +86,7 @@ TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
     if (decision) {
       episode.step(step, *decision, choose_ms);
     } else {
-      episode.end_without_candidate(step, choose_ms);
+      episode.end_without_candidate(step);
     }
   }
   TrialResult result = episode.result();

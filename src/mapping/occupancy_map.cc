@@ -8,6 +8,8 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "core/threads.h"
 
@@ -96,6 +98,13 @@ void OccupancyMap::reset(Block& b, std::size_t id) {
   b.id = id;
 }
 
+CellIndex OccupancyMap::block_corner(std::size_t id) const {
+  const auto bx = static_cast<int>(id % blocks_.x());
+  const auto by = static_cast<int>(id / blocks_.x() % blocks_.y());
+  const auto bz = static_cast<int>(id / blocks_.x() / blocks_.y());
+  return CellIndex(bx, by, bz) * kBlock;
+}
+
 OccupancyMap::Block* OccupancyMap::make_block(std::size_t id) {
   const std::lock_guard<std::mutex> lock(pool_mutex_);
   Block* b = slots_[id].load(std::memory_order_relaxed);
@@ -103,10 +112,7 @@ OccupancyMap::Block* OccupancyMap::make_block(std::size_t id) {
   if (in_use_ == pool_.size()) pool_.push_back(std::make_unique<Block>());
   b = pool_[in_use_++].get();
   reset(*b, id);
-  const std::size_t bx = id % blocks_.x(), by = id / blocks_.x() % blocks_.y(),
-                    bz = id / blocks_.x() / blocks_.y();
-  const CellIndex corner(static_cast<int>(bx), static_cast<int>(by), static_cast<int>(bz));
-  const CellIndex extent = (dims_ - corner * kBlock).cwiseMin(CellIndex::Constant(kBlock));
+  const CellIndex extent = (dims_ - block_corner(id)).cwiseMin(CellIndex::Constant(kBlock));
   b->in_grid = static_cast<std::uint16_t>(extent.prod());
   slots_[id].store(b, std::memory_order_release);
   return b;
@@ -275,33 +281,59 @@ std::string OccupancyMap::ply(bool frontier) const {
     float x, y, z;
     std::uint8_t r, g, b;
   };
-  std::vector<Vertex> vertices;
+  // Occupied cells lie in blocks in use, frontier cells there or in a block beside one: only
+  // those blocks are looked at, and the vertices sorted into the grid's z, y, x order.
+  std::vector<std::size_t> ids;
+  const long stride[3] = {1, blocks_.x(), static_cast<long>(blocks_.x()) * blocks_.y()};
+  for (std::size_t i = 0; i < in_use_; ++i) {
+    const std::size_t id = pool_[i]->id;
+    ids.push_back(id);
+    if (!frontier) continue;
+    const CellIndex corner = block_corner(id) / kBlock;
+    for (int k = 0; k < 3; ++k) {
+      if (corner[k] > 0) ids.push_back(id - stride[k]);
+      if (corner[k] + 1 < blocks_[k]) ids.push_back(id + stride[k]);
+    }
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<std::pair<std::size_t, Vertex>> found;  // by the cell's place in z, y, x order
   const auto add = [&](const CellIndex& c, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     const Vec3 p = centre_of(c);
-    vertices.push_back(
-        {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()), r, g, b});
+    found.push_back({(static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x(),
+                     {static_cast<float>(p.x()), static_cast<float>(p.y()),
+                      static_cast<float>(p.z()), r, g, b}});
   };
-  for (int z = 0; z < dims_.z(); ++z) {
-    for (int y = 0; y < dims_.y(); ++y) {
-      for (int x = 0; x < dims_.x(); ++x) {
-        const CellIndex c(x, y, z);
-        const CellState s = state(c);
-        if (s == CellState::kOccupied) {
-          add(c, 160, 160, 160);
-        } else if (frontier && s == CellState::kUnknown) {
-          bool next_to_free = false;
-          for (int k = 0; k < 3 && !next_to_free; ++k) {
-            for (const int d : {-1, 1}) {
-              CellIndex n = c;
-              n[k] += d;
-              if (state(n) == CellState::kFree) next_to_free = true;
+  for (const std::size_t id : ids) {
+    const CellIndex lo = block_corner(id);
+    const CellIndex hi = (lo + CellIndex::Constant(kBlock)).cwiseMin(dims_);
+    for (int z = lo.z(); z < hi.z(); ++z) {
+      for (int y = lo.y(); y < hi.y(); ++y) {
+        for (int x = lo.x(); x < hi.x(); ++x) {
+          const CellIndex c(x, y, z);
+          const CellState s = state(c);
+          if (s == CellState::kOccupied) {
+            add(c, 160, 160, 160);
+          } else if (frontier && s == CellState::kUnknown) {
+            bool next_to_free = false;
+            for (int k = 0; k < 3 && !next_to_free; ++k) {
+              for (const int d : {-1, 1}) {
+                CellIndex n = c;
+                n[k] += d;
+                if (state(n) == CellState::kFree) next_to_free = true;
+              }
             }
+            if (next_to_free) add(c, 255, 140, 0);
           }
-          if (next_to_free) add(c, 255, 140, 0);
         }
       }
     }
   }
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Vertex> vertices;
+  vertices.reserve(found.size());
+  for (const auto& f : found) vertices.push_back(f.second);
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment sfnn-bench occupancy map, " +
                     std::to_string(params_.resolution) +
                     " m cells: occupied grey, unknown frontier orange\nelement vertex " +

@@ -100,7 +100,7 @@ struct GridGeometry {
   CellIndex dims = CellIndex::Zero();
 };
 // The most cells a map's grid may span (README "Limits"): its block index takes 8 bytes for every
-// 512 cells, so 64 MB at most; the blocks themselves take 7 bytes a cell seen.
+// 512 cells, so 64 MB at most; the blocks themselves take 5 bytes a cell (2.6 kB a block).
 constexpr double kMaxMapCells = 4294967296.0;  // 2^32
 
 // The grid over `bounds` grown by params.margin, as OccupancyMap lays it out. Throws
@@ -210,7 +210,8 @@ class OccupancyMap {
     return b != unknown_block_ ? b : make_block(id);
   }
   Block* make_block(std::size_t id);
-  static void reset(Block& b, std::size_t id);  // every cell unknown
+  CellIndex block_corner(std::size_t id) const;  // the block's first cell
+  static void reset(Block& b, std::size_t id);   // every cell unknown
   void set_state(Block& b, int offset, CellState next);
   // The traversal of the cells from `a` (grid coordinates, cell units from the origin; inside the
   // grid) towards `b`, clipped to the grid.

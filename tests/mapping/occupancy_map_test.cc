@@ -386,6 +386,49 @@ TEST(OccupancyMap, PlyHoldsTheOccupiedCellsAndTheFrontier) {
   EXPECT_NE(map.ply(true).find("element vertex 3\n"), std::string::npos);
 }
 
+// The PLY of a real scan holds exactly its occupied cells and its frontier (unknown beside free),
+// in the grid's z, y, x order: the map looks only at its blocks and their neighbours, and the
+// whole grid walked cell by cell gives the same bytes.
+TEST(OccupancyMap, APlyOfAScanIsTheWholeGridsWalkedCellByCell) {
+  const TunnelScan t = tunnel_scan("structured_light", 4);
+  OccupancyMap map(t.scene.mesh.bounds());
+  map.integrate(t.scan.image, 2);
+  std::string expected;
+  std::size_t vertices = 0;
+  for (int z = 0; z < map.dims().z(); ++z) {
+    for (int y = 0; y < map.dims().y(); ++y) {
+      for (int x = 0; x < map.dims().x(); ++x) {
+        const CellIndex c(x, y, z);
+        const CellState s = map.state(c);
+        bool frontier = false;
+        for (int k = 0; k < 3 && s == CellState::kUnknown; ++k) {
+          for (const int d : {-1, 1}) {
+            CellIndex n = c;
+            n[k] += d;
+            frontier = frontier || map.state(n) == CellState::kFree;
+          }
+        }
+        if (s != CellState::kOccupied && !frontier) continue;
+        const Vec3 p = map.centre_of(c);
+        const float xyz[3] = {static_cast<float>(p.x()), static_cast<float>(p.y()),
+                              static_cast<float>(p.z())};
+        expected.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+        const char grey[3] = {static_cast<char>(160), static_cast<char>(160),
+                              static_cast<char>(160)};
+        const char orange[3] = {static_cast<char>(255), static_cast<char>(140), 0};
+        expected.append(s == CellState::kOccupied ? grey : orange, 3);
+        ++vertices;
+      }
+    }
+  }
+  ASSERT_GT(vertices, 1000u);
+  const std::string ply = map.ply(true);
+  const std::string header_end = "end_header\n";
+  const std::size_t body = ply.find(header_end) + header_end.size();
+  EXPECT_NE(ply.find("element vertex " + std::to_string(vertices) + "\n"), std::string::npos);
+  EXPECT_TRUE(ply.compare(body, std::string::npos, expected) == 0);
+}
+
 TEST(OccupancyMap, ParamsAreReadStrictly) {
   const MapParams p =
       read_map_params(ConfigNode::parse_string("resolution: 0.05\nray_stride: 3\n", "map.yaml"));
