@@ -17,29 +17,15 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "core/internal_config.h"
 
 namespace sfnn {
 
-struct ConfigNode::Impl {
-  YAML::Node node;
-  std::shared_ptr<const std::string> file;
-  std::string path;
-  // Position of the node itself, or of its parent map when the node is a missing key.
-  int line = 0;
-  int column = 0;
-  // Values given elsewhere for keys of this tree, by their full key paths; shared by every node.
-  std::shared_ptr<const std::vector<ConfigOverride>> overrides;
-};
-
-namespace {
-
-std::string with_unit(const std::string& base, const std::string& unit) {
-  return unit.empty() ? base : base + " in " + unit;
-}
+namespace internal {
 
 std::shared_ptr<const ConfigNode::Impl> make_impl(
     YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
-    std::shared_ptr<const std::vector<ConfigOverride>> overrides = nullptr) {
+    std::shared_ptr<const std::vector<ConfigOverride>> overrides) {
   auto impl = std::make_shared<ConfigNode::Impl>();
   const YAML::Mark mark = node.Mark();
   impl->line = mark.line >= 0 ? mark.line + 1 : 0;
@@ -55,7 +41,6 @@ std::string child_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
-// `path` lies strictly inside `outer` ("a.b.c" inside "a.b"; everything inside the root "").
 bool inside(const std::string& path, const std::string& outer) {
   if (outer.empty()) return !path.empty();
   return path.size() > outer.size() && path.compare(0, outer.size(), outer) == 0 &&
@@ -78,7 +63,6 @@ const ConfigOverride* first_override_inside(const ConfigNode::Impl& impl, const 
   return nullptr;
 }
 
-// The keys of the map at `path` that overrides name, in their order, each once.
 std::vector<std::string> overridden_keys(const ConfigNode::Impl& impl, const std::string& path) {
   std::vector<std::string> keys;
   if (!impl.overrides) return keys;
@@ -101,8 +85,6 @@ bool is_key_path(const std::string& path) {
   return true;
 }
 
-// Parses a whole string as a finite double; YAML's own spellings of infinity and NaN are refused
-// because no config value of this project may be infinite.
 std::optional<double> parse_double(const std::string& text) {
   double value = 0.0;
   const char* begin = text.data();
@@ -122,72 +104,9 @@ std::string join(const std::vector<std::string>& items) {
   return result;
 }
 
-}  // namespace
+}  // namespace internal
 
-// ---------------------------------------------------------------------------------------------
-// NumberRule
-
-bool NumberRule::accepts(double value) const {
-  if (!std::isfinite(value)) return false;
-  if (integer && std::floor(value) != value) return false;
-  if (min_exclusive ? !(value > min) : !(value >= min)) return false;
-  if (max_exclusive ? !(value < max) : !(value <= max)) return false;
-  return true;
-}
-
-NumberRule NumberRule::any(const std::string& unit) {
-  NumberRule rule;
-  rule.expected = with_unit("a number", unit);
-  return rule;
-}
-
-NumberRule NumberRule::positive(const std::string& unit) {
-  NumberRule rule;
-  rule.expected = with_unit("a positive number", unit);
-  rule.min = 0.0;
-  rule.min_exclusive = true;
-  return rule;
-}
-
-NumberRule NumberRule::non_negative(const std::string& unit) {
-  NumberRule rule;
-  rule.expected = with_unit("a number >= 0", unit);
-  rule.min = 0.0;
-  return rule;
-}
-
-NumberRule NumberRule::between(double lo, double hi, const std::string& unit) {
-  NumberRule rule;
-  rule.expected =
-      with_unit("a number from " + format_number(lo, 12) + " to " + format_number(hi, 12), unit);
-  rule.min = lo;
-  rule.max = hi;
-  return rule;
-}
-
-NumberRule NumberRule::positive_integer(const std::string& what) {
-  NumberRule rule;
-  rule.expected = what.empty() ? "a positive integer" : "a positive integer (" + what + ")";
-  rule.min = 1.0;
-  rule.integer = true;
-  return rule;
-}
-
-NumberRule NumberRule::whole_between(double lo, double hi, const std::string& unit) {
-  NumberRule rule = between(lo, hi);
-  rule.expected = "a whole number of " + unit + " from " + format_number(lo, 12) + " to " +
-                  format_number(hi, 12);
-  rule.integer = true;
-  return rule;
-}
-
-NumberRule NumberRule::non_negative_integer(const std::string& what) {
-  NumberRule rule;
-  rule.expected = what.empty() ? "an integer >= 0" : "an integer >= 0 (" + what + ")";
-  rule.min = 0.0;
-  rule.integer = true;
-  return rule;
-}
+using namespace internal;
 
 // ---------------------------------------------------------------------------------------------
 // ConfigNode
@@ -371,283 +290,6 @@ std::vector<ConfigNode> ConfigNode::elements() const {
   result.reserve(n);
   for (std::size_t i = 0; i < n; ++i) result.push_back((*this)[i]);
   return result;
-}
-
-namespace {
-
-void require_key_path(const ConfigOverride& o) {
-  if (!is_key_path(o.path)) {
-    o.value.fail("'" + o.path +
-                 "' is not a key path: expected map keys joined by '.', such as "
-                 "exploration.delta_q_deg");
-  }
-}
-
-}  // namespace
-
-ConfigNode ConfigNode::with_overrides(const std::vector<ConfigOverride>& overrides,
-                                      const std::string& under) const {
-  auto all = std::make_shared<std::vector<ConfigOverride>>();
-  if (impl_->overrides) *all = *impl_->overrides;
-  const std::string base = child_path(impl_->path, under);
-  for (const ConfigOverride& o : overrides) {
-    require_key_path(o);
-    auto value = std::make_shared<Impl>(*o.value.impl_);
-    value->path = child_path(base, o.path);
-    value->overrides = nullptr;
-    for (const ConfigOverride& other : *all) {
-      if (other.path == value->path || inside(other.path, value->path) ||
-          inside(value->path, other.path)) {
-        const std::string earlier = inside(other.path, base) || other.path == base
-                                        ? other.path.substr(base.empty() ? 0 : base.size() + 1)
-                                        : other.path;
-        o.value.fail("'" + o.path + "' overlaps '" + earlier +
-                     "', given before: give each key once, and not inside another");
-      }
-    }
-    all->push_back({value->path, ConfigNode(value)});
-  }
-  auto root = std::make_shared<Impl>(*impl_);
-  root->overrides = all;
-  return ConfigNode(root);
-}
-
-std::vector<ConfigOverride> read_overrides(const ConfigNode& node) {
-  const MapReader map(node);  // a map, no key twice
-  std::vector<ConfigOverride> overrides;
-  const YAML::Node& yaml = node.impl_->node;
-  for (auto it = yaml.begin(); it != yaml.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    overrides.push_back({key, *map.find(key)});
-    require_key_path(overrides.back());
-  }
-  return overrides;
-}
-
-std::vector<ConfigOverride> read_leaf_overrides(const ConfigNode& node) {
-  const MapReader map(node);
-  std::vector<ConfigOverride> overrides;
-  const YAML::Node& yaml = node.impl_->node;
-  for (auto it = yaml.begin(); it != yaml.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const ConfigNode value = *map.find(key);
-    if (value.kind() != ConfigNode::Kind::kMap || value.impl_->node.size() == 0) {
-      overrides.push_back({key, value});
-      continue;
-    }
-    for (ConfigOverride& inner : read_leaf_overrides(value)) {
-      overrides.push_back({key + "." + inner.path, inner.value});
-    }
-  }
-  return overrides;
-}
-
-std::vector<double> read_numbers(const ConfigNode& node, const NumberRule& rule,
-                                 std::size_t count) {
-  const std::string expected =
-      count == 0 ? "a list of numbers" : "a list of " + std::to_string(count) + " numbers";
-  if (node.kind() != ConfigNode::Kind::kSequence) node.fail_expected(expected);
-  const std::size_t n = node.size();
-  if (n == 0 || (count != 0 && n != count)) {
-    node.fail("expected " + expected + ", got " + std::to_string(n));
-  }
-  std::vector<double> values;
-  values.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) values.push_back(node[i].to_number(rule));
-  return values;
-}
-
-// ---------------------------------------------------------------------------------------------
-// MapReader
-
-MapReader::MapReader(const ConfigNode& node) : node_(node) {
-  if (node_.kind() != ConfigNode::Kind::kMap) node_.fail_expected("a map");
-  std::set<std::string> seen;
-  const YAML::Node& map = node_.impl_->node;
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const ConfigNode key(make_impl(it->first, node_.impl_->file, node_.key_path()));
-    if (key.kind() != ConfigNode::Kind::kScalar) key.fail_expected("a plain key");
-    const std::string name = it->first.Scalar();
-    if (!seen.insert(name).second) {
-      const std::string path = node_.key_path().empty() ? name : node_.key_path() + "." + name;
-      throw DataError(key.location() + ": duplicate key '" + path + "'");
-    }
-    keys_.push_back(name);
-  }
-  for (const std::string& key : overridden_keys(*node_.impl_, node_.key_path())) {
-    if (seen.insert(key).second) {
-      keys_.push_back(key);
-      added_.push_back(key);
-    }
-  }
-}
-
-bool MapReader::has(const std::string& key) const { return find(key).has_value(); }
-
-std::optional<ConfigNode> MapReader::find(const std::string& key) const {
-  queried_.insert(key);
-  const ConfigNode::Impl& here = *node_.impl_;
-  const std::string path = child_path(here.path, key);
-  if (const ConfigOverride* given = override_at(here, path)) return given->value;
-  const ConfigOverride* below = first_override_inside(here, path);
-  const YAML::Node& map = here.node;
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    if (it->first.Scalar() != key) continue;
-    if (below && it->second.IsNull()) break;  // "key:" with overrides inside: a map of them
-    auto impl = make_impl(it->second, here.file, path, here.overrides);
-    // An empty value ("key:") has no position of its own: point at the key instead.
-    if (impl->line == 0 || it->second.IsNull()) {
-      const YAML::Mark mark = it->first.Mark();
-      auto fixed = std::make_shared<ConfigNode::Impl>(*impl);
-      fixed->line = mark.line + 1;
-      fixed->column = mark.column + 1;
-      impl = fixed;
-    }
-    return ConfigNode(impl);
-  }
-  if (below) {  // only overrides give keys inside this one: a map of them, where they were given
-    // A new node: assigning to a copy of the override's would write through into it.
-    auto impl = std::make_shared<ConfigNode::Impl>(*make_impl(
-        YAML::Node(YAML::NodeType::Map), below->value.impl_->file, path, here.overrides));
-    impl->line = below->value.line();
-    impl->column = below->value.column();
-    return ConfigNode(impl);
-  }
-  return std::nullopt;
-}
-
-ConfigNode MapReader::get(const std::string& key, const std::string& expected) const {
-  if (auto child = find(key)) return *child;
-  const std::string path = node_.key_path().empty() ? key : node_.key_path() + "." + key;
-  std::string message = node_.location() + ": missing required key '" + path + "'";
-  if (!expected.empty()) message += " (expected " + expected + ")";
-  throw DataError(message);
-}
-
-double MapReader::number(const std::string& key, const NumberRule& rule) const {
-  return get(key, rule.expected).to_number(rule);
-}
-
-std::int64_t MapReader::integer(const std::string& key, const NumberRule& rule) const {
-  return get(key, rule.expected).to_integer(rule);
-}
-
-int MapReader::int_value(const std::string& key, const NumberRule& rule) const {
-  return get(key, rule.expected).to_int(rule);
-}
-
-bool MapReader::boolean(const std::string& key) const {
-  return get(key, "true or false").to_bool();
-}
-
-std::string MapReader::string(const std::string& key) const {
-  return get(key, "a string").to_string();
-}
-
-std::string MapReader::file(const std::string& key, const std::string& what) const {
-  return get(key, "the name of a " + what).to_existing_file(what);
-}
-
-std::string MapReader::file_or(const std::string& key, const std::string& what) const {
-  const auto child = find(key);
-  return child ? child->to_existing_file(what) : std::string();
-}
-
-std::string MapReader::choice(const std::string& key,
-                              const std::vector<std::string>& options) const {
-  return get(key, "one of " + join(options)).to_choice(options);
-}
-
-Vec3 MapReader::vec3(const std::string& key, const NumberRule& rule) const {
-  const auto v = read_numbers(get(key, "a list of 3 numbers"), rule, 3);
-  return Vec3(v[0], v[1], v[2]);
-}
-
-Vec3 MapReader::unit_vec3(const std::string& key) const {
-  const ConfigNode node = get(key, "a unit vector");
-  const auto v = read_numbers(node, NumberRule::any(), 3);
-  const Vec3 result(v[0], v[1], v[2]);
-  if (std::abs(result.norm() - 1.0) > 1e-3) {
-    node.fail("expected a unit vector, got one of length " + format_number(result.norm(), 12));
-  }
-  return result.normalized();
-}
-
-std::vector<double> MapReader::numbers(const std::string& key, const NumberRule& rule,
-                                       std::size_t count) const {
-  return read_numbers(get(key, "a list of numbers"), rule, count);
-}
-
-double MapReader::number_or(const std::string& key, const NumberRule& rule, double fallback) const {
-  const auto child = find(key);
-  return child ? child->to_number(rule) : fallback;
-}
-
-std::int64_t MapReader::integer_or(const std::string& key, const NumberRule& rule,
-                                   std::int64_t fallback) const {
-  const auto child = find(key);
-  return child ? child->to_integer(rule) : fallback;
-}
-
-int MapReader::int_value_or(const std::string& key, const NumberRule& rule, int fallback) const {
-  const auto child = find(key);
-  return child ? child->to_int(rule) : fallback;
-}
-
-bool MapReader::boolean_or(const std::string& key, bool fallback) const {
-  const auto child = find(key);
-  return child ? child->to_bool() : fallback;
-}
-
-std::string MapReader::string_or(const std::string& key, const std::string& fallback) const {
-  const auto child = find(key);
-  return child ? child->to_string() : fallback;
-}
-
-std::string MapReader::choice_or(const std::string& key, const std::vector<std::string>& options,
-                                 const std::string& fallback) const {
-  const auto child = find(key);
-  return child ? child->to_choice(options) : fallback;
-}
-
-Vec3 MapReader::vec3_or(const std::string& key, const NumberRule& rule,
-                        const Vec3& fallback) const {
-  const auto child = find(key);
-  if (!child) return fallback;
-  const auto v = read_numbers(*child, rule, 3);
-  return Vec3(v[0], v[1], v[2]);
-}
-
-void MapReader::finish() const {
-  const std::vector<std::string> known(queried_.begin(), queried_.end());
-  const YAML::Node& map = node_.impl_->node;
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const std::string name = it->first.Scalar();
-    if (queried_.count(name)) continue;
-    const std::string path = node_.key_path().empty() ? name : node_.key_path() + "." + name;
-    const ConfigNode key(make_impl(it->first, node_.impl_->file, ""));
-    std::string message = key.location() + ": unknown key '" + path + "'";
-    if (!known.empty()) message += " (expected one of: " + join(known) + ")";
-    throw DataError(message);
-  }
-  for (const std::string& name : added_) {
-    if (queried_.count(name)) continue;
-    const std::string path = child_path(node_.key_path(), name);
-    const ConfigOverride* given = override_at(*node_.impl_, path);
-    if (!given) given = first_override_inside(*node_.impl_, path);
-    std::string message = given->value.location() + ": unknown key '" + path + "'";
-    if (!known.empty()) message += " (expected one of: " + join(known) + ")";
-    throw DataError(message);
-  }
-}
-
-ConfigNode read_section(const ConfigNode& root, const std::string& key,
-                        const std::vector<std::string>& also_allowed) {
-  const MapReader top(root);
-  ConfigNode section = top.get(key, "a map");
-  for (const auto& other : also_allowed) top.find(other);
-  top.finish();
-  return section;
 }
 
 // ---------------------------------------------------------------------------------------------
