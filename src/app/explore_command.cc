@@ -54,6 +54,7 @@ void run_explore(const ExploreArgs& args, const CLI::App& command) {
        << (args.start >= 0 ? "start " + std::to_string(args.start) : "--q " + args.q_deg) << ": "
        << run.result.scans << " scan(s), " << exploration::to_string(run.result.end);
   if (!run.result.found.empty()) line << " (" << run.result.found << ")";
+  if (!run.result.failure.empty()) line << " (" << run.result.failure << ")";
   line << ", " << run.collisions() << " ground-truth collision(s) -> " << args.out_dir;
   log_info(line.str());
 }

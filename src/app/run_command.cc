@@ -33,9 +33,7 @@ void parse_shard(const std::string& text, experiment::RunOptions& options) {
   } catch (const std::logic_error&) {
     throw UsageError("--shard " + text + ": expected I/N, e.g. 0/4");
   }
-  if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards) {
-    throw UsageError("--shard " + text + ": expected 0 <= I < N");
-  }
+  // The range is the runner's to check (experiment::run_experiment).
 }
 
 void run(const RunArgs& args) {

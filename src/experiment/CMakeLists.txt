@@ -13,6 +13,7 @@ sfnn_library(experiment
     runner.cc
     scenario.cc
     seeds.cc
+    simulated_episode.cc
     simulated_world.cc
     start_draws.cc
     start_protocol.cc

@@ -1,6 +1,7 @@
 #include "experiment/run_config.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 
 #include "core/error.h"
@@ -58,12 +59,33 @@ void refuse_start_keys(const std::vector<ConfigOverride>& overrides) {
   }
 }
 
+// A registered strategy's name, or SCHEME:SPEC of a registered scheme (python:FILE.py:FUNCTION,
+// its file relative to the run config).
+std::string strategy_name(const ConfigNode& node) {
+  const std::string name = node.to_string();
+  if (name.find(':') != std::string::npos && exploration::is_strategy_name(name)) return name;
+  return node.to_choice(exploration::strategy_names());
+}
+
+// The name a strategy runs under when `strategies:` lists it: its own, or for SCHEME:PATH:FUNCTION
+// the PATH's stem (and .FUNCTION unless it is `choose`), which can name a folder.
+std::string short_name(const std::string& strategy) {
+  const std::size_t first = strategy.find(':'), last = strategy.rfind(':');
+  if (first == std::string::npos) return strategy;
+  const bool function_given = last > first;
+  const std::string path =
+      strategy.substr(first + 1, function_given ? last - first - 1 : std::string::npos);
+  const std::string function = function_given ? strategy.substr(last + 1) : "choose";
+  const std::string stem = std::filesystem::path(path).stem().string();
+  return function == "choose" ? stem : stem + "." + function;
+}
+
 // A strategy run with some of the scenario's keys changed.
 Variant read_variant(const ConfigNode& node) {
   const MapReader m(node);
   Variant v;
   v.name = m.string("name");
-  v.strategy = m.choice("strategy", exploration::strategy_names());
+  v.strategy = strategy_name(m.get("strategy", "a strategy's name"));
   v.overrides = read_set(m);
   refuse_start_keys(v.overrides);
   if (const auto maps = m.find("maps")) {
@@ -99,7 +121,7 @@ Factor read_factor(const ConfigNode& node, const std::vector<std::string>& defau
   if (const auto strategies = m.find("strategies")) {
     f.strategies.clear();
     for (const ConfigNode& s : strategies->elements()) {
-      f.strategies.push_back(s.to_choice(exploration::strategy_names()));
+      f.strategies.push_back(strategy_name(s));
     }
   }
   for (const ConfigNode& level : m.get("levels", "a list of {name, reading, set}").elements()) {
@@ -117,8 +139,8 @@ std::vector<Variant> read_variants(const ConfigNode& section, const MapReader& m
   if (const auto strategies = map.find("strategies")) {
     for (const ConfigNode& node : strategies->elements()) {
       Variant v;
-      v.strategy = node.to_choice(exploration::strategy_names());
-      v.name = v.strategy;
+      v.strategy = strategy_name(node);
+      v.name = short_name(v.strategy);
       if (!names.insert(v.name).second) node.fail("strategy '" + v.name + "' is listed twice");
       variants.push_back(v);
     }
@@ -144,7 +166,7 @@ void read_factors(const ConfigNode& node, RunConfig& c) {
   }
   std::vector<std::string> strategies;
   for (const ConfigNode& s : m.get("strategies", "the strategies each factor runs").elements()) {
-    strategies.push_back(s.to_choice(exploration::strategy_names()));
+    strategies.push_back(strategy_name(s));
   }
   std::set<std::string> factor_names;
   const ConfigNode list = m.get("list", "a list of {name, default, levels}");

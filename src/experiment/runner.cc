@@ -26,6 +26,7 @@
 #include "experiment/provenance.h"
 #include "experiment/scenario.h"
 #include "experiment/trial_run.h"
+#include "exploration/strategy.h"
 #include "robot/kinematics.h"
 
 namespace sfnn::experiment {
@@ -405,8 +406,12 @@ std::string workspace_key(const LoadedScenario& loaded) {
 
 void run_experiment(const RunConfig& config, const RunOptions& options) {
   if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards) {
-    throw UsageError("--shard I/N needs 0 <= I < N");
+    throw UsageError("--shard " + std::to_string(options.shard) + "/" +
+                     std::to_string(options.shards) + ": expected 0 <= I < N");
   }
+  // Strategies from outside the build are loaded now, so that a broken one fails before any work.
+  const std::string config_dir = fs::path(config.source).parent_path().string();
+  for (const Variant& v : config.variants) exploration::make_strategy(v.strategy, {}, config_dir);
   const Stopwatch wall;
   const std::string started = utc_now();
   const std::string dir = options.out_dir;
@@ -437,12 +442,17 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
     trial_options.threads = 1;
     trial_options.out_dir = folder;
     trial_options.variant = variant.name;
+    trial_options.strategy_dir = config_dir;
     trial_options.snapshots = snapshots;
     trial_options.spare_map = &spare_maps[static_cast<std::size_t>(worker)];
     const StartPose& start = starts[m][static_cast<std::size_t>(task.start)];
     const TrialRun run = run_trial(loaded, *workspace, variant.strategy, task.start, start.q,
                                    config.seed, trial_options);
     write_trial(run, loaded, folder);
+    if (!run.result.failure.empty()) {
+      log_warning(scenarios.map(m).label + " " + variant.name + " start " +
+                  std::to_string(task.start) + ": the strategy failed: " + run.result.failure);
+    }
     const TrialRecord record = record_of(run, scenarios.map(m), variant.name, loaded, start);
     write_text_file(folder + "/record.csv",
                     TrialRecord::csv_header() + "\n" + record.csv_row() + "\n");

@@ -227,7 +227,7 @@ std::optional<Eigen::AlignedBox3d> walked_corridor(const LoadedScenario& loaded)
 
 exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::string& strategy,
                                     int start_index, const robot::JointVector& q_start,
-                                    std::uint64_t run_seed, int threads) {
+                                    std::uint64_t run_seed, int threads, const std::string& label) {
   const Scenario& s = loaded.scenario;
   exploration::TrialSetup t;
   t.model = &loaded.model;
@@ -275,7 +275,7 @@ exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::str
   };
   t.c_max = s.c_max;
   t.stop_on = s.stop_on;
-  t.strategy_seed = strategy_seed(loaded, strategy, start_index, run_seed);
+  t.strategy_seed = strategy_seed(loaded, label.empty() ? strategy : label, start_index, run_seed);
   t.threads = threads;
   return t;
 }

@@ -85,10 +85,12 @@ LoadedScenario load_like(const Scenario& scenario, const LoadedScenario& like);
 std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label, int start_index,
                             std::uint64_t run_seed);
 
-// A trial's setup from the scenario for `strategy` from start `start_index` at `q_start`. The
+// A trial's setup from the scenario for `strategy` from start `start_index` at `q_start`, its
+// strategy's draws keyed by `label`, the name it runs under ("" for the strategy's own). The
 // setup refers to `loaded`, which must outlive it.
 exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::string& strategy,
                                     int start_index, const robot::JointVector& q_start,
-                                    std::uint64_t run_seed, int threads);
+                                    std::uint64_t run_seed, int threads,
+                                    const std::string& label = "");
 
 }  // namespace sfnn::experiment

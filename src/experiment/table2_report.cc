@@ -229,6 +229,14 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
         "each map (the same starts for every strategy); the paper's in the row below each strategy "
         "it ran, N/A on the maps it did not run it on. Seed "
      << config.seed << ", " << records.size() << " trials.\n";
+  const auto failed = std::count_if(records.begin(), records.end(), [](const TrialRecord& r) {
+    return r.end == exploration::TrialEnd::kStrategyFailed;
+  });
+  if (failed > 0) {
+    md << "\n**" << failed << " trial(s) ended because their strategy failed** (`end` "
+       << exploration::to_string(exploration::TrialEnd::kStrategyFailed)
+       << " in trials.csv, counted as c_max here; each trial's trial.yaml says why).\n";
+  }
   for (const auto& [table, maps] : table_maps(config, records)) {
     if (table) {
       md << "\n## " << table->title << "\n";

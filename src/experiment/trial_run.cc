@@ -13,6 +13,7 @@
 #include "core/format.h"
 #include "core/yaml_writer.h"
 #include "experiment/pictures.h"
+#include "experiment/simulated_episode.h"
 #include "experiment/view_report.h"
 #include "render/image_io.h"
 #include "render/snapshot.h"
@@ -147,38 +148,27 @@ class TrialPictures {
 TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
                    const std::string& strategy, int start, const robot::JointVector& q_start,
                    std::uint64_t run_seed, const TrialRunOptions& options) {
-  const std::string label = options.variant.empty() ? strategy : options.variant;
   if (!options.out_dir.empty()) prepare_trial_folder(options.out_dir);
-  SimulatedWorld world(loaded, workspace.caster, workspace.audit, q_start, label, start, run_seed,
-                       options.threads);
-  TrialPictures pictures(loaded, workspace, world, options);
-  world.on_scan = [&](int scan, const sensor::Scan& /*ideal*/, const sensor::Scan& measured,
-                      const perception::PlaneFrame& frame, const detection::FrameDetection& found) {
-    pictures.on_scan(scan, measured, frame, found);
+  SimulatedEpisode trial(loaded, workspace, strategy, run_seed, options);
+  std::unique_ptr<TrialPictures> pictures;
+  trial.on_world = [&](SimulatedWorld& world) {
+    pictures = std::make_unique<TrialPictures>(loaded, workspace, world, options);
+    world.on_scan = [&pictures](int scan, const sensor::Scan& /*ideal*/,
+                                const sensor::Scan& measured, const perception::PlaneFrame& frame,
+                                const detection::FrameDetection& found) {
+      pictures->on_scan(scan, measured, frame, found);
+    };
   };
-  exploration::TrialSetup setup =
-      trial_setup(loaded, strategy, start, q_start, run_seed, options.threads);
-  setup.strategy_seed = strategy_seed(loaded, label, start, run_seed);
-  if (workspace.threads == options.threads) setup.reuse_perception = &workspace.perception;
-  setup.spare_map = options.spare_map;
-  std::unique_ptr<mapping::OccupancyMap> map;
-  TrialRun run;
-  run.result = exploration::run_trial(setup, world, options.save_map ? &map : nullptr);
-  run.scenario = loaded.scenario.name;
-  run.scene = loaded.scene.name;
-  run.strategy = strategy;
-  run.variant = label;
-  run.start = start;
-  run.q_start = q_start;
-  run.seed = run_seed;
-  run.moves = world.moves();
-  run.truths = world.truths();
-  run.start_audit = world.start_audit();
+  trial.reset(start, q_start);
+  while (!trial.episode().done()) trial.step_strategy();
+  TrialRun run = trial.run();
+  std::unique_ptr<mapping::OccupancyMap> map = trial.episode().take_map();
   if (options.save_map && map) {
     ensure_directory(options.out_dir);
     write_text_file(path_in(options.out_dir, "map.ply"), map->ply(true));
   }
-  pictures.finish(run);
+  if (options.spare_map) *options.spare_map = std::move(map);
+  pictures->finish(run);
   return run;
 }
 
@@ -325,7 +315,9 @@ std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded) {
   out.key("scans").value(run.result.scans);
   out.key("found").value(run.result.found.empty() ? std::string("none") : run.result.found);
   out.key("end").value(exploration::to_string(run.result.end));
-  if (run.result.end == exploration::TrialEnd::kNoCandidate) {
+  if (!run.result.failure.empty()) out.key("failure").value(run.result.failure);
+  if (run.result.end == exploration::TrialEnd::kNoCandidate ||
+      run.result.end == exploration::TrialEnd::kStrategyFailed) {
     out.key("last_candidates").begin_map();
     for (const auto& [name, verdict] : exploration::verdicts()) {
       out.key(name).value(run.result.last_verdicts[static_cast<std::size_t>(verdict)]);

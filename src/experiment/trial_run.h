@@ -28,6 +28,9 @@ struct TrialRunOptions {
   // The name the trial runs under (a variant of the strategy), which keys its random streams
   // and its records; "" for the strategy's own name.
   std::string variant;
+  // The folder the files of a strategy from outside the build (python:FILE.py:FUNCTION) are
+  // relative to; "" for the working directory.
+  std::string strategy_dir;
   bool keep_scans = false;  // each scan's depth, preview and planes pictures
   bool save_map = false;    // the final map as PLY (occupied cells and the unknown frontier)
   Snapshots snapshots = Snapshots::kNone;

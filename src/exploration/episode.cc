@@ -86,17 +86,26 @@ Step Episode::begin_step() {
   check_not_done("begin_step");
   return Step(Knowledge{model_, setup_.X_WB, setup_.base, path_, plane_set_.planes(),
                         manhole_centre_, *map_, visited_, setup_.exploration, *safety_, *objective_,
-                        gain_, rng_});
+                        gain_, rng_, &image_, &result_.steps.back().found, scans()});
 }
 
-std::vector<Candidate> Episode::candidates() {
+std::vector<Candidate> Episode::candidates(bool check_motion) {
   Step step = begin_step();
-  for (const int i : step.neighbours(step.here())) {
-    if (step.candidate(i).verdict != Verdict::kSafe) continue;
-    step.objective(i);
-    step.gain(i);
-  }
+  step.examine_neighbours(check_motion);
   return step.candidates();
+}
+
+void Episode::step_to_neighbour(int i, double score) {
+  Stopwatch clock;
+  Step step = begin_step();
+  const std::vector<int> around = step.examine_neighbours(/*check_motion=*/false);
+  if (i < 0 || i >= static_cast<int>(around.size())) {
+    throw std::invalid_argument("Episode::step_to_neighbour: no neighbour " + std::to_string(i) +
+                                " among " + std::to_string(around.size()));
+  }
+  const int chosen = around[static_cast<std::size_t>(i)];
+  if (step.candidate(chosen).verdict == Verdict::kSafe) step.motion_safe(chosen);
+  this->step(step, Decision{chosen, score, -1}, ms_since(clock));
 }
 
 void Episode::step(Step& step, const Decision& decision, double choose_ms) {
@@ -147,9 +156,19 @@ Verdict Episode::step_to(const robot::JointVector& q) {
 
 void Episode::end_without_candidate(const Step& step) {
   check_not_done("end_without_candidate");
+  end_early(step, TrialEnd::kNoCandidate);
+}
+
+void Episode::end_with_failure(const Step& step, const std::string& reason) {
+  check_not_done("end_with_failure");
+  end_early(step, TrialEnd::kStrategyFailed);
+  result_.failure = reason;
+}
+
+void Episode::end_early(const Step& step, TrialEnd end) {
   result_.last_candidates = step.candidates();
   result_.last_verdicts = count_verdicts(result_.last_candidates);
-  end_ = TrialEnd::kNoCandidate;
+  end_ = end;
   result_.end = *end_;
   result_.found = "";
   result_.map_counts = map_->counts();
@@ -199,6 +218,24 @@ void Episode::observe(const robot::JointVector& q, StepRecord record) {
   if (end_) {
     result_.end = *end_;
     result_.map_counts = map_->counts();
+  }
+}
+
+void take_strategy_step(Episode& episode, Strategy& strategy) {
+  Stopwatch clock;
+  Step step = episode.begin_step();
+  std::optional<Decision> decision;
+  try {
+    decision = strategy.choose(step);
+  } catch (const StrategyFailure& failure) {
+    episode.end_with_failure(step, failure.what());
+    return;
+  }
+  const double choose_ms = ms_since(clock);
+  if (decision) {
+    episode.step(step, *decision, choose_ms);
+  } else {
+    episode.end_without_candidate(step);
   }
 }
 

@@ -9,6 +9,7 @@
 //
 // The world behind RobotWorld stays the only way to ground truth: an Episode sees depth images.
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -61,8 +62,14 @@ class Episode {
   // and is spent by the next step().
   Step begin_step();
   // Algorithm 1's neighbours of the current pose with their verdicts, and for the safe ones the
-  // objective and the information gain. Looking changes nothing.
-  std::vector<Candidate> candidates();
+  // objective and the information gain; with `check_motion`, the safe ones' motions are checked
+  // too (kSweptMotion when it fails), so that every kSafe one can be stepped to. Looking changes
+  // nothing.
+  std::vector<Candidate> candidates(bool check_motion = false);
+  // Moves to candidates()[i] (the same neighbours in the same order), its motion checked first,
+  // and scans there; `score` is recorded as what chose it. Throws std::invalid_argument naming
+  // the verdict when the candidate is not safe to move to.
+  void step_to_neighbour(int i, double score = std::numeric_limits<double>::quiet_NaN());
 
   // Moves to `decision`'s candidate of `step` (back along the path first when it says so) and
   // scans there; `choose_ms` is what the choice cost, for the record. The candidate must be safe
@@ -74,6 +81,8 @@ class Episode {
   Verdict step_to(const robot::JointVector& q);
   // Ends the episode for want of a candidate: `step`'s candidates are its last.
   void end_without_candidate(const Step& step);
+  // Ends it because the strategy could not choose (StrategyFailure), with its reason.
+  void end_with_failure(const Step& step, const std::string& reason);
 
   // The record so far (the final one once done()); take_map() hands the map over, after which
   // the episode needs a reset().
@@ -82,6 +91,7 @@ class Episode {
 
  private:
   void observe(const robot::JointVector& q, StepRecord record);
+  void end_early(const Step& step, TrialEnd end);
   void check_not_done(const char* what) const;
 
   TrialSetup setup_;
@@ -104,5 +114,9 @@ class Episode {
   TrialResult result_;
   std::optional<TrialEnd> end_;
 };
+
+// One step of `strategy` in `episode`: its choice, timed, then the move and scan, or the end for
+// want of a candidate. run_trial is a loop over it.
+void take_strategy_step(Episode& episode, Strategy& strategy);
 
 }  // namespace sfnn::exploration

@@ -59,6 +59,7 @@ std::string ExplorationParams::check() const {
   checker.section("objectives.manhole", objectives.manhole);
   checker.section("gain", gain);
   checker.section("sampled_nbv", sampled_nbv);
+  checker.section("external_strategy", external_strategy);
   return checker.problem();
 }
 
@@ -105,6 +106,9 @@ ExplorationParams read_exploration_params(const ConfigNode& node) {
   if (const auto objectives = map.find("objectives")) read_objectives(*objectives, p.objectives);
   if (const auto gain = map.find("gain")) p.gain = read_params<GainParams>(*gain);
   if (const auto nbv = map.find("sampled_nbv")) p.sampled_nbv = read_params<SampledNbvParams>(*nbv);
+  if (const auto external = map.find("external_strategy")) {
+    p.external_strategy = read_params<ExternalStrategyParams>(*external);
+  }
   if (p.objective == "weighted" && p.objectives.weighted.empty()) {
     map.get("objective")
         .fail(

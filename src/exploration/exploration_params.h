@@ -87,6 +87,14 @@ struct SampledNbvParams {
   int samples = 100;  // poses drawn over the whole joint space per step
 };
 
+// Strategies from outside the build (python:FILE.py:FUNCTION).
+struct ExternalStrategyParams {
+  // A choice taking longer ends the trial as strategy_failed: a policy stuck in a loop must not
+  // hold a run of hundreds of trials. 10 s is some 200 times what a built-in strategy's whole
+  // step takes (docs/PERFORMANCE.md).
+  double step_timeout_s = 10.0;
+};
+
 struct ExplorationParams {
   // Algorithm 1's step: each joint +-delta_q. 10 degrees turns the camera by under a quarter of
   // its 45 degree vertical field of view, so successive scans overlap by three quarters, and
@@ -102,6 +110,7 @@ struct ExplorationParams {
   ObjectiveParams objectives;
   GainParams gain;
   SampledNbvParams sampled_nbv;
+  ExternalStrategyParams external_strategy;
 
   // "" when usable, else the field at fault and what was expected.
   std::string check() const;
@@ -110,7 +119,8 @@ struct ExplorationParams {
 // Algorithm 1's step, for the `exploration:` map and a run config's variants alike.
 NumberRule delta_q_deg_rule();
 
-// The sections' keys and rules (ties, safety, the manhole objective, gain, sampled NBV), listed
+// The sections' keys and rules (ties, safety, the manhole objective, gain, sampled NBV, external
+// strategies), listed
 // once: the reader and check() both walk them (core/params.h). The top level (delta_q_deg,
 // plane_set, objective and the weighted terms: registered names and a list) is read by hand
 // against the same rules.
@@ -149,6 +159,11 @@ void fields(GainParams& p, Fields& f) {
 template <typename Fields>
 void fields(SampledNbvParams& p, Fields& f) {
   f.integer("samples", p.samples, NumberRule::between(1, 100000, "poses"));
+}
+
+template <typename Fields>
+void fields(ExternalStrategyParams& p, Fields& f) {
+  f.number("step_timeout_s", p.step_timeout_s, NumberRule::between(0.001, 86400, "seconds"));
 }
 
 // Reads an `exploration:` map; every error names the file, line and key.

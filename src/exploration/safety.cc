@@ -22,6 +22,20 @@ const NameTable<Verdict>& verdicts() {
 
 const char* to_string(Verdict verdict) { return name_of(verdicts(), verdict).c_str(); }
 
+const char* reason(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kChosen: return "taken";
+    case Verdict::kSafe: return "safe at its end pose";
+    case Verdict::kJointLimit: return "outside the joint limits";
+    case Verdict::kVisited: return "its pose, rounded to whole degrees, was visited";
+    case Verdict::kSelfCollision: return "two of the robot's links overlap";
+    case Verdict::kObstacle: return "an occupied cell inside a link's ellipsoid (eq. 13)";
+    case Verdict::kUnknown: return "an unknown cell inside a link's ellipsoid (eq. 13)";
+    case Verdict::kSweptMotion: return "safe at its end, not along the motion there";
+  }
+  return "";
+}
+
 SafetyCheck::SafetyCheck(const robot::RobotModel& model, const Pose& X_WB,
                          const SafetyParams& params, double cell_size)
     : model_(model),

@@ -32,6 +32,8 @@ enum class Verdict {
 constexpr int kVerdicts = 8;
 const NameTable<Verdict>& verdicts();
 const char* to_string(Verdict verdict);
+// The verdict as a sentence: what was found where (for people and the Python module).
+const char* reason(Verdict verdict);
 
 class SafetyCheck {
  public:

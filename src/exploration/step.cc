@@ -35,6 +35,17 @@ std::vector<int> Step::neighbours(int around) {
   return added;
 }
 
+std::vector<int> Step::examine_neighbours(bool check_motion) {
+  const std::vector<int> around = neighbours(here());
+  for (const int i : around) {
+    if (candidate(i).verdict != Verdict::kSafe) continue;
+    objective(i);
+    gain(i);
+    if (check_motion) motion_safe(i);
+  }
+  return around;
+}
+
 int Step::consider(const robot::JointVector& q, int around) {
   Candidate c;
   c.q = q;

@@ -12,12 +12,14 @@
 #include <vector>
 
 #include "core/random.h"
+#include "detection/detector.h"
 #include "exploration/information_gain.h"
 #include "exploration/objective.h"
 #include "exploration/safety.h"
 #include "exploration/visited.h"
 #include "mapping/occupancy_map.h"
 #include "robot/robot_model.h"
+#include "sensor/scan.h"
 
 namespace sfnn::exploration {
 
@@ -47,6 +49,11 @@ struct Knowledge {
   const Objective& objective;
   const InformationGain& gain;
   Rng& rng;
+  // The last scan as the robot has it, and its detections (none in a hand-made step), and how
+  // many scans the trial has taken.
+  const sensor::DepthImage* image = nullptr;
+  const detection::FrameDetection* found = nullptr;
+  int scans = 0;
 };
 
 class Step {
@@ -62,6 +69,9 @@ class Step {
   // checked at its end pose for the joint limits, the visited database, self-collision and
   // eq. 13. Returns the indices of the new candidates.
   std::vector<int> neighbours(int around);
+  // The neighbours around the current pose, and for the safe ones the objective and the gain;
+  // with `check_motion` their motions too, so that every one still kSafe can be moved to.
+  std::vector<int> examine_neighbours(bool check_motion);
   // A pose from elsewhere (a sampled one) through the same checks.
   int consider(const robot::JointVector& q, int around);
   // The same for a sampler that keeps only safe poses: the candidate's index when it is safe,

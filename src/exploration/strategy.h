@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,14 @@
 #include "exploration/step.h"
 
 namespace sfnn::exploration {
+
+// Thrown by a strategy that cannot choose at this step (a policy from outside the build raised,
+// ran out of time or chose what it may not): the trial ends as strategy_failed with the message
+// as its reason, and a run goes on with its next trial.
+class StrategyFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct Decision {
   int candidate = -1;                                       // index into Step::candidates()
@@ -47,8 +56,22 @@ struct StrategyInfo {
 // Every registered strategy, in a fixed order.
 const std::vector<StrategyInfo>& strategies();
 std::vector<std::string> strategy_names();
-// Throws UsageError listing the known names.
-std::unique_ptr<Strategy> make_strategy(const std::string& name, const ExplorationParams& params);
+
+// Strategies from outside the build, named SCHEME:SPEC (the Python module's
+// python:FILE.py:FUNCTION): a factory registered at run time makes one from its SPEC, whose
+// files are relative to `base_dir` ("" for the working directory).
+using StrategySchemeFactory = std::function<std::unique_ptr<Strategy>(
+    const std::string& spec, const ExplorationParams& params, const std::string& base_dir)>;
+// `usage` says how a name of the scheme reads, for messages ("python:FILE.py:FUNCTION").
+void register_strategy_scheme(const std::string& scheme, const std::string& usage,
+                              StrategySchemeFactory factory);
+// Whether `name` is a registered strategy or names a registered scheme.
+bool is_strategy_name(const std::string& name);
+
+// Throws UsageError listing the known names (and schemes); a scheme's factory throws what it
+// throws (DataError for a spec it cannot load).
+std::unique_ptr<Strategy> make_strategy(const std::string& name, const ExplorationParams& params,
+                                        const std::string& base_dir = "");
 
 // Of `indices`, the safe candidate with the highest score above `floor` whose motion is safe,
 // ties to the earlier index (Algorithm 1's strict "score > best"); motions are checked lazily,

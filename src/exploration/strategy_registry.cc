@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numeric>
+#include <optional>
 
 #include "core/error.h"
 #include "exploration/strategy.h"
@@ -26,11 +29,60 @@ std::vector<std::string> strategy_names() {
   return names;
 }
 
-std::unique_ptr<Strategy> make_strategy(const std::string& name, const ExplorationParams& params) {
+namespace {
+
+std::mutex& schemes_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+struct Scheme {
+  std::string usage;
+  StrategySchemeFactory make;
+};
+
+std::map<std::string, Scheme>& schemes() {
+  static std::map<std::string, Scheme> registered;
+  return registered;
+}
+
+std::optional<StrategySchemeFactory> scheme_of(const std::string& name) {
+  const std::size_t colon = name.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  std::lock_guard<std::mutex> lock(schemes_mutex());
+  const auto found = schemes().find(name.substr(0, colon));
+  if (found == schemes().end()) return std::nullopt;
+  return found->second.make;
+}
+
+}  // namespace
+
+void register_strategy_scheme(const std::string& scheme, const std::string& usage,
+                              StrategySchemeFactory factory) {
+  std::lock_guard<std::mutex> lock(schemes_mutex());
+  schemes()[scheme] = Scheme{usage, std::move(factory)};
+}
+
+bool is_strategy_name(const std::string& name) {
+  for (const StrategyInfo& info : strategies()) {
+    if (name == info.name) return true;
+  }
+  return scheme_of(name).has_value();
+}
+
+std::unique_ptr<Strategy> make_strategy(const std::string& name, const ExplorationParams& params,
+                                        const std::string& base_dir) {
   std::string known;
   for (const StrategyInfo& info : strategies()) {
     if (name == info.name) return info.make(params);
     known += (known.empty() ? "" : ", ") + std::string(info.name);
+  }
+  if (const auto factory = scheme_of(name)) {
+    return (*factory)(name.substr(name.find(':') + 1), params, base_dir);
+  }
+  {
+    std::lock_guard<std::mutex> lock(schemes_mutex());
+    for (const auto& [name, scheme] : schemes()) known += ", " + scheme.usage;
   }
   throw UsageError("unknown strategy '" + name + "' (known: " + known + ")");
 }

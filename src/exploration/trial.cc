@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/timer.h"
 #include "exploration/episode.h"
 #include "robot/ellipsoids.h"
 #include "robot/kinematics.h"
@@ -67,7 +66,8 @@ std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
 const NameTable<TrialEnd>& trial_ends() {
   static const NameTable<TrialEnd> kNames = {{"found", TrialEnd::kFound},
                                              {"c_max", TrialEnd::kMaxScans},
-                                             {"no_candidate", TrialEnd::kNoCandidate}};
+                                             {"no_candidate", TrialEnd::kNoCandidate},
+                                             {"strategy_failed", TrialEnd::kStrategyFailed}};
   return kNames;
 }
 
@@ -78,17 +78,7 @@ TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,
   Episode episode(setup, world);
   const std::unique_ptr<Strategy> strategy = make_strategy(setup.strategy, setup.exploration);
   episode.reset();
-  while (!episode.done()) {
-    Stopwatch clock;
-    Step step = episode.begin_step();
-    const std::optional<Decision> decision = strategy->choose(step);
-    const double choose_ms = clock.seconds() * 1e3;
-    if (decision) {
-      episode.step(step, *decision, choose_ms);
-    } else {
-      episode.end_without_candidate(step);
-    }
-  }
+  while (!episode.done()) take_strategy_step(episode, *strategy);
   TrialResult result = episode.result();
   std::unique_ptr<mapping::OccupancyMap> map = episode.take_map();
   if (map_out) {

@@ -123,6 +123,7 @@ struct TrialResult {
   std::vector<Candidate> last_candidates;
   std::array<int, kVerdicts> last_verdicts{};
   std::array<std::size_t, 3> map_counts{};  // unknown, free, occupied cells at the end
+  std::string failure;  // why the strategy could not choose (end strategy_failed), else ""
 };
 
 // The robot's map before its first scan: the setup's bounds and cells, with the prior free space.

@@ -31,10 +31,7 @@ void write_depth_png(const sensor::DepthImage& image, const std::string& path) {
   cv::Mat out(image.height(), image.width(), CV_16UC1);
   for (int v = 0; v < image.height(); ++v) {
     auto* row = out.ptr<std::uint16_t>(v);
-    for (int u = 0; u < image.width(); ++u) {
-      const double mm = std::round(static_cast<double>(image.at(u, v)) * 1000.0);
-      row[u] = (mm > 0 && mm <= 65535) ? static_cast<std::uint16_t>(mm) : 0;
-    }
+    for (int u = 0; u < image.width(); ++u) row[u] = sensor::depth_mm(image.at(u, v));
   }
   write_png(out, path);
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -7,6 +8,13 @@
 #include "sensor/camera.h"
 
 namespace sfnn::sensor {
+
+// A depth in metres as the Structure Sensor's 16-bit image stores it: whole millimetres, 0 where
+// there is no return (or it does not fit).
+inline std::uint16_t depth_mm(float metres) {
+  const double mm = std::round(static_cast<double>(metres) * 1000.0);
+  return (mm > 0 && mm <= 65535) ? static_cast<std::uint16_t>(mm) : 0;
+}
 
 // What the robot's depth camera delivers, and all that perception may see: depth in metres along
 // the optical axis, row-major, 0 where there is no reading.

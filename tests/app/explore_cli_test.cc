@@ -76,7 +76,7 @@ TEST(ExploreCli, ErrorsGiveTheirExitCodeAndMessage) {
   EXPECT_NE(r.output.find("give one of --start K and --q DEG,..."), std::string::npos) << r.output;
   r = run_cli("explore" + kLab + " --strategy fastest --start 0 --out " + dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("unknown strategy 'fastest' (known: sfnn, rand, nn, nnb, sampled_nbv)"),
+  EXPECT_NE(r.output.find("unknown strategy 'fastest' (known: sfnn, rand, nn, nnb, sampled_nbv"),
             std::string::npos)
       << r.output;
   r = run_cli("explore" + kLab + " --strategy sfnn --start 10 --out " + dir);

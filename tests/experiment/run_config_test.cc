@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "experiment/records.h"
+#include "exploration/strategy.h"
 #include "support/error_matchers.h"
 #include "support/name_tables.h"
 #include "support/test_support.h"
@@ -141,6 +142,26 @@ TEST_F(RunConfigTest, TablesAndReportsAreChecked) {
   EXPECT_NE(error("  maps:\n" + map("tunnel_a") + "  strategies: [sfnn]\n  reports: [pictures]\n")
                 .find("key 'experiment.reports[0]': expected one of table2, difficulty, factors, "
                       "calibration"),
+            std::string::npos);
+}
+
+// A strategy from outside the build (SCHEME:PATH:FUNCTION) runs under its file's stem, and the
+// function's name when it is not `choose`; a scheme nobody registered is an unknown strategy.
+TEST_F(RunConfigTest, AStrategyOfARegisteredSchemeRunsUnderItsFilesStem) {
+  exploration::register_strategy_scheme(
+      "test_scheme", "test_scheme:FILE:FUNCTION",
+      [](const std::string&, const exploration::ExplorationParams& params, const std::string&) {
+        return exploration::make_strategy("rand", params);
+      });
+  const RunConfig c = read("  maps:\n" + map("tunnel_a") +
+                           "  strategies: [sfnn, \"test_scheme:policies/frontier.py:choose\", "
+                           "\"test_scheme:other.py:pick\"]\n");
+  ASSERT_EQ(c.variants.size(), 3u);
+  EXPECT_EQ(c.variants[1].name, "frontier");
+  EXPECT_EQ(c.variants[1].strategy, "test_scheme:policies/frontier.py:choose");
+  EXPECT_EQ(c.variants[2].name, "other.pick");
+  EXPECT_NE(error("  maps:\n" + map("tunnel_a") + "  strategies: [\"nobody:p.py:choose\"]\n")
+                .find("nobody:p.py:choose"),
             std::string::npos);
 }
 

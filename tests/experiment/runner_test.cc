@@ -203,7 +203,8 @@ TEST(Runner, TablesFromKnownRecords) {
   std::string row = records[1].csv_row();
   row.replace(row.find(",c_max,"), 7, ",gave_up,");
   EXPECT_EQ(test::error_of([&] { TrialRecord::from_csv_row(row, "x.csv:3"); }),
-            "x.csv:3: field 'end': expected one of found, c_max, no_candidate, got 'gave_up'");
+            "x.csv:3: field 'end': expected one of found, c_max, no_candidate, strategy_failed, "
+            "got 'gave_up'");
 }
 
 TEST(Runner, ConfigsAreReadStrictly) {

@@ -25,7 +25,7 @@ LoadedScenario loaded(const std::string& name, int c_max) {
 }
 
 TEST(Trial, EndNamesBothWays) {
-  test::expect_two_way_names(exploration::trial_ends(), exploration::TrialEnd::kNoCandidate,
+  test::expect_two_way_names(exploration::trial_ends(), exploration::TrialEnd::kStrategyFailed,
                              [](exploration::TrialEnd e) { return exploration::to_string(e); });
 }
 
