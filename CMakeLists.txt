@@ -14,6 +14,9 @@ option(BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
 # libFuzzer programs in bin/fuzz/ (scripts/fuzz.sh configures clang 14 with the sanitizers).
 option(SFNN_FUZZ "Build the fuzz targets of tests/fuzz/ as libFuzzer programs" OFF)
 
+# The Python package sfnn_bench (src/python, python/): Debian's pybind11 against Debian's python3.
+option(SFNN_PYTHON "Build the Python module sfnn_bench (pybind11)" ON)
+
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -25,6 +28,20 @@ include(SfnnHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(SFNN_PYTHON)
+  # Debian's interpreter, not the first python3 on PATH: its packages (numpy, pandas, pytest) are
+  # the ones scripts/setup.sh installs.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "SFNN_PYTHON: pybind11 not found: install Debian's pybind11-dev "
+                        "(scripts/setup.sh does), or configure with -DSFNN_PYTHON=OFF")
+  endif()
+endif()
 
 add_subdirectory(src)
 

@@ -5,7 +5,9 @@
 #   2. the fidelity study (configs/fidelity.yaml): the difficulty curve and the factor table;
 #   3. the calibration of the start protocol's k (configs/calibration.yaml), which checks that its
 #      rule still gives the scenario files' k;
-#   4. the SFNN ablations (configs/ablation_dq.yaml, configs/ablation_objective.yaml).
+#   4. the SFNN ablations (configs/ablation_dq.yaml, configs/ablation_objective.yaml);
+#   5. a strategy written in Python beside the paper's four (configs/python_example.yaml,
+#      examples/frontier_sfnn.py).
 #
 #   results/latest/<run>/   every file of each run, per-trial folders too (git-ignored)
 #   results/<run>/          the reference copy kept in git: the tables, summary.csv, trials.csv,
@@ -101,4 +103,7 @@ for run in ablation_dq ablation_objective; do
   run_config "$run"
   report "$run"
 done
+announce "a Python strategy beside the paper's four (examples/frontier_sfnn.py, 300 trials)" 3
+run_config python_example
+report python_example
 echo "run: every result in results/ (every file in results/latest/)"

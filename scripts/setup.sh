@@ -23,6 +23,7 @@ packages=(
   libopencv-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev liboctomap-dev ompl-demos
   python3-matplotlib python3-numpy python3-open3d
+  python3-dev pybind11-dev python3-pybind11 python3-pandas python3-pytest python3-yaml
 )
 if [ "${SFNN_FUZZ:-0}" = 1 ]; then
   packages+=(clang-14 libfuzzer-14-dev libomp-14-dev)
@@ -51,9 +52,10 @@ build=build
 options=(-DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=ON)
 targets=(all)
 if [ "${SFNN_SANITIZE:-0}" = 1 ]; then
-  # Benchmarks are left out: their timings mean nothing under the sanitizers.
+  # Benchmarks are left out: their timings mean nothing under the sanitizers. So is the Python
+  # module: an ASan library cannot load into Debian's uninstrumented python3.
   build=build-sanitize
-  options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=OFF
+  options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=OFF -DSFNN_PYTHON=OFF
            "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
            "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
@@ -64,7 +66,7 @@ if [ "${SFNN_FUZZ:-0}" = 1 ]; then
   build=build-fuzz
   flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
   options=(-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14
-           -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DBUILD_BENCHMARKS=OFF -DSFNN_FUZZ=ON
+           -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DBUILD_BENCHMARKS=OFF -DSFNN_PYTHON=OFF -DSFNN_FUZZ=ON
            "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
   targets=(fuzz_config fuzz_robot fuzz_mesh)
 fi

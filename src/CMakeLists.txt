@@ -4,4 +4,7 @@ foreach(module core world sensor robot perception detection render mapping explo
     add_subdirectory(${module})
   endif()
 endforeach()
+if(SFNN_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(app)

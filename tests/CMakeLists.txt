@@ -14,6 +14,10 @@ foreach(module core world sensor robot perception detection mapping exploration 
   endif()
 endforeach()
 
+if(SFNN_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # The house style stays applied (scripts/format.sh formats; .clang-format is the style).
 add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -23,3 +23,8 @@ target_compile_options(sfnn-bench PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sfnn-bench PRIVATE CLI11::CLI11 sfnn::core sfnn::world sfnn::sensor
                       sfnn::perception sfnn::detection sfnn::detection_scoring
                       sfnn::render sfnn::robot sfnn::robot_collision sfnn::experiment)
+if(SFNN_PYTHON)
+  # python:FILE.py:FUNCTION strategies, in an embedded interpreter.
+  target_link_libraries(sfnn-bench PRIVATE sfnn::python_strategy)
+  target_compile_definitions(sfnn-bench PRIVATE SFNN_WITH_PYTHON=1)
+endif()

@@ -9,12 +9,18 @@
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/log.h"
+#ifdef SFNN_WITH_PYTHON
+#include "python/python_strategy.h"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{
       "sfnn-bench: key-feature exploration benchmark for an inchworm climbing robot "
       "in steel box girders (after Paul et al., SFNN)"};
   app.require_subcommand(1);
+#ifdef SFNN_WITH_PYTHON
+  sfnn::python::register_python_strategies();
+#endif
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "Print errors only");
   app.parse_complete_callback([&quiet]() {
