@@ -35,6 +35,8 @@ RATIOS = [
      "BM_SampledDraws/0", "BM_SampledDraws/1", None),
     ("a step on the 10 m tunnel / on the 200 m tunnel (the map block-sparse)",
      "BM_LongTunnelStep/10", "BM_LongTunnelStep/200", 0.9),
+    ("a trial in C++ / the same trial stepped from Python (binding at most 5 %)",
+     "BM_TrialInCpp", "BM_TrialFromPython", 1 / 1.05),
 ]
 
 
@@ -51,8 +53,13 @@ def main():
     for what, anchor, ours, least in RATIOS:
         if anchor in m and ours in m:
             ratio = m[anchor] / m[ours]
-            note = f"   target at least {least:g}x: {'met' if ratio >= least else 'missed'}" if least else ""
-            print(f"{what}: {ratio:.1f}x{note}")
+            note = f"   target at least {least:.3g}x: {'met' if ratio >= least else 'missed'}" if least else ""
+            print(f"{what}: {ratio:.3g}x{note}")
+    scans = next((b["scans"] for b in report["benchmarks"] if b["run_name"] == "BM_TrialInCpp"), 0)
+    if scans and "BM_ObservationToPython" in m:
+        step = m["BM_TrialInCpp"] / scans
+        print(f"one step's observation to Python: {m['BM_ObservationToPython']:.2f} ms, "
+              f"{100 * m['BM_ObservationToPython'] / step:.1f} % of a C++ step ({step:.1f} ms)")
     for b in report["benchmarks"]:
         if b.get("run_type") == "iteration" and b.get("repetition_index", 0) == 0 and "map_MB" in b:
             print(f"{b['run_name']}: map {b['map_MB']:.1f} MB (dense {b['dense_MB']:.0f} MB), "
