@@ -429,6 +429,20 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
   // And one spent map per thread, which the thread's next trial clears and starts from.
   std::vector<std::unique_ptr<mapping::OccupancyMap>> spare_maps(static_cast<std::size_t>(threads));
   const Snapshots snapshots = options.snapshots.value_or(config.snapshots);
+  // The trials of one start on one arm take the same start scan: it is rendered, perceived and
+  // mapped once for them (StartShare), and freed when the last of them is done.
+  struct SharedStartScan {
+    std::unique_ptr<StartShare> share = std::make_unique<StartShare>();
+    int trials_left = 0;
+  };
+  std::map<std::pair<const LoadedScenario*, int>, SharedStartScan> start_scans;
+  const auto start_key = [&](const TrialTask& t) {
+    return std::make_pair(
+        scenarios.arm(static_cast<std::size_t>(t.map), static_cast<std::size_t>(t.variant)),
+        t.start);
+  };
+  for (const TrialTask& t : tasks) ++start_scans[start_key(t)].trials_left;
+  std::mutex start_scans_mutex;
   parallel_for(static_cast<int>(tasks.size()), threads, [&](int i, int worker) {
     const TrialTask& task = tasks[static_cast<std::size_t>(i)];
     const std::size_t m = static_cast<std::size_t>(task.map);
@@ -445,9 +459,15 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
     trial_options.strategy_dir = config_dir;
     trial_options.snapshots = snapshots;
     trial_options.spare_map = &spare_maps[static_cast<std::size_t>(worker)];
+    SharedStartScan& start_scan = start_scans.at(start_key(task));
+    trial_options.start_share = start_scan.share.get();
     const StartPose& start = starts[m][static_cast<std::size_t>(task.start)];
     const TrialRun run = run_trial(loaded, *workspace, variant.strategy, task.start, start.q,
                                    config.seed, trial_options);
+    {
+      const std::lock_guard<std::mutex> lock(start_scans_mutex);
+      if (--start_scan.trials_left == 0) start_scan.share.reset();
+    }
     write_trial(run, loaded, folder);
     if (!run.result.failure.empty()) {
       log_warning(scenarios.map(m).label + " " + variant.name + " start " +

@@ -25,11 +25,13 @@ void SimulatedEpisode::reset(int start, const robot::JointVector& q) {
   episode_.reset();
   world_ = std::make_unique<SimulatedWorld>(loaded_, workspace_.caster, workspace_.audit, q, label,
                                             start, run_seed_, options_.threads);
+  if (options_.start_share) world_->share_start(&options_.start_share->world);
   if (on_world) on_world(*world_);
   exploration::TrialSetup setup =
       trial_setup(loaded_, strategy_name_, start, q, run_seed_, options_.threads, label);
   if (workspace_.threads == options_.threads) setup.reuse_perception = &workspace_.perception;
   setup.spare_map = options_.spare_map;
+  if (options_.start_share) setup.shared_start = &options_.start_share->robot;
   strategy_ = exploration::make_strategy(setup.strategy, setup.exploration, options_.strategy_dir);
   episode_ = std::make_unique<exploration::Episode>(setup, *world_);
   start_ = start;

@@ -63,8 +63,34 @@ void SimulatedWorld::move(const robot::JointVector& /*from*/, const robot::Joint
   executed_ = target;
 }
 
+bool SharedStartRender::take(const Pose& X_WC, sensor::Scan& ideal, sensor::Scan& measured) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (!kept_ || X_WC.matrix() != X_WC_.matrix()) return false;
+  ideal = ideal_;
+  measured = measured_;
+  ++taken_;
+  return true;
+}
+
+int SharedStartRender::taken() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return taken_;
+}
+
+void SharedStartRender::keep(const Pose& X_WC, const sensor::Scan& ideal,
+                             const sensor::Scan& measured) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (kept_) return;
+  X_WC_ = X_WC;
+  ideal_ = ideal;
+  measured_ = measured;
+  kept_ = true;
+}
+
 sensor::DepthImage SimulatedWorld::scan(const robot::JointVector& /*q*/, int scan) {
   const Pose X_WC = robot::camera_pose(loaded_.model, loaded_.X_WB, executed_);
+  SharedStartRender* shared = scan == 0 ? shared_start_ : nullptr;
+  if (shared && shared->take(X_WC, ideal_, measured_)) return measured_.image;
   caster_.render(loaded_.intrinsics, X_WC, ideal_, threads_);
   measured_ = ideal_;
   // The start scan is the same for every strategy from a start, so paired comparisons begin
@@ -75,6 +101,7 @@ sensor::DepthImage SimulatedWorld::scan(const robot::JointVector& /*q*/, int sca
                                             StreamKey(loaded_.scene.name)
                                                 .trial(loaded_.scenario.base, start_index_, owner)
                                                 .scan(scan)));
+  if (shared) shared->keep(X_WC, ideal_, measured_);
   return measured_.image;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,29 @@ struct ScanTruth {
   bool tunnel_correct = false;
   bool manhole_correct = false;
   bool false_detection = false;  // a detection (found) that is not correct
+};
+
+// The start scan's renders, shared by the trials of one start on one map (one per strategy: the
+// noise of scan 0 is keyed by the start, not the strategy): the first trial renders and keeps
+// them, the others, from the very same camera pose, copy them. Beside it the robot's side keeps
+// its own products of that scan (exploration::SharedStart); together they are a run's StartShare.
+class SharedStartRender {
+ public:
+  bool take(const Pose& X_WC, sensor::Scan& ideal, sensor::Scan& measured) const;
+  void keep(const Pose& X_WC, const sensor::Scan& ideal, const sensor::Scan& measured);
+  int taken() const;  // how many trials took the kept renders
+
+ private:
+  mutable std::mutex mutex_;
+  bool kept_ = false;
+  mutable int taken_ = 0;
+  Pose X_WC_ = Pose::Identity();
+  sensor::Scan ideal_, measured_;
+};
+
+struct StartShare {
+  SharedStartRender world;
+  exploration::SharedStart robot;
 };
 
 class SimulatedWorld final : public exploration::RobotWorld {
@@ -63,6 +87,9 @@ class SimulatedWorld final : public exploration::RobotWorld {
   const sensor::Scan& last_ideal() const { return ideal_; }
   const sensor::Scan& last_measured() const { return measured_; }
   const robot::JointVector& executed() const { return executed_; }
+  // Where the start scan's renders are shared with the other trials of this start (none: every
+  // trial renders its own).
+  void share_start(SharedStartRender* shared) { shared_start_ = shared; }
 
  private:
   robot::JointVector executed_pose(const robot::JointVector& commanded, int scan);
@@ -79,6 +106,7 @@ class SimulatedWorld final : public exploration::RobotWorld {
   int moves_made_ = 0;
   sensor::Scan ideal_;
   sensor::Scan measured_;
+  SharedStartRender* shared_start_ = nullptr;
   robot::CollisionReport start_audit_;
   std::vector<MoveAudit> moves_;
   std::vector<ScanTruth> truths_;

@@ -38,6 +38,9 @@ struct TrialRunOptions {
   int threads = 0;
   // Where this thread's spent map waits for its next trial (exploration::TrialSetup::spare_map).
   std::unique_ptr<mapping::OccupancyMap>* spare_map = nullptr;
+  // The start scan shared with the other trials of this start on this scenario, which the
+  // caller vouches for (the same scenario, start and run seed); none: the trial's own.
+  StartShare* start_share = nullptr;
 };
 
 struct TrialRun {

@@ -14,6 +14,7 @@ sfnn_library(exploration
     safety.cc
     sampled_nbv.cc
     sfnn.cc
+    shared_start.cc
     step.cc
     strategy_registry.cc
     trial.cc

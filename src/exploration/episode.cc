@@ -184,12 +184,17 @@ void Episode::observe(const robot::JointVector& q, StepRecord record) {
   image_ = world_.scan(q, record.scan);
   image_.X_WC = record.X_WC;  // the robot knows its camera by its own kinematics only
   record.times.scan = ms_since(clock);
+  // The start scan of another trial of this start, the same bytes: its products, not ours anew.
   clock.restart();
-  frame_ = perception_.process(image_);
+  SharedStart* shared = record.scan == 0 ? setup_.shared_start : nullptr;
+  const bool reused = shared && shared->take(image_, frame_, record.found, *map_);
+  const double reuse_ms = ms_since(clock);
+  clock.restart();
+  if (!reused) frame_ = perception_.process(image_);
   plane_set_.add(frame_);
   record.times.perception = ms_since(clock);
   clock.restart();
-  record.found = detection::detect(frame_, setup_.detection, tunnel_axis_);
+  if (!reused) record.found = detection::detect(frame_, setup_.detection, tunnel_axis_);
   record.times.detection = ms_since(clock);
   world_.observed(record.scan, frame_, record.found);
   if (record.found.tunnel.found()) tunnel_axis_ = record.found.tunnel.axis;
@@ -199,9 +204,10 @@ void Episode::observe(const robot::JointVector& q, StepRecord record) {
   record.manhole_centre = manhole_centre_;
   record.planes = frame_.planes.size();
   clock.restart();
-  map_->integrate(image_, setup_.threads);
+  if (!reused) map_->integrate(image_, setup_.threads);
   safety_->add_view(record.X_WC, image_.intrinsics);
-  record.times.mapping = ms_since(clock);
+  if (shared && !reused) shared->keep(image_, frame_, record.found, *map_);
+  record.times.mapping = reuse_ms + ms_since(clock);
   result_.steps.push_back(std::move(record));
   result_.scans = static_cast<int>(result_.steps.size());
 

@@ -18,6 +18,7 @@
 #include "detection/detection_params.h"
 #include "detection/detector.h"
 #include "exploration/exploration_params.h"
+#include "exploration/shared_start.h"
 #include "exploration/step.h"
 #include "exploration/strategy.h"
 #include "exploration/trial_end.h"
@@ -88,6 +89,9 @@ struct TrialSetup {
   // when its grid is the one the trial needs (a fresh map of a large grid costs its page faults),
   // and leaves its own there at its end. None: each trial allocates its own.
   std::unique_ptr<mapping::OccupancyMap>* spare_map = nullptr;
+  // The start scan's products kept for the other trials of this start and setup (see
+  // SharedStart); none: every episode perceives and maps its start scan itself.
+  SharedStart* shared_start = nullptr;
 };
 
 // Wall-clock time of a step's stages, milliseconds.

@@ -58,7 +58,7 @@ GridGeometry grid_geometry(const Eigen::AlignedBox3d& bounds, const MapParams& p
 }
 
 OccupancyMap::OccupancyMap(const Eigen::AlignedBox3d& bounds, const MapParams& params)
-    : params_(params) {
+    : params_(params), bounds_(bounds) {
   const GridGeometry g = grid_geometry(bounds, params);
   origin_ = g.origin;
   dims_ = g.dims;
@@ -83,6 +83,27 @@ void OccupancyMap::clear() {
     slots_[pool_[i]->id].store(unknown_block_, std::memory_order_relaxed);
   }
   in_use_ = 0;
+}
+
+void OccupancyMap::assign(const OccupancyMap& other) {
+  if (other.origin_ != origin_ || other.dims_ != dims_ || !same_params(other.params_, params_)) {
+    throw std::invalid_argument("OccupancyMap::assign: the maps' grids differ");
+  }
+  clear();
+  for (std::size_t i = 0; i < other.in_use_; ++i) {
+    const Block& from = *other.pool_[i];
+    Block& to = *make_block(from.id);
+    std::copy(std::begin(from.log_odds), std::end(from.log_odds), std::begin(to.log_odds));
+    std::copy(std::begin(from.state), std::end(from.state), std::begin(to.state));
+    to.free = from.free;
+    to.occupied = from.occupied;
+  }
+}
+
+std::unique_ptr<OccupancyMap> OccupancyMap::clone() const {
+  auto copy = std::make_unique<OccupancyMap>(bounds_, params_);
+  copy->assign(*this);
+  return copy;
 }
 
 std::size_t OccupancyMap::bytes() const {

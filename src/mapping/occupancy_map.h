@@ -135,6 +135,11 @@ class OccupancyMap {
   // Every cell unknown again, as the map was built. The blocks are kept for the next scans to
   // reuse (a new block costs its allocation's page faults).
   void clear();
+  // This map becomes `other`, cell for cell (the grids must be the same: std::invalid_argument
+  // otherwise), in this map's own blocks.
+  void assign(const OccupancyMap& other);
+  // A new map that is this one, cell for cell.
+  std::unique_ptr<OccupancyMap> clone() const;
 
   // Integrates one depth image taken from image.X_WC. threads <= 0: OpenMP's default. The map
   // afterwards is the same for any thread count.
@@ -237,6 +242,7 @@ class OccupancyMap {
   }
 
   MapParams params_;
+  Eigen::AlignedBox3d bounds_;  // as built from, for clone()
   Vec3 origin_ = Vec3::Zero();
   CellIndex dims_ = CellIndex::Zero();
   CellIndex blocks_ = CellIndex::Zero();

@@ -1,6 +1,7 @@
 #include "python/python_strategy.h"
 
 #include <pybind11/embed.h>
+#include <pybind11/numpy.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -29,6 +30,13 @@ void ensure_interpreter() {
   std::call_once(once, [] {
     if (Py_IsInitialized()) return;
     py::initialize_interpreter();
+    // pybind11 looks numpy's C API up in a function-local static on its first array. Done here,
+    // before any other thread can call a policy: two trials' first observations deadlock
+    // otherwise (one waits in the static's guard holding the GIL, the other inside it for the GIL).
+    py::module_::import("numpy");
+    (void)py::array_t<std::uint16_t>(1);
+    (void)py::array_t<float>(1);
+    (void)py::array_t<double>(1);
     PyEval_SaveThread();  // every call below takes the GIL itself
   });
 }

@@ -83,6 +83,33 @@ TEST(Trial, TheSameSeedGivesTheSameBytesForAnyThreadCount) {
             steps_csv(run_trial(l, "rand", 1, start, 4, options)));
 }
 
+// The trials of one start share its start scan: the first renders, perceives and maps it, the
+// others take its products, and every trial's files are the bytes of the trial alone. A trial
+// from another start finds other bytes and takes nothing.
+TEST(Trial, TrialsOfOneStartShareItsStartScanAndWriteTheSameFiles) {
+  const LoadedScenario l = loaded("lab_c", 6);  // noise: scan 0's is keyed by the start alone
+  const robot::JointVector start = start_pose(l, 0).q;
+  StartShare share;
+  TrialRunOptions alone, shared;
+  alone.threads = shared.threads = 1;
+  shared.start_share = &share;
+  for (const char* strategy : {"sfnn", "rand", "nn"}) {
+    const TrialRun a = run_trial(l, strategy, 0, start, 3, alone);
+    const TrialRun b = run_trial(l, strategy, 0, start, 3, shared);
+    EXPECT_EQ(steps_csv(a), steps_csv(b)) << strategy;
+    EXPECT_EQ(candidates_csv(a), candidates_csv(b)) << strategy;
+    EXPECT_EQ(trial_yaml(a, l), trial_yaml(b, l)) << strategy;
+  }
+  EXPECT_TRUE(share.robot.kept());
+  EXPECT_EQ(share.robot.taken(), 2);
+  EXPECT_EQ(share.world.taken(), 2);
+  const robot::JointVector other = start_pose(l, 1).q;
+  EXPECT_EQ(steps_csv(run_trial(l, "sfnn", 1, other, 3, alone)),
+            steps_csv(run_trial(l, "sfnn", 1, other, 3, shared)));
+  EXPECT_EQ(share.robot.taken(), 2);
+  EXPECT_EQ(share.world.taken(), 2);
+}
+
 TEST(Trial, StartPosesAreFreeWithTheCameraInsideAndNothingFound) {
   const LoadedScenario l = loaded("girder_b", 20);
   robot::CollisionWorld audit(l.model, l.scene.mesh, l.scene.truth);

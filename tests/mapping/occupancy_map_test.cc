@@ -265,6 +265,42 @@ TEST(OccupancyMap, TheMapIsTheSameForAnyThreadCount) {
 // block boundary moves) and by 50 m along the tunnel holds, cell for cell, what the scene's own
 // grid holds, and the rays of the gain count the same unknown cells in every direction, with
 // memory for the blocks the scan touched only.
+// A map assigned another (a trial starting from a shared start scan) is that map cell for cell,
+// whatever it held, and a clone is too; maps of different grids refuse.
+TEST(OccupancyMap, AnAssignedMapIsTheOtherCellForCell) {
+  const TunnelScan t = tunnel_scan("structured_light", 4);
+  const Eigen::AlignedBox3d bounds = t.scene.mesh.bounds();
+  OccupancyMap source(bounds), target(bounds);
+  source.integrate(t.scan.image, 2);
+  target.mark_free(Eigen::AlignedBox3d(bounds.min(), bounds.min() + Vec3::Constant(0.3)),
+                   [](const Vec3&) { return true; });
+  ASSERT_GT(target.counts()[1], 0u);
+  target.assign(source);
+  const std::unique_ptr<OccupancyMap> clone = source.clone();
+  EXPECT_EQ(target.counts(), source.counts());
+  EXPECT_EQ(clone->counts(), source.counts());
+  EXPECT_EQ(target.block_count(), source.block_count());
+  EXPECT_EQ(target.ply(true), source.ply(true));
+  EXPECT_EQ(clone->ply(true), source.ply(true));
+  std::size_t differ = 0;
+  for (int z = 0; z < source.dims().z(); ++z) {
+    for (int y = 0; y < source.dims().y(); ++y) {
+      for (int x = 0; x < source.dims().x(); ++x) {
+        const CellIndex c(x, y, z);
+        differ += target.state(c) != source.state(c) || target.log_odds(c) != source.log_odds(c) ||
+                  clone->log_odds(c) != source.log_odds(c);
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0u);
+  // Both go on alike: the next scan lands the same in each.
+  source.integrate(t.scan.image, 1);
+  target.integrate(t.scan.image, 2);
+  EXPECT_EQ(target.ply(true), source.ply(true));
+  OccupancyMap other(Eigen::AlignedBox3d(bounds.min(), bounds.max() + Vec3(1.0, 0.0, 0.0)));
+  EXPECT_THROW(other.assign(source), std::invalid_argument);
+}
+
 TEST(OccupancyMap, TheSameScanGivesTheSameCellsWhereverTheBlocksFallAndHoweverFarTheGridReaches) {
   const TunnelScan t = tunnel_scan("structured_light", 4);
   const Eigen::AlignedBox3d bounds = t.scene.mesh.bounds();
