@@ -1,7 +1,7 @@
 sfnn_test(experiment_test
   SOURCES fidelity_report_test.cc pictures_test.cc run_config_test.cc runner_test.cc seeds_test.cc
-          start_protocol_test.cc statistics_test.cc thresholds_test.cc view_scoring_test.cc
-          view_sweep_test.cc
+          simulated_world_test.cc start_protocol_test.cc statistics_test.cc thresholds_test.cc
+          view_scoring_test.cc view_sweep_test.cc
   DEPS sfnn::experiment)
 
 # The OMPL export read by OMPL's own tool (Debian's ompl-demos).
