@@ -25,7 +25,6 @@
 #include <vector>
 
 #include "core/files.h"
-#include "experiment/scenario.h"
 #include "exploration/step.h"
 #include "exploration/strategy.h"
 #include "exploration/trial.h"
@@ -33,6 +32,7 @@
 #include "perception/perception.h"
 #include "robot/kinematics.h"
 #include "sensor/ray_caster.h"
+#include "simulation/scenario.h"
 
 namespace {
 

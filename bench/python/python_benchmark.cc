@@ -9,9 +9,9 @@
 
 #include <memory>
 
-#include "experiment/scenario.h"
-#include "experiment/simulated_episode.h"
-#include "experiment/start_protocol.h"
+#include "simulation/scenario.h"
+#include "simulation/simulated_episode.h"
+#include "simulation/start_protocol.h"
 
 namespace py = pybind11;
 using namespace sfnn;

@@ -22,7 +22,7 @@ sfnn_unity(sfnn-bench)  # each file parses CLI11, a header-only library, again: 
 target_compile_options(sfnn-bench PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sfnn-bench PRIVATE CLI11::CLI11 sfnn::core sfnn::world sfnn::sensor
                       sfnn::perception sfnn::detection sfnn::detection_scoring
-                      sfnn::render sfnn::robot sfnn::robot_collision sfnn::experiment)
+                      sfnn::render sfnn::robot sfnn::robot_collision sfnn::study)
 if(SFNN_PYTHON)
   # python:FILE.py:FUNCTION strategies, in an embedded interpreter.
   target_link_libraries(sfnn-bench PRIVATE sfnn::python_strategy)

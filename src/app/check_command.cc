@@ -9,8 +9,8 @@
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "experiment/ompl_export.h"
-#include "experiment/thresholds.h"
+#include "study/ompl_export.h"
+#include "study/thresholds.h"
 
 namespace sfnn::app {
 

@@ -9,8 +9,8 @@
 #include "app/robot_options.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "experiment/view_report.h"
-#include "experiment/view_sweep.h"
+#include "simulation/view_report.h"
+#include "study/view_sweep.h"
 
 namespace sfnn::app {
 namespace {

@@ -7,8 +7,8 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "core/log.h"
-#include "experiment/statistics.h"
-#include "experiment/view_sweep.h"
+#include "study/statistics.h"
+#include "study/view_sweep.h"
 
 namespace sfnn::app {
 namespace {

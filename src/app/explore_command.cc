@@ -9,9 +9,9 @@
 #include "app/robot_options.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "experiment/scenario.h"
-#include "experiment/trial_run.h"
 #include "exploration/strategy.h"
+#include "simulation/scenario.h"
+#include "simulation/trial_run.h"
 
 namespace sfnn::app {
 namespace {

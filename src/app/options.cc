@@ -7,7 +7,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "core/threads.h"
-#include "experiment/seeds.h"
+#include "simulation/seeds.h"
 
 namespace sfnn::app {
 

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "core/types.h"
-#include "experiment/pipeline_files.h"
 #include "sensor/camera.h"
 #include "sensor/noise.h"
 #include "sensor/ray_caster.h"
+#include "simulation/pipeline_files.h"
 #include "world/scene.h"
 
 namespace sfnn::app {

@@ -7,7 +7,7 @@
 #include "app/options.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "experiment/runner.h"
+#include "study/runner.h"
 
 namespace sfnn::app {
 namespace {

@@ -9,11 +9,11 @@
 #include "app/robot_options.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "experiment/pictures.h"
-#include "experiment/scenario.h"
-#include "experiment/seeds.h"
-#include "experiment/view_pipeline.h"
 #include "robot/kinematics.h"
+#include "simulation/pictures.h"
+#include "simulation/scenario.h"
+#include "simulation/seeds.h"
+#include "simulation/view_pipeline.h"
 
 namespace sfnn::app {
 namespace {

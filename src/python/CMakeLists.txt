@@ -19,7 +19,7 @@ pybind11_add_module(sfnn_python_core MODULE NO_EXTRAS episode_module.cc)
 set_target_properties(sfnn_python_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_compile_options(sfnn_python_core PRIVATE -Wall -Wextra)
-target_link_libraries(sfnn_python_core PRIVATE sfnn::experiment sfnn_python_observation)
+target_link_libraries(sfnn_python_core PRIVATE sfnn::simulation sfnn_python_observation)
 
 file(GLOB package_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/sfnn_bench/*.py)
 foreach(source ${package_sources})

@@ -15,13 +15,13 @@
 
 #include "core/config.h"
 #include "core/error.h"
-#include "experiment/scenario.h"
-#include "experiment/simulated_episode.h"
-#include "experiment/start_protocol.h"
-#include "experiment/trial_run.h"
 #include "exploration/strategy.h"
 #include "python/observation.h"
 #include "robot/kinematics.h"
+#include "simulation/scenario.h"
+#include "simulation/simulated_episode.h"
+#include "simulation/start_protocol.h"
+#include "simulation/trial_run.h"
 
 namespace py = pybind11;
 

@@ -10,11 +10,11 @@
 #include <exception>
 #include <string>
 
-#include "experiment/scenario.h"
-#include "experiment/simulated_world.h"
-#include "experiment/start_protocol.h"
 #include "robot/collision/collision_world.h"
 #include "sensor/ray_caster.h"
+#include "simulation/scenario.h"
+#include "simulation/simulated_world.h"
+#include "simulation/start_protocol.h"
 #include "support/test_support.h"
 
 namespace sfnn::exploration {

@@ -6,10 +6,10 @@
 
 #include <set>
 
-#include "experiment/scenario.h"
-#include "experiment/trial_run.h"
 #include "exploration/strategy.h"
 #include "exploration/visited.h"
+#include "simulation/scenario.h"
+#include "simulation/trial_run.h"
 #include "support/error_matchers.h"
 #include "support/name_tables.h"
 #include "support/test_support.h"

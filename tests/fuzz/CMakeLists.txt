@@ -26,6 +26,6 @@ function(sfnn_fuzz_target name)
   target_link_libraries(${target} PRIVATE ${ARG_DEPS})
 endfunction()
 
-sfnn_fuzz_target(config DEPS sfnn::experiment)
+sfnn_fuzz_target(config DEPS sfnn::study)
 sfnn_fuzz_target(robot DEPS sfnn::robot)
 sfnn_fuzz_target(mesh DEPS sfnn::world)

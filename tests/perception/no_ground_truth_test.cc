@@ -22,7 +22,7 @@ TEST(NoGroundTruth, TheRobotsSideNeverReachesForIt) {
       const std::string text = test::read_file(entry.path().string());
       for (const char* forbidden :
            {"world/", "GroundTruth", "Gt", "sensor::Scan", "scan.labels", ".incidence", ".material",
-            "detection/scoring.h", "robot/collision", "CollisionWorld", "experiment/"}) {
+            "detection/scoring.h", "robot/collision", "CollisionWorld", "simulation/", "study/"}) {
         EXPECT_EQ(text.find(forbidden), std::string::npos) << name << " mentions " << forbidden;
       }
     }

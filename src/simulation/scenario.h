@@ -1,0 +1,96 @@
+#pragma once
+
+// A scenario: one map of the experiment with everything a trial on it needs: the scene, the robot
+// and the base it is attached at, c_max, which features end a trial, the sensor, perception,
+// detection, the map, the prior free space, the exploration parameters and the start poses.
+// configs/scenarios/<scene>.yaml are the shipped ones; every key is documented there.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "detection/detection_params.h"
+#include "exploration/exploration_params.h"
+#include "exploration/trial.h"
+#include "mapping/occupancy_map.h"
+#include "perception/perception_params.h"
+#include "robot/robot_model.h"
+#include "sensor/camera.h"
+#include "sensor/noise.h"
+#include "simulation/start_protocol.h"
+#include "world/scene.h"
+
+namespace sfnn::experiment {
+
+struct Scenario {
+  std::string source;  // the scenario file
+  std::string name;
+  std::string scene_file;
+  std::string urdf;
+  std::string robot_config;  // "" for the one beside the URDF
+  std::string base;          // the scene's base site
+  int c_max = 20;
+  exploration::StopOn stop_on;
+  std::string camera_file;  // "" for the Structure Sensor
+  std::shared_ptr<const sensor::NoiseModel> noise;
+  double encoder_error_deg = 0.0;  // SD of each joint's error on every executed move
+  std::string perception_file;     // "" for the built-in defaults
+  std::string detection_file;
+  mapping::MapParams map;
+  double start_margin = 0.0;        // prior free: the start body grown by this, m
+  bool swept_from_default = false;  // prior free: the body's sweep from its default pose
+  std::vector<Eigen::AlignedBox3d> free_boxes;  // prior free: boxes, world frame
+  // Prior free: the tunnel's whole cross-section from its open start to the base, along its
+  // axis (the robot walked in along it, looking ahead); from the truth's tunnel.
+  bool walked_corridor = false;
+  exploration::ExplorationParams exploration;
+  StartProtocol starts;
+  std::uint64_t seed = 1;
+
+  int start_count() const { return starts.start_count(); }
+};
+
+// Throws MissingInputError or DataError naming the file, line and key. `overrides` (a run
+// config's `set:`) give keys below `scenario:` in place of the file's.
+Scenario load_scenario(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
+Scenario read_scenario(const ConfigNode& root);
+
+// What keeps a scenario's prior free space true (the cells of the map's grid that hold steel, and
+// the tunnel's walls), built once on first use and shared by every trial, from any thread.
+struct PriorTruth;
+
+// Everything a scenario names, loaded. Copies share the scene and the prior's truth.
+struct LoadedScenario {
+  Scenario scenario;
+  std::shared_ptr<const world::Scene> shared_scene;
+  const world::Scene& scene;  // *shared_scene
+  robot::RobotModel model;
+  sensor::Intrinsics intrinsics;
+  perception::PerceptionParams perception;
+  detection::DetectionParams detection;
+  Pose X_WB = Pose::Identity();
+  std::shared_ptr<PriorTruth> prior_truth;
+};
+LoadedScenario load_all(const Scenario& scenario);
+// The same for a scenario that differs from `like`'s in some keys (a run's variant): what both
+// name alike (the scene, the robot, the sensor, the configs, the map's grid) is shared or copied
+// from `like`, the rest loaded.
+LoadedScenario load_like(const Scenario& scenario, const LoadedScenario& like);
+
+// The seed of a trial's strategy draws (RAND's choices, the sampler's poses); `label` is the
+// strategy's or variant's name.
+std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label, int start_index,
+                            std::uint64_t run_seed);
+
+// A trial's setup from the scenario for `strategy` from start `start_index` at `q_start`, its
+// strategy's draws keyed by `label`, the name it runs under ("" for the strategy's own). The
+// setup refers to `loaded`, which must outlive it.
+exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::string& strategy,
+                                    int start_index, const robot::JointVector& q_start,
+                                    std::uint64_t run_seed, int threads,
+                                    const std::string& label = "");
+
+}  // namespace sfnn::experiment

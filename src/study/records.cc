@@ -1,0 +1,203 @@
+#include "study/records.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/format.h"
+
+namespace sfnn::experiment {
+namespace fs = std::filesystem;
+
+std::vector<std::string> split(const std::string& text, char by) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, by)) parts.push_back(part);
+  if (!text.empty() && text.back() == by) parts.emplace_back();
+  return parts;
+}
+
+std::string keyed_rows(const std::string& csv, const std::string& key, bool header,
+                       const std::string& key_header) {
+  std::ostringstream out;
+  const std::vector<std::string> lines = split(csv, '\n');
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].empty()) continue;
+    if (i == 0) {
+      if (header) out << key_header << ',' << lines[i] << '\n';
+      continue;
+    }
+    out << key << ',' << lines[i] << '\n';
+  }
+  return out.str();
+}
+
+namespace {
+
+std::string join_degrees(const std::vector<double>& q) {
+  std::string text;
+  for (std::size_t i = 0; i < q.size(); ++i) text += (i ? ";" : "") + format_significant(q[i]);
+  return text;
+}
+
+constexpr std::size_t kFields = 19;
+
+}  // namespace
+
+std::string TrialRecord::csv_header() {
+  return "map,paper_map,strategy,registered_strategy,start,seed,c_max,scans,scans_table2,found,end,"
+         "false_detections,collisions,min_distance_m,q_start_deg,protocol,steps,source_q_deg,"
+         "difficulty";
+}
+
+std::string TrialRecord::csv_row() const {
+  std::ostringstream row;
+  row << map << ',' << paper_map << ',' << variant << ',' << strategy << ',' << start << ',' << seed
+      << ',' << c_max << ',' << scans << ',' << scans_table2 << ',' << found << ','
+      << to_string(end) << ',' << false_detections << ',' << collisions << ','
+      << (std::isfinite(min_distance) ? format_significant(min_distance) : "") << ','
+      << join_degrees(q_start_deg) << ',' << protocol << ',' << steps << ','
+      << join_degrees(source_deg) << ',' << difficulty;
+  return row.str();
+}
+
+TrialRecord TrialRecord::from_csv_row(const std::string& row, const std::string& where) {
+  const std::vector<std::string> c = split(row, ',');
+  if (c.size() != kFields) {
+    throw DataError(where + ": expected " + std::to_string(kFields) + " fields, got " +
+                    std::to_string(c.size()));
+  }
+  try {
+    TrialRecord r;
+    r.map = c[0];
+    r.paper_map = c[1];
+    r.variant = c[2];
+    r.strategy = c[3];
+    r.start = std::stoi(c[4]);
+    r.seed = std::stoull(c[5]);
+    r.c_max = std::stoi(c[6]);
+    r.scans = std::stoi(c[7]);
+    r.scans_table2 = std::stoi(c[8]);
+    r.found = c[9];
+    const auto end = value_of(exploration::trial_ends(), c[10]);
+    if (!end) {
+      throw DataError(where + ": field 'end': expected one of " +
+                      joined_names(exploration::trial_ends()) + ", got '" + c[10] + "'");
+    }
+    r.end = *end;
+    r.false_detections = std::stoi(c[11]);
+    r.collisions = std::stoi(c[12]);
+    r.min_distance = c[13].empty() ? std::numeric_limits<double>::infinity() : std::stod(c[13]);
+    for (const std::string& d : split(c[14], ';')) {
+      if (!d.empty()) r.q_start_deg.push_back(std::stod(d));
+    }
+    r.protocol = c[15];
+    r.steps = std::stoi(c[16]);
+    for (const std::string& d : split(c[17], ';')) {
+      if (!d.empty()) r.source_deg.push_back(std::stod(d));
+    }
+    r.difficulty = c[18];
+    return r;
+  } catch (const std::logic_error&) {
+    throw DataError(where + ": a field that is not a number where one is expected");
+  }
+}
+
+std::string trial_dir(const std::string& root, const std::string& map, const std::string& variant,
+                      int start) {
+  return (fs::path(root) / "trials" / map / variant / ("start_" + std::to_string(start))).string();
+}
+
+std::vector<RunMap> run_maps(const RunConfig& config) {
+  std::vector<RunMap> maps;
+  for (const MapEntry& entry : config.maps) {
+    RunMap m;
+    m.entry = &entry;
+    m.scenario = map_scenario(entry);
+    m.label = map_label(entry, m.scenario);
+    const int all = m.scenario.start_count();
+    m.starts = entry.starts > 0 ? std::min(all, entry.starts) : all;
+    maps.push_back(std::move(m));
+  }
+  std::set<std::string> labels;
+  for (const RunMap& m : maps) {
+    if (!labels.insert(m.label).second) {
+      throw DataError(config.source + ": two maps are labelled '" + m.label +
+                      "': give each map of one scenario its own label:");
+    }
+  }
+  const auto require = [&](const std::string& label, const std::string& who) {
+    if (labels.count(label)) return;
+    std::string known;
+    for (const std::string& l : labels) known += (known.empty() ? "" : ", ") + l;
+    throw DataError(config.source + ": " + who + " names map '" + label +
+                    "', which the run has not (its maps: " + known + ")");
+  };
+  for (const Variant& v : config.variants) {
+    if (!v.factor.empty()) continue;
+    for (const std::string& label : v.maps) require(label, "variant '" + v.name + "'");
+  }
+  for (const std::string& label : config.factor_maps) require(label, "factors");
+  return maps;
+}
+
+std::vector<TrialRecord> read_trial_records(const RunConfig& config, const std::string& dir) {
+  std::vector<TrialRecord> records;
+  for (const RunMap& m : run_maps(config)) {
+    for (int k = 0; k < m.starts; ++k) {
+      for (const Variant& v : config.variants) {
+        if (!v.runs_on(m.label)) continue;
+        const std::string file = trial_dir(dir, m.label, v.name, k) + "/record.csv";
+        if (!fs::exists(file)) continue;
+        const std::vector<std::string> lines = split(read_text_file(file, "trial record"), '\n');
+        if (lines.size() < 2) throw DataError(file + ": expected a header and a row");
+        records.push_back(TrialRecord::from_csv_row(lines[1], file + ":2"));
+      }
+    }
+  }
+  return records;
+}
+
+std::vector<TrialRecord> read_trials_csv(const std::string& dir) {
+  std::vector<TrialRecord> rows;
+  const std::vector<std::string> lines =
+      split(read_text_file(dir + "/trials.csv", "trials table"), '\n');
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    if (!lines[i].empty()) {
+      rows.push_back(
+          TrialRecord::from_csv_row(lines[i], dir + "/trials.csv:" + std::to_string(i + 1)));
+    }
+  }
+  return rows;
+}
+
+std::string trials_csv(const std::vector<TrialRecord>& records) {
+  std::string csv = TrialRecord::csv_header() + "\n";
+  for (const TrialRecord& r : records) csv += r.csv_row() + "\n";
+  return csv;
+}
+
+std::vector<const TrialRecord*> select(const std::vector<TrialRecord>& records,
+                                       const std::string& map, const std::string& variant) {
+  std::vector<const TrialRecord*> out;
+  for (const TrialRecord& r : records) {
+    if (r.map == map && r.variant == variant) out.push_back(&r);
+  }
+  return out;
+}
+
+std::vector<std::string> map_names(const std::vector<TrialRecord>& records) {
+  std::vector<std::string> names;
+  for (const TrialRecord& r : records) {
+    if (std::find(names.begin(), names.end(), r.map) == names.end()) names.push_back(r.map);
+  }
+  return names;
+}
+
+}  // namespace sfnn::experiment

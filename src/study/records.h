@@ -1,0 +1,80 @@
+#pragma once
+
+// The records of a run: one row per trial (trials.csv), read back from the trial folders of a run
+// folder in the run's canonical order (maps as listed, then start, then variant), and the small
+// CSV helpers the run's tables share.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "exploration/trial_end.h"
+#include "study/run_config.h"
+
+namespace sfnn::experiment {
+
+// One row of trials.csv.
+struct TrialRecord {
+  std::string map;        // the map's label in the run (the scenario's name unless relabelled)
+  std::string paper_map;  // a-d, or ""
+  std::string variant;
+  std::string strategy;
+  int start = 0;
+  std::uint64_t seed = 0;
+  int c_max = 0;
+  int scans = 0;
+  // The paper's count: the scans when the feature was found, else c_max ("if no desired
+  // feature is found within c_max iterations then the test is terminated and c_max is
+  // recorded"); a trial that ends early without it is recorded as c_max too.
+  int scans_table2 = 0;
+  std::string found;  // tunnel, manhole, tunnel+manhole, none
+  exploration::TrialEnd end = exploration::TrialEnd::kMaxScans;
+  int false_detections = 0;
+  int collisions = 0;
+  double min_distance = 0.0;  // the audit's nearest approach over the trial's moves, m
+  std::vector<double> q_start_deg;
+  std::string protocol;            // the start's protocol (uniform, near_feature, listed)
+  int steps = 0;                   // near_feature's k
+  std::vector<double> source_deg;  // near_feature: the detecting pose it walked from
+  std::string difficulty;          // the start's measured difficulty ("", 1, 2, ">2")
+
+  std::string csv_row() const;
+  static std::string csv_header();
+  // Parses a row written by csv_row (`where` names it in a message); throws DataError.
+  static TrialRecord from_csv_row(const std::string& row, const std::string& where);
+};
+
+// The folder of one trial in a run folder.
+std::string trial_dir(const std::string& root, const std::string& map, const std::string& variant,
+                      int start);
+
+// The maps of a run with their scenarios (their `set:` applied), labels and start counts.
+struct RunMap {
+  const MapEntry* entry = nullptr;
+  Scenario scenario;
+  std::string label;
+  int starts = 0;
+};
+// Throws DataError when two maps share a label, or a variant or the factors name a map the run
+// has not.
+std::vector<RunMap> run_maps(const RunConfig& config);
+
+// The records of the finished trials of a run folder, in the canonical order.
+std::vector<TrialRecord> read_trial_records(const RunConfig& config, const std::string& dir);
+// Records of trials.csv as a run wrote it (`dir`/trials.csv).
+std::vector<TrialRecord> read_trials_csv(const std::string& dir);
+std::string trials_csv(const std::vector<TrialRecord>& records);
+
+// Records of one map and variant, in start order.
+std::vector<const TrialRecord*> select(const std::vector<TrialRecord>& records,
+                                       const std::string& map, const std::string& variant);
+// The maps of the records, in their order.
+std::vector<std::string> map_names(const std::vector<TrialRecord>& records);
+
+// Splits on `by`, keeping empty fields (a trailing separator gives a last empty one).
+std::vector<std::string> split(const std::string& text, char by);
+// Prefixes every data row of a per-trial CSV with the trial's key (and the header, if asked).
+std::string keyed_rows(const std::string& csv, const std::string& key, bool header,
+                       const std::string& key_header);
+
+}  // namespace sfnn::experiment

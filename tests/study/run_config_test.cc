@@ -1,0 +1,169 @@
+// Run configs: a map or a variant changes scenario keys by their key paths (read by the
+// scenario's own reader), maps carry labels and tables, factors become variants on their maps,
+// and every mistake names its place.
+
+#include "study/run_config.h"
+
+#include <gtest/gtest.h>
+
+#include "exploration/strategy.h"
+#include "study/records.h"
+#include "support/error_matchers.h"
+#include "support/name_tables.h"
+#include "support/test_support.h"
+
+namespace sfnn::experiment {
+namespace {
+
+class RunConfigTest : public ::testing::Test {
+ protected:
+  RunConfig read(const std::string& body) {
+    test::write_file(dir_ + "/c.yaml", "experiment:\n  name: x\n" + body);
+    return load_run_config(dir_ + "/c.yaml");
+  }
+  std::string error(const std::string& body) {
+    return test::error_of([&] { read(body); });
+  }
+  std::string map(const std::string& name, const std::string& rest = "") const {
+    return "    - {scenario: " + test::source_path("configs/scenarios/" + name + ".yaml") + rest +
+           "}\n";
+  }
+  std::string dir_ = test::fresh_temp_dir();
+};
+
+TEST(RunConfigNames, ReportsBothWays) {
+  test::expect_two_way_names(reports(), Report::kCalibration,
+                             [](Report r) { return to_string(r); });
+}
+
+TEST_F(RunConfigTest, AMapsSetChangesItsScenarioAndALabelNamesIt) {
+  const RunConfig c = read("  maps:\n" + map("tunnel_a") +
+                           map("tunnel_a",
+                               ", label: a_uniform, set: {starts.protocol: uniform, "
+                               "exploration.delta_q_deg: 5}") +
+                           "  strategies: [sfnn]\n");
+  const std::vector<RunMap> maps = run_maps(c);
+  ASSERT_EQ(maps.size(), 2u);
+  EXPECT_EQ(maps[0].label, "tunnel_a");
+  EXPECT_EQ(maps[0].scenario.starts.kind, StartProtocolKind::kNearFeature);
+  EXPECT_EQ(maps[1].label, "a_uniform");
+  EXPECT_EQ(maps[1].scenario.starts.kind, StartProtocolKind::kUniform);
+  EXPECT_EQ(maps[1].scenario.exploration.delta_q_deg, 5.0);
+  EXPECT_EQ(maps[1].scenario.name, "tunnel_a");  // the scenario is still the same map
+}
+
+TEST_F(RunConfigTest, MapsOfOneScenarioNeedTheirOwnLabels) {
+  EXPECT_NE(error("  maps:\n" + map("tunnel_a") + map("tunnel_a", ", set: {starts.count: 3}") +
+                  "  strategies: [sfnn]\n")
+                .find("c.yaml: two maps are labelled 'tunnel_a': give each map of one scenario "
+                      "its own label:"),
+            std::string::npos);
+}
+
+TEST_F(RunConfigTest, AVariantRunsWhereItSaysAndNamesOnlyMapsTheRunHas) {
+  const RunConfig c = read("  maps:\n" + map("tunnel_a") + map("lab_c") +
+                           "  variants:\n    - {name: v, strategy: nn, maps: [lab_c]}\n");
+  EXPECT_FALSE(c.variants[0].runs_on("tunnel_a"));
+  EXPECT_TRUE(c.variants[0].runs_on("lab_c"));
+  EXPECT_NE(error("  maps:\n" + map("tunnel_a") +
+                  "  variants:\n    - {name: v, strategy: nn, maps: [girder_b]}\n")
+                .find("variant 'v' names map 'girder_b', which the run has not (its maps: "
+                      "tunnel_a)"),
+            std::string::npos);
+}
+
+TEST_F(RunConfigTest, FactorsBecomeVariantsOnTheirMaps) {
+  const RunConfig c =
+      read("  maps:\n" + map("tunnel_a") + map("lab_c") +
+           "  strategies: [sfnn, nn]\n  factors:\n    maps: [tunnel_a]\n    strategies: [sfnn, "
+           "nn]\n    list:\n      - name: ties\n        default: the first wins\n        levels:\n"
+           "          - {name: view, reading: the view changes, set: {exploration.ties.rule: "
+           "view_change}}\n      - name: count\n        default: c_max\n        strategies: "
+           "[sfnn]\n        levels:\n          - {name: scans, reading: as taken, "
+           "count_no_candidate_as: scans}\n");
+  ASSERT_EQ(c.variants.size(), 4u);  // sfnn, nn, and ties' level for each; the count runs nothing
+  EXPECT_EQ(c.variants[2].name, "sfnn@ties=view");
+  EXPECT_EQ(c.variants[3].name, "nn@ties=view");
+  EXPECT_EQ(c.variants[3].factor, "ties");
+  EXPECT_EQ(c.variants[3].level, "view");
+  EXPECT_TRUE(c.variants[3].runs_on("tunnel_a"));
+  EXPECT_FALSE(c.variants[3].runs_on("lab_c"));
+  ASSERT_EQ(c.factors.size(), 2u);
+  EXPECT_TRUE(c.factors[1].levels[0].count_no_candidate_as_scans);
+  EXPECT_EQ(c.factors[1].strategies, std::vector<std::string>{"sfnn"});
+  EXPECT_TRUE(c.reports_on(Report::kFactors));  // asked for by having factors
+}
+
+TEST_F(RunConfigTest, FactorMistakesNameTheirPlace) {
+  const std::string head = "  maps:\n" + map("tunnel_a") + "  strategies: [sfnn]\n  factors:\n";
+  EXPECT_NE(error(head + "    maps: [tunnel_a]\n    strategies: [nn]\n    list:\n      - {name: "
+                         "f, default: d, levels: [{name: l, reading: r, set: "
+                         "{exploration.delta_q_deg: 5}}]}\n")
+                .find("factor 'f' needs strategy 'nn' in the run's strategies"),
+            std::string::npos);
+  EXPECT_NE(error(head + "    maps: [tunnel_a]\n    strategies: [sfnn]\n    list:\n      - {name: "
+                         "f, default: d, levels: [{name: l, reading: r}]}\n")
+                .find("a level gives either set: (scenario keys) or count_no_candidate_as: scans"),
+            std::string::npos);
+  EXPECT_NE(error(head + "    maps: [tunnel_b]\n    strategies: [sfnn]\n    list:\n      - {name: "
+                         "f, default: d, levels: [{name: l, reading: r, set: "
+                         "{exploration.delta_q_deg: 5}}]}\n")
+                .find("factors names map 'tunnel_b', which the run has not"),
+            std::string::npos);
+  // A level's value is read by the scenario's reader, at the level.
+  const std::string message =
+      error(head +
+            "    maps: [tunnel_a]\n    strategies: [sfnn]\n    list:\n      - {name: f, "
+            "default: d, levels: [{name: l, reading: r, set: "
+            "{exploration.safety.unknown_cells: some}}]}\n");
+  EXPECT_NE(message.find("c.yaml:10:102: "), std::string::npos) << message;
+  EXPECT_NE(message.find("key 'scenario.exploration.safety.unknown_cells': expected one of all, "
+                         "observed_region, got \"some\""),
+            std::string::npos)
+      << message;
+}
+
+TEST_F(RunConfigTest, TablesAndReportsAreChecked) {
+  const RunConfig c = read("  maps:\n" + map("tunnel_a", ", table: t") +
+                           "  tables: [{name: t, title: The table, note: Why}]\n"
+                           "  strategies: [sfnn]\n  reports: [table2, difficulty]\n");
+  ASSERT_EQ(c.tables.size(), 1u);
+  EXPECT_EQ(c.tables[0].title, "The table");
+  EXPECT_TRUE(c.reports_on(Report::kDifficulty));
+  EXPECT_FALSE(c.reports_on(Report::kCalibration));
+  EXPECT_NE(error("  maps:\n" + map("tunnel_a", ", table: u") +
+                  "  tables: [{name: t, title: T}]\n  strategies: [sfnn]\n")
+                .find("table 't' has no map: give it in a map's table:"),
+            std::string::npos);
+  EXPECT_NE(error("  maps:\n" + map("tunnel_a", ", table: u") + "  strategies: [sfnn]\n")
+                .find("key 'experiment.maps[0].table': expected the name of one of the run's "
+                      "tables:, got \"u\""),
+            std::string::npos);
+  EXPECT_NE(error("  maps:\n" + map("tunnel_a") + "  strategies: [sfnn]\n  reports: [pictures]\n")
+                .find("key 'experiment.reports[0]': expected one of table2, difficulty, factors, "
+                      "calibration"),
+            std::string::npos);
+}
+
+// A strategy from outside the build (SCHEME:PATH:FUNCTION) runs under its file's stem, and the
+// function's name when it is not `choose`; a scheme nobody registered is an unknown strategy.
+TEST_F(RunConfigTest, AStrategyOfARegisteredSchemeRunsUnderItsFilesStem) {
+  exploration::register_strategy_scheme(
+      "test_scheme", "test_scheme:FILE:FUNCTION",
+      [](const std::string&, const exploration::ExplorationParams& params, const std::string&) {
+        return exploration::make_strategy("rand", params);
+      });
+  const RunConfig c = read("  maps:\n" + map("tunnel_a") +
+                           "  strategies: [sfnn, \"test_scheme:policies/frontier.py:choose\", "
+                           "\"test_scheme:other.py:pick\"]\n");
+  ASSERT_EQ(c.variants.size(), 3u);
+  EXPECT_EQ(c.variants[1].name, "frontier");
+  EXPECT_EQ(c.variants[1].strategy, "test_scheme:policies/frontier.py:choose");
+  EXPECT_EQ(c.variants[2].name, "other.pick");
+  EXPECT_NE(error("  maps:\n" + map("tunnel_a") + "  strategies: [\"nobody:p.py:choose\"]\n")
+                .find("nobody:p.py:choose"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace sfnn::experiment

@@ -1,0 +1,88 @@
+#include "study/statistics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace sfnn::experiment {
+namespace {
+
+TEST(Statistics, SummaryOfKnownValues) {
+  // 1..10: mean 5.5, sample SD sqrt(82.5 / 9), quartiles by linear interpolation (type 7).
+  std::vector<double> values;
+  for (int i = 10; i >= 1; --i) values.push_back(i);
+  const Summary s = summarise(values);
+  EXPECT_EQ(s.count, 10u);
+  EXPECT_DOUBLE_EQ(s.mean, 5.5);
+  EXPECT_NEAR(s.sd, std::sqrt(82.5 / 9.0), 1e-12);
+  EXPECT_DOUBLE_EQ(s.min, 1.0);
+  EXPECT_DOUBLE_EQ(s.q1, 3.25);
+  EXPECT_DOUBLE_EQ(s.median, 5.5);
+  EXPECT_DOUBLE_EQ(s.q3, 7.75);
+  EXPECT_DOUBLE_EQ(s.p95, 9.55);
+  EXPECT_DOUBLE_EQ(s.max, 10.0);
+}
+
+TEST(Statistics, EmptyAndSingleValues) {
+  const Summary none = summarise({});
+  EXPECT_EQ(none.count, 0u);
+  EXPECT_TRUE(std::isnan(none.mean));
+  EXPECT_TRUE(std::isnan(none.median));
+  const Summary one = summarise({4.0});
+  EXPECT_DOUBLE_EQ(one.mean, 4.0);
+  EXPECT_DOUBLE_EQ(one.median, 4.0);
+  EXPECT_TRUE(std::isnan(one.sd));
+}
+
+TEST(Statistics, WilcoxonSignedRankExactPValues) {
+  // Five positive differences: W+ = 15, the most extreme of 32 assignments on either side.
+  const SignedRankTest all = wilcoxon_signed_rank({2, 4, 6, 8, 10}, {1, 2, 3, 4, 5});
+  EXPECT_EQ(all.n, 5);
+  EXPECT_DOUBLE_EQ(all.w_plus, 15.0);
+  EXPECT_DOUBLE_EQ(all.p, 2.0 / 32.0);
+  // Differences +1, -2, +3, +4: W+ = 8 of 10, |8 - 5| = 3; sums at least that far from 5:
+  // 0, 1, 2, 8, 9, 10 -> (1 + 1 + 1 + 1 + 1 + 1) of 16 assignments.
+  const SignedRankTest mixed = wilcoxon_signed_rank({1, 0, 3, 4}, {0, 2, 0, 0});
+  EXPECT_DOUBLE_EQ(mixed.w_plus, 8.0);
+  EXPECT_DOUBLE_EQ(mixed.p, 6.0 / 16.0);
+  // Zeros are dropped; ties share their mid-rank: |d| = 1, 1, 2 -> ranks 1.5, 1.5, 3.
+  const SignedRankTest tied = wilcoxon_signed_rank({5, 1, 2, 7}, {5, 0, 3, 5});
+  EXPECT_EQ(tied.n, 3);
+  EXPECT_DOUBLE_EQ(tied.w_plus, 1.5 + 3.0);
+  // Assignments of {1.5, 1.5, 3}: W+ in {0, 1.5, 1.5, 3, 3, 4.5, 4.5, 6}, mean 3; |4.5 - 3| = 1.5
+  // is reached by 0, 1.5, 1.5, 4.5, 4.5, 6: 6 of 8.
+  EXPECT_DOUBLE_EQ(tied.p, 6.0 / 8.0);
+  EXPECT_DOUBLE_EQ(wilcoxon_signed_rank({1, 2}, {1, 2}).p, 1.0);
+  EXPECT_THROW(wilcoxon_signed_rank({1}, {1, 2}), std::invalid_argument);
+}
+
+// The bootstrap of a mean: a constant has a zero-width interval; a fair coin's mean over 100
+// tosses has its 95 % interval near 0.5 -+ 1.96 * 0.05, inside [0, 1]; the same seed, the same
+// interval.
+TEST(Statistics, BootstrapIntervalOfAMean) {
+  const Interval constant = bootstrap_mean_interval({4, 4, 4}, 0.95, 1000, 1);
+  EXPECT_DOUBLE_EQ(constant.lo, 4.0);
+  EXPECT_DOUBLE_EQ(constant.hi, 4.0);
+  std::vector<double> coin;
+  for (int i = 0; i < 100; ++i) coin.push_back(i % 2);
+  const Interval half = bootstrap_mean_interval(coin, 0.95, 4000, 7);
+  EXPECT_NEAR(half.lo, 0.402, 0.02);
+  EXPECT_NEAR(half.hi, 0.598, 0.02);
+  const Interval again = bootstrap_mean_interval(coin, 0.95, 4000, 7);
+  EXPECT_EQ(half.lo, again.lo);
+  EXPECT_EQ(half.hi, again.hi);
+  EXPECT_TRUE(std::isnan(bootstrap_mean_interval({}, 0.95, 100, 1).lo));
+}
+
+// Pool-adjacent-violators: a fall is pooled with what came before into their weighted mean.
+TEST(Statistics, IsotonicFit) {
+  EXPECT_EQ(isotonic_fit({1, 3, 2, 4}, {1, 1, 1, 1}), (std::vector<double>{1, 2.5, 2.5, 4}));
+  EXPECT_EQ(isotonic_fit({1, 3, 2, 4}, {1, 3, 1, 1}), (std::vector<double>{1, 2.75, 2.75, 4}));
+  // A fall that reaches back over two values pools all three.
+  EXPECT_EQ(isotonic_fit({2, 3, 1}, {1, 1, 1}), (std::vector<double>{2, 2, 2}));
+  EXPECT_EQ(isotonic_fit({5, 6, 7}, {1, 1, 1}), (std::vector<double>{5, 6, 7}));
+  EXPECT_THROW(isotonic_fit({1}, {0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sfnn::experiment
