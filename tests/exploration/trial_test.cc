@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "exploration/strategy.h"
 #include "exploration/visited.h"
+#include "robot/ellipsoids.h"
+#include "robot/kinematics.h"
 #include "simulation/scenario.h"
 #include "simulation/trial_run.h"
 #include "support/error_matchers.h"
@@ -212,6 +215,75 @@ TEST(Trial, ThePriorFreeSpaceIsTrue) {
   unchecked.prior_is_free = nullptr;
   const std::unique_ptr<mapping::OccupancyMap> naive = exploration::initial_map(unchecked);
   EXPECT_GT(naive->counts()[1], free);
+}
+
+// The robot's side gets no more than the stated prior: every cell the prior marks free touches a
+// stated box, or has its centre inside a moving link's ellipsoid grown by start_margin at the
+// start or at a pose of the straight motion from the default pose (girder_b states all three).
+// The motion is checked at 8 times the poses the prior spaces it by (those among them), and the
+// same check with a margin 0.05 m short finds cells outside, so it would see a leak.
+TEST(Trial, ThePriorFreesNoCellBeyondItsStatedRegions) {
+  const LoadedScenario l = loaded("girder_b", 20);
+  const robot::JointVector q = start_pose(l, 0).q;
+  const exploration::TrialSetup setup = trial_setup(l, "sfnn", 0, q, 1, 1);
+  ASSERT_TRUE(setup.swept_from.has_value());
+  ASSERT_FALSE(setup.free_boxes.empty());
+  const std::unique_ptr<mapping::OccupancyMap> map = exploration::initial_map(setup);
+  const robot::RobotModel& model = l.model;
+  const robot::JointVector& from = *setup.swept_from;
+  const double travel = robot::reach_per_joint(model).dot((q - from).cwiseAbs());
+  const double spacing = std::max(0.5 * map->resolution(), 0.5 * setup.start_margin);
+  const int poses = 8 * std::max(1, static_cast<int>(std::ceil(travel / spacing)));
+  struct Grown {
+    Vec3 centre;
+    Mat3 A;  // maps a point to the unit ball's frame
+  };
+  const auto grown_at = [&](const robot::JointVector& pose, double grow) {
+    std::vector<Grown> out;
+    const std::vector<Pose> X_WL = robot::link_poses(model, setup.X_WB, pose);
+    for (const robot::Ellipsoid& e : model.ellipsoids()) {
+      if (e.link == 0) continue;  // the base footpad stands in its surface: not in the prior
+      const Pose& X = X_WL[static_cast<std::size_t>(e.link)];
+      const Vec3 axes = e.semi_axes + Vec3::Constant(grow);
+      out.push_back({X * e.centre, axes.cwiseInverse().asDiagonal() * X.linear().transpose()});
+    }
+    return out;
+  };
+  const auto bodies = [&](double margin) {
+    std::vector<Grown> all = grown_at(q, margin);
+    for (int k = 0; k <= poses; ++k) {
+      const std::vector<Grown> at =
+          grown_at(from + (static_cast<double>(k) / poses) * (q - from), margin);
+      all.insert(all.end(), at.begin(), at.end());
+    }
+    return all;
+  };
+  const auto outside = [&](const std::vector<Grown>& body) {
+    std::size_t n = 0;
+    for (int z = 0; z < map->dims().z(); ++z) {
+      for (int y = 0; y < map->dims().y(); ++y) {
+        for (int x = 0; x < map->dims().x(); ++x) {
+          const mapping::CellIndex c(x, y, z);
+          if (map->state(c) != mapping::CellState::kFree) continue;
+          const Vec3 p = map->centre_of(c);
+          // A box frees every cell it touches (to rounding: a face can fall on a cell's face).
+          const Vec3 half = Vec3::Constant(0.5 * map->resolution() + 1e-9);
+          const Eigen::AlignedBox3d cell(p - half, p + half);
+          const bool boxed =
+              std::any_of(setup.free_boxes.begin(), setup.free_boxes.end(),
+                          [&](const Eigen::AlignedBox3d& b) { return b.intersects(cell); });
+          const bool inside = boxed || std::any_of(body.begin(), body.end(), [&](const Grown& g) {
+                                return (g.A * (p - g.centre)).squaredNorm() < 1.0;
+                              });
+          n += !inside;
+        }
+      }
+    }
+    return n;
+  };
+  ASSERT_GT(map->counts()[1], 100000u);
+  EXPECT_EQ(outside(bodies(setup.start_margin)), 0u);
+  EXPECT_GT(outside(bodies(setup.start_margin - 0.05)), 0u);
 }
 
 // The walked corridor, a larger stated prior: the tunnel's cross-section from its open start to
