@@ -33,7 +33,6 @@ class Run:
 
 
 def _typed(frame):
-    import pandas
     for column in frame.columns:
         if column in _CATEGORIES:
             frame[column] = frame[column].astype("string").astype("category")

@@ -193,13 +193,15 @@ LoadedScenario load_like(const Scenario& scenario, const LoadedScenario& like) {
   return assemble(scenario, std::move(scene), std::move(model), &like);
 }
 
+namespace {
+
+// The seed of a trial's strategy draws (RAND's choices, the sampler's poses); `label` is the
+// strategy's or variant's name. Keyed here only, for trial_setup.
 std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label, int start_index,
                             std::uint64_t run_seed) {
   return stream_seed(run_seed, Stream::kStrategy,
                      StreamKey(loaded.scene.name).trial(loaded.scenario.base, start_index, label));
 }
-
-namespace {
 
 // The box around the tunnel's cross-section from its open start (the truth's centre less half
 // its length along the axis) to the base's place along the axis; none without a tunnel or with the

@@ -80,11 +80,6 @@ LoadedScenario load_all(const Scenario& scenario);
 // from `like`, the rest loaded.
 LoadedScenario load_like(const Scenario& scenario, const LoadedScenario& like);
 
-// The seed of a trial's strategy draws (RAND's choices, the sampler's poses); `label` is the
-// strategy's or variant's name.
-std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& label, int start_index,
-                            std::uint64_t run_seed);
-
 // A trial's setup from the scenario for `strategy` from start `start_index` at `q_start`, its
 // strategy's draws keyed by `label`, the name it runs under ("" for the strategy's own). The
 // setup refers to `loaded`, which must outlive it.

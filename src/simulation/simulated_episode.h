@@ -29,7 +29,6 @@ class SimulatedEpisode {
   // Starts the trial of start index `start` at `q` (start -1: a pose given directly; the random
   // streams are keyed by the index) and takes the start scan.
   void reset(int start, const robot::JointVector& q);
-  bool started() const { return episode_ != nullptr; }
 
   // The episode and world of the last reset (std::logic_error before the first).
   exploration::Episode& episode();
