@@ -12,7 +12,6 @@ set(SFNN_APP_SOURCES
   robot_options.cc
   run_command.cc
   scan_command.cc
-  scan_output.cc
   scene_command.cc
   snapshot_command.cc
   validate_command.cc

@@ -9,7 +9,7 @@
 #include "app/robot_options.h"
 #include "core/error.h"
 #include "core/log.h"
-#include "simulation/view_report.h"
+#include "simulation/view_files.h"
 #include "study/view_sweep.h"
 
 namespace sfnn::app {

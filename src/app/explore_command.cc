@@ -11,6 +11,7 @@
 #include "core/log.h"
 #include "exploration/strategy.h"
 #include "simulation/scenario.h"
+#include "simulation/trial_files.h"
 #include "simulation/trial_run.h"
 
 namespace sfnn::app {

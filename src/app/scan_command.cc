@@ -4,10 +4,10 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "app/robot_options.h"
-#include "app/scan_output.h"
 #include "core/log.h"
 #include "core/timer.h"
 #include "sensor/ray_caster.h"
+#include "simulation/view_files.h"
 #include "world/scene.h"
 
 namespace sfnn::app {
@@ -33,8 +33,8 @@ void run_scan(const ScanArgs& args) {
   const sensor::Scan scan = args.sensor.expose(caster, scene, intrinsics, camera.X_WC, *noise);
   const double render_s = clock.seconds() - build_s;
 
-  write_scan_outputs(scan, scene, {args.scene_file, scene.name, noise->name(), args.sensor.seed},
-                     args.out_dir);
+  experiment::write_scan_files(
+      scan, scene, {args.scene_file, scene.name, noise->name(), args.sensor.seed}, args.out_dir);
   std::ostringstream line;
   line.precision(3);
   const std::string from =

@@ -95,15 +95,6 @@ std::optional<double> parse_double(const std::string& text) {
   return value;
 }
 
-std::string join(const std::vector<std::string>& items) {
-  std::string result;
-  for (const auto& item : items) {
-    if (!result.empty()) result += ", ";
-    result += item;
-  }
-  return result;
-}
-
 }  // namespace internal
 
 using namespace internal;

@@ -22,6 +22,10 @@ constexpr const char* kTemporaryPrefix = ".tmp-";
 
 }  // namespace
 
+std::string path_in(const std::string& dir, const std::string& name) {
+  return (fs::path(dir) / name).string();
+}
+
 void ensure_directory(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);

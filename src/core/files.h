@@ -9,6 +9,8 @@ namespace sfnn {
 
 // Creates `dir` and its parents; throws IoError naming the folder if that fails.
 void ensure_directory(const std::string& dir);
+// `name` in folder `dir`.
+std::string path_in(const std::string& dir, const std::string& name);
 // The one way every output file is written: `write_temporary` writes a temporary file in the same
 // folder (named ".tmp-<pid>-<n>-<file name>", so a library that picks its format by extension
 // still sees it), which is renamed onto `path` only once it is whole. On any failure the

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 namespace sfnn {
 
@@ -23,6 +24,31 @@ std::string format_number(double value, int digits) {
 
 std::string format_significant(double value, int digits) {
   return std::isnan(value) ? "" : format_number(value, digits);
+}
+
+std::string format_fixed(double value, int digits) {
+  if (std::isnan(value)) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string result;
+  for (const auto& item : items) {
+    if (!result.empty()) result += ", ";
+    result += item;
+  }
+  return result;
+}
+
+std::vector<std::string> split(const std::string& text, char by) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, by)) parts.push_back(part);
+  if (!text.empty() && text.back() == by) parts.emplace_back();
+  return parts;
 }
 
 }  // namespace sfnn

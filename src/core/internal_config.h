@@ -44,7 +44,6 @@ bool is_key_path(const std::string& path);
 // Parses a whole string as a finite double; YAML's own spellings of infinity and NaN are refused
 // because no config value of this project may be infinite.
 std::optional<double> parse_double(const std::string& text);
-std::string join(const std::vector<std::string>& items);  // "a, b, c"
 
 }  // namespace internal
 }  // namespace sfnn

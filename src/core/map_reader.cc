@@ -8,6 +8,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "core/format.h"
 #include "core/internal_config.h"
 
 namespace sfnn {

@@ -14,6 +14,7 @@
 // checks one built in code (params_problem) and compares two (same_params). The struct's member
 // initialisers stay its defaults; a key absent from the YAML keeps the default.
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,13 @@ class ParamsReader {
         value_of(names, map_.choice_or(key, names_of(names), name_of(names, value)));
     if (chosen) value = *chosen;
   }
+  // One of `names`; a key left out keeps the default, which must be one of them too.
+  void name(const std::string& key, std::string& value, const std::vector<std::string>& names) {
+    if (!map_.has(key) && std::find(names.begin(), names.end(), value) == names.end()) {
+      map_.get(key, "one of " + join(names));  // fails: the key is missing
+    }
+    value = map_.choice_or(key, names, value);
+  }
   // [lo, hi] with lo <= hi, each obeying `rule`.
   void interval(const std::string& key, double& lo, double& hi, const NumberRule& rule) {
     const auto node = map_.find(key);
@@ -61,6 +69,21 @@ class ParamsReader {
     ParamsReader reader(*node);
     fields(sub, reader);
     reader.finish();
+  }
+  // A list given replaces the default list whole.
+  template <typename Element>
+  void list(const std::string& key, std::vector<Element>& items, const std::string& expected) {
+    const auto node = map_.find(key);
+    if (!node) return;
+    if (node->kind() != ConfigNode::Kind::kSequence) node->fail_expected(expected);
+    items.clear();
+    for (const ConfigNode& element : node->elements()) {
+      Element item;
+      ParamsReader reader(element);
+      fields(item, reader);
+      reader.finish();
+      items.push_back(std::move(item));
+    }
   }
   // Fails at `key` (or at this map, when the key was left at its default) unless `holds`.
   void require(bool holds, const std::string& key, const std::string& expected) {
@@ -88,8 +111,21 @@ class ParamsWriter {
   void choice(const std::string& key, Enum value, const NameTable<Enum>& names) {
     out_.key(key).value(name_of(names, value));
   }
+  void name(const std::string& key, const std::string& value, const std::vector<std::string>&) {
+    out_.key(key).value(value);
+  }
   void interval(const std::string& key, double lo, double hi, const NumberRule&) {
     out_.key(key).numbers({lo, hi});
+  }
+  template <typename Element>
+  void list(const std::string& key, const std::vector<Element>& items, const std::string&) {
+    out_.key(key).begin_list();
+    for (Element copy : items) {
+      out_.begin_map();
+      fields(copy, *this);
+      out_.end_map();
+    }
+    out_.end_list();
   }
   template <typename Section>
   void section(const std::string& key, const Section& sub) {
@@ -120,6 +156,21 @@ class ParamsChecker {
   template <typename Enum>
   void choice(const std::string& key, Enum value, const NameTable<Enum>& names) {
     if (name_of(names, value) == "?") fail(key, "one of the named values", "another");
+  }
+  void name(const std::string& key, const std::string& value,
+            const std::vector<std::string>& names) {
+    if (std::find(names.begin(), names.end(), value) == names.end()) {
+      fail(key, "one of " + join(names), "\"" + value + "\"");
+    }
+  }
+  template <typename Element>
+  void list(const std::string& key, const std::vector<Element>& items, const std::string&) {
+    for (std::size_t i = 0; i < items.size() && problem_.empty(); ++i) {
+      ParamsChecker inner(prefix_ + key + "[" + std::to_string(i) + "].");
+      Element copy = items[i];
+      fields(copy, inner);
+      problem_ = inner.problem_;
+    }
   }
   void interval(const std::string& key, double lo, double hi, const NumberRule& rule) {
     if (!rule.accepts(lo) || !rule.accepts(hi)) {
@@ -158,9 +209,17 @@ class ParamsValues {
   void choice(const std::string&, Enum value, const NameTable<Enum>&) {
     values.push_back(static_cast<double>(value));
   }
+  void name(const std::string&, const std::string& value, const std::vector<std::string>&) {
+    names.push_back(value);
+  }
   void interval(const std::string&, double lo, double hi, const NumberRule&) {
     values.push_back(lo);
     values.push_back(hi);
+  }
+  template <typename Element>
+  void list(const std::string&, const std::vector<Element>& items, const std::string&) {
+    values.push_back(static_cast<double>(items.size()));
+    for (Element copy : items) fields(copy, *this);
   }
   template <typename Section>
   void section(const std::string&, const Section& sub) {
@@ -170,6 +229,7 @@ class ParamsValues {
   void require(bool, const std::string&, const std::string&) {}
 
   std::vector<double> values;
+  std::vector<std::string> names;
 };
 
 template <typename Params>
@@ -217,7 +277,7 @@ bool same_params(const Params& a, const Params& b) {
   Params cb = b;
   fields(ca, va);
   fields(cb, vb);
-  return va.values == vb.values;
+  return va.values == vb.values && va.names == vb.names;
 }
 
 }  // namespace sfnn

@@ -67,10 +67,12 @@ struct ObjectiveParams {
   } manhole;
   // The `weighted` objective: sum of weight * g over named objectives (the paper's future work).
   struct Term {
-    std::string objective;
+    std::string objective;  // a registered objective but 'weighted'
     double weight = 1.0;
   };
-  std::vector<Term> weighted{{"tunnel", 1.0}, {"manhole", 1.0}};
+  struct Weighted {
+    std::vector<Term> terms{{"tunnel", 1.0}, {"manhole", 1.0}};
+  } weighted;
 };
 
 struct GainParams {
@@ -102,7 +104,7 @@ struct ExplorationParams {
   // its walls.
   double delta_q_deg = 10.0;
   // Which planes the objectives read: the latest scan's (the paper's "latest plane set") or all
-  // scans merged.
+  // scans merged (`plane_set: latest | merged`).
   bool merge_planes = false;
   std::string objective = "tunnel";  // SFNN's
   TieParams ties;
@@ -116,14 +118,16 @@ struct ExplorationParams {
   std::string check() const;
 };
 
-// Algorithm 1's step, for the `exploration:` map and a run config's variants alike.
-NumberRule delta_q_deg_rule();
+NumberRule delta_q_deg_rule();        // Algorithm 1's step
+const NameTable<bool>& plane_sets();  // plane_set: latest (false), merged (true)
+// What `objective` may name: every registered objective.
+std::vector<std::string> objective_choices();
+// What a weighted term may name: every registered objective but 'weighted' itself.
+std::vector<std::string> term_objective_choices();
 
-// The sections' keys and rules (ties, safety, the manhole objective, gain, sampled NBV, external
-// strategies), listed
-// once: the reader and check() both walk them (core/params.h). The top level (delta_q_deg,
-// plane_set, objective and the weighted terms: registered names and a list) is read by hand
-// against the same rules.
+// Every key and rule of the `exploration:` map, listed once: the reader, check(), the writer and
+// a run config's `set:` overrides all go through these (core/params.h). A new knob is a member
+// with its default and one line here.
 template <typename Fields>
 void fields(SafetyParams& p, Fields& f) {
   const NumberRule at_most_half_a_metre{
@@ -151,6 +155,23 @@ void fields(ObjectiveParams::Manhole& p, Fields& f) {
 }
 
 template <typename Fields>
+void fields(ObjectiveParams::Term& p, Fields& f) {
+  f.name("objective", p.objective, term_objective_choices());
+  f.number("weight", p.weight, NumberRule::any());  // any finite number
+}
+
+template <typename Fields>
+void fields(ObjectiveParams::Weighted& p, Fields& f) {
+  f.list("terms", p.terms, "a list of {objective, weight}");
+}
+
+template <typename Fields>
+void fields(ObjectiveParams& p, Fields& f) {
+  f.section("manhole", p.manhole);
+  f.section("weighted", p.weighted);
+}
+
+template <typename Fields>
 void fields(GainParams& p, Fields& f) {
   f.integer("ray_stride", p.ray_stride, NumberRule::between(1, 64, "pixels"));
   f.number("min_gain_fraction", p.min_gain_fraction, NumberRule::between(0, 1, "a fraction"));
@@ -166,10 +187,22 @@ void fields(ExternalStrategyParams& p, Fields& f) {
   f.number("step_timeout_s", p.step_timeout_s, NumberRule::between(0.001, 86400, "seconds"));
 }
 
+template <typename Fields>
+void fields(ExplorationParams& p, Fields& f) {
+  f.number("delta_q_deg", p.delta_q_deg, delta_q_deg_rule());
+  f.choice("plane_set", p.merge_planes, plane_sets());
+  f.name("objective", p.objective, objective_choices());
+  f.section("ties", p.ties);
+  f.section("safety", p.safety);
+  f.section("objectives", p.objectives);
+  f.section("gain", p.gain);
+  f.section("sampled_nbv", p.sampled_nbv);
+  f.section("external_strategy", p.external_strategy);
+  f.require(p.objective != "weighted" || !p.objectives.weighted.terms.empty(), "objective",
+            "terms in objectives.weighted.terms for the objective 'weighted'");
+}
+
 // Reads an `exploration:` map; every error names the file, line and key.
 ExplorationParams read_exploration_params(const ConfigNode& node);
-// The weighted objective's terms: a list of {objective, weight}, each objective a registered one
-// but 'weighted'. Used by the `exploration:` map and by a run config's variants.
-std::vector<ObjectiveParams::Term> read_objective_terms(const ConfigNode& list);
 
 }  // namespace sfnn::exploration

@@ -91,7 +91,7 @@ double ManholeObjective::score(const robot::CameraRay& camera, const ObjectiveIn
 }
 
 WeightedObjective::WeightedObjective(const ObjectiveParams& params) {
-  for (const ObjectiveParams::Term& term : params.weighted) {
+  for (const ObjectiveParams::Term& term : params.weighted.terms) {
     if (term.objective == "weighted") throw UsageError("a weighted objective cannot hold itself");
     terms_.emplace_back(term.weight, make_objective(term.objective, params));
   }

@@ -297,11 +297,37 @@ std::array<std::size_t, 3> OccupancyMap::counts() const {
   return {cell_count() - free - occupied, free, occupied};
 }
 
+namespace {
+
+struct PlyVertex {
+  float x, y, z;
+  std::uint8_t r, g, b;
+};
+
+// Coloured points as a binary little-endian PLY.
+std::string binary_ply(const std::vector<PlyVertex>& vertices, double resolution) {
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment sfnn-bench occupancy map, " +
+                    std::to_string(resolution) +
+                    " m cells: occupied grey, unknown frontier orange\nelement vertex " +
+                    std::to_string(vertices.size()) +
+                    "\nproperty float x\nproperty float y\nproperty float z\n"
+                    "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  for (const PlyVertex& v : vertices) {
+    char bytes[15];
+    std::memcpy(bytes, &v.x, 4);
+    std::memcpy(bytes + 4, &v.y, 4);
+    std::memcpy(bytes + 8, &v.z, 4);
+    bytes[12] = static_cast<char>(v.r);
+    bytes[13] = static_cast<char>(v.g);
+    bytes[14] = static_cast<char>(v.b);
+    out.append(bytes, sizeof bytes);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string OccupancyMap::ply(bool frontier) const {
-  struct Vertex {
-    float x, y, z;
-    std::uint8_t r, g, b;
-  };
   // Occupied cells lie in blocks in use, frontier cells there or in a block beside one: only
   // those blocks are looked at, and the vertices sorted into the grid's z, y, x order.
   std::vector<std::size_t> ids;
@@ -318,7 +344,7 @@ std::string OccupancyMap::ply(bool frontier) const {
   }
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  std::vector<std::pair<std::size_t, Vertex>> found;  // by the cell's place in z, y, x order
+  std::vector<std::pair<std::size_t, PlyVertex>> found;  // by the cell's place in z, y, x order
   const auto add = [&](const CellIndex& c, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     const Vec3 p = centre_of(c);
     found.push_back({(static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x(),
@@ -352,26 +378,10 @@ std::string OccupancyMap::ply(bool frontier) const {
   }
   std::sort(found.begin(), found.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<Vertex> vertices;
+  std::vector<PlyVertex> vertices;
   vertices.reserve(found.size());
   for (const auto& f : found) vertices.push_back(f.second);
-  std::string out = "ply\nformat binary_little_endian 1.0\ncomment sfnn-bench occupancy map, " +
-                    std::to_string(params_.resolution) +
-                    " m cells: occupied grey, unknown frontier orange\nelement vertex " +
-                    std::to_string(vertices.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\n"
-                    "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-  for (const Vertex& v : vertices) {
-    char bytes[15];
-    std::memcpy(bytes, &v.x, 4);
-    std::memcpy(bytes + 4, &v.y, 4);
-    std::memcpy(bytes + 8, &v.z, 4);
-    bytes[12] = static_cast<char>(v.r);
-    bytes[13] = static_cast<char>(v.g);
-    bytes[14] = static_cast<char>(v.b);
-    out.append(bytes, sizeof bytes);
-  }
-  return out;
+  return binary_ply(vertices, params_.resolution);
 }
 
 }  // namespace sfnn::mapping

@@ -21,6 +21,7 @@
 #include "simulation/scenario.h"
 #include "simulation/simulated_episode.h"
 #include "simulation/start_protocol.h"
+#include "simulation/trial_files.h"
 #include "simulation/trial_run.h"
 
 namespace py = pybind11;

@@ -11,6 +11,7 @@
 #include "core/label_image.h"
 #include "core/random.h"
 #include "render/internal_png_writer.h"
+#include "render/snapshot.h"
 
 namespace sfnn::render {
 void write_png(const cv::Mat& image, const std::string& path) {
@@ -97,6 +98,13 @@ void write_label_preview_png(const std::vector<std::uint16_t>& labels, int width
   write_png(out, path);
 }
 
+void put_outlined_text(cv::Mat& image, const std::string& text, const cv::Point& at, double scale) {
+  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 3,
+              cv::LINE_AA);
+  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), 1,
+              cv::LINE_AA);
+}
+
 void write_planes_png(const sensor::DepthImage& image, double near, double far,
                       const std::vector<std::int32_t>& labels,
                       const std::vector<Vec2>& plane_centres,
@@ -105,11 +113,9 @@ void write_planes_png(const sensor::DepthImage& image, double near, double far,
   const int w = image.width(), h = image.height();
   const double span = std::max(far - near, 1e-6);
   cv::Mat out(h, w, CV_8UC3, cv::Scalar(0, 0, 0));
-  const auto colour_of = [](std::int32_t id) {
-    const std::uint64_t c = mix64(static_cast<std::uint64_t>(id) + 1);
-    return cv::Vec3d(static_cast<double>(64 + (c & 0xBF)),
-                     static_cast<double>(64 + ((c >> 8) & 0xBF)),
-                     static_cast<double>(64 + ((c >> 16) & 0xBF)));
+  const auto colour_of = [](std::int32_t id) {  // BGR, as the snapshots' plane_colour
+    const Rgb c = plane_colour(id);
+    return cv::Vec3d(c[2], c[1], c[0]);
   };
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
@@ -144,17 +150,10 @@ void write_planes_png(const sensor::DepthImage& image, double near, double far,
     if (!std::isfinite(c.x()) || !std::isfinite(c.y())) continue;
     const cv::Point at(static_cast<int>(std::lround(c.x())) - 6,
                        static_cast<int>(std::lround(c.y())) + 5);
-    cv::putText(out, std::to_string(id), at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3,
-                cv::LINE_AA);
-    cv::putText(out, std::to_string(id), at, cv::FONT_HERSHEY_SIMPLEX, 0.5,
-                cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+    put_outlined_text(out, std::to_string(id), at, 0.5);
   }
   for (std::size_t k = 0; k < caption.size(); ++k) {
-    const cv::Point at(8, 20 + 20 * static_cast<int>(k));
-    cv::putText(out, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3,
-                cv::LINE_AA);
-    cv::putText(out, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1,
-                cv::LINE_AA);
+    put_outlined_text(out, caption[k], cv::Point(8, 20 + 20 * static_cast<int>(k)), 0.5);
   }
   write_png(out, path);
 }

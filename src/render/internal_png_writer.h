@@ -12,4 +12,7 @@ namespace sfnn::render {
 // IoError naming `path`.
 void write_png(const cv::Mat& image, const std::string& path);
 
+// White text outlined in black at `at` (its baseline's left end), readable on any picture.
+void put_outlined_text(cv::Mat& image, const std::string& text, const cv::Point& at, double scale);
+
 }  // namespace sfnn::render

@@ -180,10 +180,7 @@ cv::Mat to_mat(const std::vector<std::uint8_t>& rgb, int width, int height) {
 void caption_on(cv::Mat& image, const std::vector<std::string>& caption, double scale) {
   for (std::size_t k = 0; k < caption.size(); ++k) {
     const cv::Point at(6, static_cast<int>((18 + 18 * static_cast<int>(k)) * scale / 0.5));
-    cv::putText(image, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(0, 0, 0), 3,
-                cv::LINE_AA);
-    cv::putText(image, caption[k], at, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255),
-                1, cv::LINE_AA);
+    put_outlined_text(image, caption[k], at, scale);
   }
 }
 

@@ -13,9 +13,10 @@ sfnn_library(simulation
     simulated_world.cc
     start_draws.cc
     start_protocol.cc
+    trial_files.cc
     trial_run.cc
     view_pipeline.cc
-    view_report.cc
+    view_files.cc
   PUBLIC_DEPS sfnn::core sfnn::world sfnn::sensor sfnn::perception sfnn::detection
               sfnn::detection_scoring sfnn::render sfnn::robot sfnn::robot_collision
               sfnn::mapping sfnn::exploration)

@@ -1,7 +1,8 @@
 #pragma once
 
 // One trial of a scenario run end to end (`sfnn-bench explore`): the robot's side
-// (exploration::run_trial) in the simulator's world, and the files it writes.
+// (exploration's episode, stepped by its strategy) in the simulator's world, with the pictures
+// it takes as it goes. Its files are trial_files.h's.
 
 #include <cstdint>
 #include <memory>
@@ -78,14 +79,5 @@ TrialRun run_trial(const LoadedScenario& loaded, const std::string& strategy, in
 TrialRun run_trial(const LoadedScenario& loaded, TrialWorkspace& workspace,
                    const std::string& strategy, int start, const robot::JointVector& q_start,
                    std::uint64_t run_seed, const TrialRunOptions& options);
-
-// The trial's files: steps.csv, candidates.csv, timing.csv and trial.yaml (written last).
-std::string steps_csv(const TrialRun& run);
-std::string candidates_csv(const TrialRun& run);
-std::string timing_csv(const TrialRun& run);
-std::string trial_yaml(const TrialRun& run, const LoadedScenario& loaded);
-void write_trial(const TrialRun& run, const LoadedScenario& loaded, const std::string& dir);
-// Clears a trial folder of an earlier trial's files (run_trial calls it when out_dir is set).
-void prepare_trial_folder(const std::string& dir);
 
 }  // namespace sfnn::experiment

@@ -1,13 +1,9 @@
 #pragma once
 
-// The fidelity study's reports over a run's records:
-//   difficulty.csv   per map (a scene at one start protocol) and strategy: success rate and mean
-//                    scans with 95 % bootstrap intervals over the starts, and the starts'
-//                    measured difficulty
+// The fidelity study's report of its factors (difficulty_report.h has the starts'):
 //   factors.md       each factor level against its default on the same starts (paired Wilcoxon),
 //                    with the per-trial evidence of why it moved the result or did not, and the
 //                    factors ranked by how far they move the means
-//   calibration.md   the smallest near_feature k whose baseline's mean reaches the paper's
 
 #include <string>
 #include <vector>
@@ -17,11 +13,9 @@
 
 namespace sfnn::experiment {
 
-std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecord>& records);
 // `dir` is the run folder: the evidence is read from its trials' steps.csv.
 std::string factors_md(const RunConfig& config, const std::vector<TrialRecord>& records,
                        const std::string& dir);
-std::string calibration_md(const RunConfig& config, const std::vector<TrialRecord>& records);
 
 // What a set of trials did, from their steps: how they ended, what their choices rejected and
 // moved, and what the objective read. The evidence of factors.md.

@@ -90,10 +90,7 @@ std::string ompl_benchmark_log(const RunConfig& config, const std::string& run_d
     log << "7 properties for each run\n";
     log << "scans INTEGER\nscans_table2 INTEGER\ntime REAL\nsolved BOOLEAN\ncollisions INTEGER\n"
            "false_detections INTEGER\nend ENUM\n";
-    std::vector<const TrialRecord*> mine;
-    for (const TrialRecord& r : all) {
-      if (r.map == map && r.variant == v.name) mine.push_back(&r);
-    }
+    const std::vector<const TrialRecord*> mine = select(all, map, v.name);
     log << mine.size() << " runs\n";
     for (const TrialRecord* r : mine) {
       const auto it = seconds.find(r->map + "/" + r->variant + "/" + std::to_string(r->start));

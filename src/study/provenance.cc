@@ -8,7 +8,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include <set>
+#include <thread>
+
 #include "core/config.h"
+#include "core/files.h"
+#include "core/yaml_writer.h"
 #include "detection/manhole_detector.h"
 #include "perception/normals.h"
 #include "render/snapshot.h"
@@ -69,6 +74,50 @@ double peak_memory_mib() {
   struct rusage usage {};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+std::string run_yaml(const RunConfig& config, const RunCounts& counts) {
+  YamlWriter out;
+  out.comment("How this run was made; written last: a folder with run.yaml holds a finished run");
+  out.begin_map().key("run").begin_map();
+  out.key("name").value(config.name).key("config").value(config.source);
+  out.key("seed").value(std::to_string(config.seed));
+  out.key("shard").value(std::to_string(counts.shard) + "/" + std::to_string(counts.shards));
+  out.key("trials_in_shard").value(counts.trials_in_shard);
+  out.key("trials_run_now").value(counts.trials_run_now);
+  out.key("threads").value(counts.threads);
+  out.key("commit").value(git_commit(config.source));
+  out.key("host").value(host_name()).key("cpu").value(cpu_model());
+  out.key("cores").value(static_cast<int>(std::thread::hardware_concurrency()));
+  out.key("libraries").begin_map();
+  for (const auto& [name, version] : library_versions()) out.key(name).value(version);
+  out.end_map();
+  // The inputs as read, so the run can be read without the tree at its commit.
+  out.key("config_as_run").literal(config.text);
+  out.key("scenarios_as_run").begin_map();
+  std::set<std::string> written;
+  for (const MapEntry& map : config.maps) {
+    if (!written.insert(map.scenario_file).second) continue;
+    out.key(map.scenario_file).literal(read_text_file(map.scenario_file, "scenario"));
+  }
+  out.end_map();
+  out.key("started_utc").value(counts.started_utc);
+  out.key("wall_time_s").value(counts.wall_s);
+  out.key("peak_memory_mib").value(peak_memory_mib());
+  out.end_map().end_map();
+  return out.str();
+}
+
+std::string merged_run_yaml(const RunConfig& config, const std::vector<std::string>& dirs,
+                            int trials) {
+  YamlWriter out;
+  out.begin_map().key("run").begin_map();
+  out.key("name").value(config.name).key("merged_from").begin_list();
+  for (const std::string& d : dirs) out.value(d);
+  out.end_list();
+  out.key("trials").value(trials);
+  out.end_map().end_map();
+  return out.str();
 }
 
 }  // namespace sfnn::experiment

@@ -10,18 +10,10 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "robot/kinematics.h"
 
 namespace sfnn::experiment {
 namespace fs = std::filesystem;
-
-std::vector<std::string> split(const std::string& text, char by) {
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(text);
-  while (std::getline(in, part, by)) parts.push_back(part);
-  if (!text.empty() && text.back() == by) parts.emplace_back();
-  return parts;
-}
 
 std::string keyed_rows(const std::string& csv, const std::string& key, bool header,
                        const std::string& key_header) {
@@ -198,6 +190,49 @@ std::vector<std::string> map_names(const std::vector<TrialRecord>& records) {
     if (std::find(names.begin(), names.end(), r.map) == names.end()) names.push_back(r.map);
   }
   return names;
+}
+
+std::vector<double> table2_scans(const std::vector<const TrialRecord*>& rows,
+                                 bool no_candidate_as_scans) {
+  std::vector<double> scans;
+  for (const TrialRecord* r : rows) {
+    const bool early = r->end == exploration::TrialEnd::kNoCandidate;
+    scans.push_back(no_candidate_as_scans && early ? r->scans : r->scans_table2);
+  }
+  return scans;
+}
+
+std::vector<double> successes(const std::vector<const TrialRecord*>& rows) {
+  std::vector<double> found;
+  for (const TrialRecord* r : rows) found.push_back(r->end == exploration::TrialEnd::kFound);
+  return found;
+}
+
+TrialRecord record_of(const TrialRun& run, const RunMap& map, const std::string& variant,
+                      const LoadedScenario& loaded, const StartPose& start) {
+  TrialRecord r;
+  r.map = map.label;
+  r.paper_map = map.entry->paper_map;
+  r.variant = variant;
+  r.strategy = run.strategy;
+  r.start = run.start;
+  r.seed = run.seed;
+  r.c_max = loaded.scenario.c_max;
+  r.scans = run.result.scans;
+  const bool found = run.result.end == exploration::TrialEnd::kFound;
+  r.scans_table2 = found ? run.result.scans : r.c_max;
+  r.found = run.result.found.empty() ? "none" : run.result.found;
+  r.end = run.result.end;
+  r.false_detections = run.false_detections();
+  r.collisions = run.collisions();
+  r.min_distance = std::numeric_limits<double>::infinity();
+  for (const MoveAudit& m : run.moves) r.min_distance = std::min(r.min_distance, m.min_distance);
+  r.q_start_deg = robot::q_to_degrees(run.q_start);
+  r.protocol = to_string(start.protocol);
+  r.steps = start.steps;
+  if (start.source_deg) r.source_deg = *start.source_deg;
+  r.difficulty = start.difficulty_text();
+  return r;
 }
 
 }  // namespace sfnn::experiment

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "core/format.h"  // split, for the tables
 #include "exploration/trial_end.h"
+#include "simulation/start_protocol.h"
+#include "simulation/trial_run.h"
 #include "study/run_config.h"
 
 namespace sfnn::experiment {
@@ -59,6 +62,10 @@ struct RunMap {
 // has not.
 std::vector<RunMap> run_maps(const RunConfig& config);
 
+// The record of a finished trial of `variant` on `map` from `start`.
+TrialRecord record_of(const TrialRun& run, const RunMap& map, const std::string& variant,
+                      const LoadedScenario& loaded, const StartPose& start);
+
 // The records of the finished trials of a run folder, in the canonical order.
 std::vector<TrialRecord> read_trial_records(const RunConfig& config, const std::string& dir);
 // Records of trials.csv as a run wrote it (`dir`/trials.csv).
@@ -68,11 +75,15 @@ std::string trials_csv(const std::vector<TrialRecord>& records);
 // Records of one map and variant, in start order.
 std::vector<const TrialRecord*> select(const std::vector<TrialRecord>& records,
                                        const std::string& map, const std::string& variant);
+// Table II's count of each record (scans_table2), or, with `no_candidate_as_scans`, the scans
+// a trial took when it ended early with no candidate left.
+std::vector<double> table2_scans(const std::vector<const TrialRecord*>& rows,
+                                 bool no_candidate_as_scans = false);
+// 1 for each record that found its feature, else 0.
+std::vector<double> successes(const std::vector<const TrialRecord*>& rows);
 // The maps of the records, in their order.
 std::vector<std::string> map_names(const std::vector<TrialRecord>& records);
 
-// Splits on `by`, keeping empty fields (a trailing separator gives a last empty one).
-std::vector<std::string> split(const std::string& text, char by);
 // Prefixes every data row of a per-trial CSV with the trial's key (and the header, if asked).
 std::string keyed_rows(const std::string& csv, const std::string& key, bool header,
                        const std::string& key_header);

@@ -17,6 +17,13 @@ double quantile_of_sorted(const std::vector<double>& sorted, double q) {
   return sorted[lo] + (position - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
+double mean_of(const std::vector<double>& values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (const double x : values) sum += x;
+  return sum / static_cast<double>(values.size());
+}
+
 Summary summarise(std::vector<double> values) {
   Summary s;
   const double nan = std::numeric_limits<double>::quiet_NaN();

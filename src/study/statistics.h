@@ -21,6 +21,9 @@ struct Summary {
   double max = 0.0;
 };
 
+// The plain mean; NaN for no values.
+double mean_of(const std::vector<double>& values);
+
 // Quantiles interpolate linearly between order statistics (R's type 7, numpy's default).
 Summary summarise(std::vector<double> values);
 
@@ -37,6 +40,11 @@ struct SignedRankTest {
   double p = 1.0;       // two-sided; 1 when every difference is zero
 };
 SignedRankTest wilcoxon_signed_rank(const std::vector<double>& x, const std::vector<double>& y);
+
+// The reports' intervals: 95 % from 4,000 resamples, whose percentile ends move by under 0.1 scan
+// between seeds at 20 starts.
+constexpr double kIntervalLevel = 0.95;
+constexpr int kBootstrapResamples = 4000;
 
 // A percentile bootstrap interval of the mean (Efron): `resamples` draws of n values with
 // replacement from `values`, each draw's mean, and the (1 - level) / 2 and (1 + level) / 2

@@ -55,8 +55,8 @@ TEST(ValidateCli, AWeightedVariantWithoutTermsNamesWhereItWasGiven) {
                              "            exploration.objectives.weighted.terms: []}\n");
   const auto r = run_cli("validate " + path);
   EXPECT_EQ(r.exit_code, 65) << r.output;
-  EXPECT_NE(r.output.find(path + ":8:36: key 'scenario.exploration.objective': objective "
-                                 "'weighted' needs objectives: weighted: terms:"),
+  EXPECT_NE(r.output.find(path + ":8:36: key 'scenario.exploration.objective': expected terms "
+                                 "in objectives.weighted.terms for the objective 'weighted'"),
             std::string::npos)
       << r.output;
 }

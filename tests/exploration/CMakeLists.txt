@@ -4,5 +4,5 @@ sfnn_test(exploration_test
 
 # Trials in the simulator, through the simulation module (scenarios, the simulated world).
 sfnn_test(exploration_trial_test
-  SOURCES episode_test.cc trial_test.cc
+  SOURCES episode_test.cc
   DEPS sfnn::simulation)

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "support/error_matchers.h"
 #include "support/name_tables.h"
 #include "support/test_support.h"
@@ -47,16 +49,20 @@ TEST(ExplorationParams, CheckNamesTheFieldAndWhatWasExpected) {
             "sampled_nbv.samples: expected a number from 1 to 100000 in poses, got 100001");
   p = ExplorationParams{};
   p.objective = "tunel";
-  EXPECT_EQ(p.check(), "objective: expected a registered objective, got otherwise");
+  EXPECT_EQ(p.check(),
+            "objective: expected one of " + join(objective_choices()) + ", got \"tunel\"");
   p = ExplorationParams{};
   p.objective = "weighted";
-  p.objectives.weighted.clear();
+  p.objectives.weighted.terms.clear();
   EXPECT_EQ(p.check(),
-            "objectives.weighted: expected terms for the objective 'weighted', got otherwise");
-  p.objectives.weighted = {{"weighted", 1.0}};
-  EXPECT_EQ(p.check(),
-            "objectives.weighted: expected terms of registered objectives but 'weighted', got "
-            "otherwise");
+            "objective: expected terms in objectives.weighted.terms for the objective 'weighted', "
+            "got otherwise");
+  p.objectives.weighted.terms = {{"weighted", 1.0}};
+  EXPECT_EQ(p.check(), "objectives.weighted.terms[0].objective: expected one of " +
+                           join(term_objective_choices()) + ", got \"weighted\"");
+  p.objectives.weighted.terms = {{"tunnel", 1.0},
+                                 {"manhole", std::numeric_limits<double>::infinity()}};
+  EXPECT_EQ(p.check(), "objectives.weighted.terms[1].weight: expected a number, got .inf");
 }
 
 TEST(ExplorationParams, TheReaderAppliesTheSameRulesWithFileLineAndKey) {
@@ -82,6 +88,52 @@ TEST(ExplorationParams, TheReaderAppliesTheSameRulesWithFileLineAndKey) {
   EXPECT_EQ(p.objectives.manhole.d_star, 1.0);
   EXPECT_EQ(p.gain.ray_stride, 64);
   EXPECT_EQ(p.sampled_nbv.samples, 1);
+}
+
+// The one field list also writes the map back: what it writes reads back as the same params.
+TEST(ExplorationParams, WhatTheWriterWritesReadsBackTheSame) {
+  ExplorationParams p;
+  p.delta_q_deg = 7.5;
+  p.merge_planes = true;
+  p.objective = "weighted";
+  p.objectives.weighted.terms = {{"manhole", 0.25}};
+  p.ties.rule = TieRule::kViewChange;
+  p.safety.unknown_cells = UnknownCells::kObservedRegion;
+  p.sampled_nbv.samples = 7;
+  const std::string yaml = params_yaml("exploration", p);
+  EXPECT_NE(yaml.find("plane_set: merged"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("objective: manhole"), std::string::npos) << yaml;
+  const ConfigNode root = ConfigNode::parse_string(yaml, "written.yaml");
+  const ExplorationParams back = read_exploration_params(MapReader(root).get("exploration"));
+  EXPECT_TRUE(same_params(back, p));
+  EXPECT_FALSE(same_params(back, ExplorationParams{}));
+  ExplorationParams other_name = p;
+  other_name.objectives.weighted.terms[0].objective = "tunnel";  // a name, not a number
+  EXPECT_FALSE(same_params(other_name, p));
+}
+
+TEST(ExplorationParams, TheWeightedTermsAreReadAsAListOfMaps) {
+  const ExplorationParams p = read(
+      "objective: weighted\nobjectives:\n  weighted:\n    terms:\n"
+      "      - {objective: tunnel, weight: 1.4}\n      - {objective: manhole}\n");
+  ASSERT_EQ(p.objectives.weighted.terms.size(), 2u);
+  EXPECT_EQ(p.objectives.weighted.terms[0].weight, 1.4);
+  EXPECT_EQ(p.objectives.weighted.terms[1].objective, "manhole");
+  EXPECT_EQ(p.objectives.weighted.terms[1].weight, 1.0);  // the default weight
+  EXPECT_EQ(test::error_of([] { read("objectives: {weighted: {terms: {objective: tunnel}}}\n"); }),
+            "exploration.yaml:1:32: key 'objectives.weighted.terms': expected a list of "
+            "{objective, weight}, got a map");
+  EXPECT_EQ(test::error_of([] { read("objectives: {weighted: {terms: [{weight: 2}]}}\n"); }),
+            "exploration.yaml:1:33: missing required key "
+            "'objectives.weighted.terms[0].objective' (expected one of " +
+                join(term_objective_choices()) + ")");
+  EXPECT_NE(
+      test::error_of([] { read("objective: weighted\nobjectives: {weighted: {terms: []}}\n"); })
+          .find("exploration.yaml:1:12: key 'objective': expected terms in "
+                "objectives.weighted.terms for the objective 'weighted'"),
+      std::string::npos);
+  EXPECT_EQ(test::error_of([] { read("plane_set: all\n"); }),
+            "exploration.yaml:1:12: key 'plane_set': expected one of latest, merged, got \"all\"");
 }
 
 // The fidelity study's readings are keys of their sections, read and checked like the rest.

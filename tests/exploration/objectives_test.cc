@@ -130,7 +130,7 @@ TEST(ManholeObjective, Eq11And12WithTheFilters) {
 
 TEST(WeightedObjective, SumsNamedObjectivesWithTheirWeights) {
   ObjectiveParams params;
-  params.weighted = {{"tunnel", 2.0}, {"manhole", 0.5}};
+  params.weighted.terms = {{"tunnel", 2.0}, {"manhole", 0.5}};
   const std::vector<perception::Plane> planes = {plane(Vec3(2, 0, 0), Vec3::UnitZ(), 2.0),
                                                  plane(Vec3(1.4, 0, 0.75), -Vec3::UnitX(), 0.8)};
   const ObjectiveInput input{planes, Vec3(1.4, 0.3, 0.75)};
@@ -139,7 +139,7 @@ TEST(WeightedObjective, SumsNamedObjectivesWithTheirWeights) {
               2.0 * TunnelObjective().score(kDown, input) +
                   0.5 * ManholeObjective(params.manhole).score(kDown, input),
               1e-12);
-  params.weighted = {{"weighted", 1.0}};
+  params.weighted.terms = {{"weighted", 1.0}};
   EXPECT_THROW(make_objective("weighted", params), Error);
 }
 

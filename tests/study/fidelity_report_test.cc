@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/files.h"
+#include "study/difficulty_report.h"
 #include "support/test_support.h"
 
 namespace sfnn::experiment {

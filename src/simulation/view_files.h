@@ -1,11 +1,18 @@
 #pragma once
 
-// The files `detect` writes for one view: planes.csv, planes.png, detection.yaml, timing.yaml.
+// The files of one view, written here only:
+//   `scan`:    depth.png, depth_preview.png, labels.png, labels_preview.png, cloud.pcd,
+//              camera.yaml, scan.yaml
+//   `detect`:  planes.csv, planes.png, detection.yaml, timing.yaml
+//   a trial that keeps its scans: scan_NN_depth.png, scan_NN_depth_preview.png,
+//              scan_NN_planes.png
 
 #include <cstdint>
 #include <string>
 
+#include "sensor/scan.h"
 #include "simulation/view_pipeline.h"
+#include "world/scene.h"
 
 namespace sfnn::experiment {
 
@@ -32,7 +39,23 @@ std::string detection_yaml(const ViewProvenance& provenance, const world::Scene&
 // the same bytes on every run.
 std::string timing_yaml(const ViewResult& view);
 
-// Writes all four into `dir` (created if needed).
+// What made a scan, as recorded in scan.yaml.
+struct ScanProvenance {
+  std::string scene_file;
+  std::string scene_name;
+  std::string noise;
+  std::uint64_t seed = 0;
+};
+
+// `prefix` + depth.png (16-bit millimetres) and depth_preview.png (8-bit, near bright).
+void write_depth_pictures(const sensor::DepthImage& image, const std::string& prefix);
+
+// `scan`'s seven files into `dir`: the depth pictures, the part labels and their preview, the
+// cloud, the camera, and scan.yaml (provenance and the pixel count of every part seen; last).
+void write_scan_files(const sensor::Scan& scan, const world::Scene& scene,
+                      const ScanProvenance& provenance, const std::string& dir);
+
+// `detect`'s four into `dir` (created if needed).
 void write_view_report(const ViewProvenance& provenance, const world::Scene& scene,
                        const ViewResult& view, const std::string& dir);
 

@@ -1,120 +1,31 @@
-// Whole trials in the simulator: every strategy ends on every scene, keeps to the limits and the
-// visited database, never touches the steel, and gives the same bytes for the same seed and any
-// thread count.
+// A scenario (simulation/scenario, start_draws): its file read strictly, its start poses drawn
+// free with the camera inside, its prior free space true and no larger than stated, and the
+// trial setup it builds, with the strategy's seed keyed once by the trial's label.
+
+#include "simulation/scenario.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
-#include "exploration/strategy.h"
-#include "exploration/visited.h"
+#include "robot/attachment.h"
+#include "robot/collision/collision_world.h"
 #include "robot/ellipsoids.h"
 #include "robot/kinematics.h"
-#include "simulation/scenario.h"
-#include "simulation/trial_run.h"
+#include "shipped_scenario.h"
+#include "simulation/start_protocol.h"
 #include "support/error_matchers.h"
-#include "support/name_tables.h"
 #include "support/test_support.h"
 #include "world/free_space.h"
 
 namespace sfnn::experiment {
 namespace {
 
-LoadedScenario loaded(const std::string& name, int c_max) {
-  Scenario s = load_scenario(test::source_path("configs/scenarios/" + name + ".yaml"));
-  s.c_max = c_max;
-  return load_all(s);
-}
-
-TEST(Trial, EndNamesBothWays) {
-  test::expect_two_way_names(exploration::trial_ends(), exploration::TrialEnd::kStrategyFailed,
-                             [](exploration::TrialEnd e) { return exploration::to_string(e); });
-}
-
-TEST(Trial, EveryStrategyEndsOnEveryScene) {
-  for (const char* scene : {"tunnel_a", "girder_b", "lab_c", "replica_d"}) {
-    const LoadedScenario l = loaded(scene, 4);
-    const robot::JointVector start = start_pose(l, 0).q;
-    for (const auto& info : exploration::strategies()) {
-      TrialRunOptions options;
-      options.threads = 2;
-      const TrialRun run = run_trial(l, info.name, 0, start, 1, options);
-      const std::string where = std::string(scene) + " " + info.name;
-      ASSERT_GE(run.result.scans, 1) << where;
-      EXPECT_LE(run.result.scans, 4) << where;
-      EXPECT_EQ(static_cast<int>(run.result.steps.size()), run.result.scans) << where;
-      EXPECT_EQ(run.result.end == exploration::TrialEnd::kFound, !run.result.found.empty())
-          << where;
-      if (run.result.end == exploration::TrialEnd::kMaxScans) {
-        EXPECT_EQ(run.result.scans, 4) << where;
-      }
-      // Every pose taken is within the limits and new (rounded to whole degrees).
-      std::set<exploration::VisitedSet::Key> seen;
-      for (const exploration::StepRecord& s : run.result.steps) {
-        EXPECT_TRUE(l.model.within_limits(s.q)) << where;
-        EXPECT_TRUE(seen.insert(exploration::VisitedSet::key_of(s.q)).second) << where;
-        if (s.scan > 0) {
-          EXPECT_EQ(s.verdicts[static_cast<std::size_t>(exploration::Verdict::kChosen)], 1);
-        }
-      }
-      // The ground truth agrees the robot never touched the steel or itself.
-      EXPECT_FALSE(run.start_audit.in_contact()) << where;
-      EXPECT_EQ(run.collisions(), 0) << where;
-      EXPECT_EQ(static_cast<int>(run.truths.size()), run.result.scans) << where;
-    }
-  }
-}
-
-TEST(Trial, TheSameSeedGivesTheSameBytesForAnyThreadCount) {
-  const LoadedScenario l = loaded("replica_d", 5);  // noise and encoder error: every stream used
-  const robot::JointVector start = start_pose(l, 1).q;
-  for (const char* strategy : {"sfnn", "rand"}) {
-    TrialRunOptions one, two;
-    one.threads = 1;
-    two.threads = 2;
-    const TrialRun a = run_trial(l, strategy, 1, start, 3, one);
-    const TrialRun b = run_trial(l, strategy, 1, start, 3, two);
-    EXPECT_EQ(steps_csv(a), steps_csv(b)) << strategy;
-    EXPECT_EQ(candidates_csv(a), candidates_csv(b)) << strategy;
-    EXPECT_EQ(trial_yaml(a, l), trial_yaml(b, l)) << strategy;
-    EXPECT_GT(a.result.scans, 1) << strategy;
-  }
-  // Another seed: another noise and encoder stream, so (almost surely) other bytes.
-  TrialRunOptions options;
-  EXPECT_NE(steps_csv(run_trial(l, "rand", 1, start, 3, options)),
-            steps_csv(run_trial(l, "rand", 1, start, 4, options)));
-}
-
-// The trials of one start share its start scan: the first renders, perceives and maps it, the
-// others take its products, and every trial's files are the bytes of the trial alone. A trial
-// from another start finds other bytes and takes nothing.
-TEST(Trial, TrialsOfOneStartShareItsStartScanAndWriteTheSameFiles) {
-  const LoadedScenario l = loaded("lab_c", 6);  // noise: scan 0's is keyed by the start alone
-  const robot::JointVector start = start_pose(l, 0).q;
-  StartShare share;
-  TrialRunOptions alone, shared;
-  alone.threads = shared.threads = 1;
-  shared.start_share = &share;
-  for (const char* strategy : {"sfnn", "rand", "nn"}) {
-    const TrialRun a = run_trial(l, strategy, 0, start, 3, alone);
-    const TrialRun b = run_trial(l, strategy, 0, start, 3, shared);
-    EXPECT_EQ(steps_csv(a), steps_csv(b)) << strategy;
-    EXPECT_EQ(candidates_csv(a), candidates_csv(b)) << strategy;
-    EXPECT_EQ(trial_yaml(a, l), trial_yaml(b, l)) << strategy;
-  }
-  EXPECT_TRUE(share.robot.kept());
-  EXPECT_EQ(share.robot.taken(), 2);
-  EXPECT_EQ(share.world.taken(), 2);
-  const robot::JointVector other = start_pose(l, 1).q;
-  EXPECT_EQ(steps_csv(run_trial(l, "sfnn", 1, other, 3, alone)),
-            steps_csv(run_trial(l, "sfnn", 1, other, 3, shared)));
-  EXPECT_EQ(share.robot.taken(), 2);
-  EXPECT_EQ(share.world.taken(), 2);
-}
+using test_scenarios::shipped;
 
 TEST(Trial, StartPosesAreFreeWithTheCameraInsideAndNothingFound) {
-  const LoadedScenario l = loaded("girder_b", 20);
+  const LoadedScenario l = shipped("girder_b", 20);
   robot::CollisionWorld audit(l.model, l.scene.mesh, l.scene.truth);
   for (int k = 0; k < 3; ++k) {
     const robot::JointVector q = start_pose(l, k).q;
@@ -191,7 +102,7 @@ TEST(Trial, StartsOnARivetRowAreDrawnAndAnImpossibleSamplerSaysWhy) {
 // from the default pose, the walk-in box) is free: no prior free cell holds steel or lies beyond
 // a wall, though the stated region reaches into the floor.
 TEST(Trial, ThePriorFreeSpaceIsTrue) {
-  const LoadedScenario l = loaded("girder_b", 20);
+  const LoadedScenario l = shipped("girder_b", 20);
   const robot::JointVector q = start_pose(l, 0).q;
   const exploration::TrialSetup setup = trial_setup(l, "sfnn", 0, q, 1, 1);
   const std::unique_ptr<mapping::OccupancyMap> map = exploration::initial_map(setup);
@@ -223,7 +134,7 @@ TEST(Trial, ThePriorFreeSpaceIsTrue) {
 // The motion is checked at 8 times the poses the prior spaces it by (those among them), and the
 // same check with a margin 0.05 m short finds cells outside, so it would see a leak.
 TEST(Trial, ThePriorFreesNoCellBeyondItsStatedRegions) {
-  const LoadedScenario l = loaded("girder_b", 20);
+  const LoadedScenario l = shipped("girder_b", 20);
   const robot::JointVector q = start_pose(l, 0).q;
   const exploration::TrialSetup setup = trial_setup(l, "sfnn", 0, q, 1, 1);
   ASSERT_TRUE(setup.swept_from.has_value());
@@ -290,7 +201,7 @@ TEST(Trial, ThePriorFreesNoCellBeyondItsStatedRegions) {
 // the base is free (but for steel and what lies beyond the walls, which the simulator keeps
 // unknown); past the base it is not.
 TEST(Trial, TheWalkedCorridorPriorFreesTheTunnelUpToTheBase) {
-  const LoadedScenario plain = loaded("girder_b", 20);
+  const LoadedScenario plain = shipped("girder_b", 20);
   Scenario s = plain.scenario;
   s.walked_corridor = true;
   const LoadedScenario corridor = load_like(s, plain);
@@ -362,6 +273,51 @@ TEST(Scenario, FilesAreReadStrictly) {
   EXPECT_NE(
       test::error_of([&] { load_all(load_scenario(dir + "/s.yaml")); }).find("starts.poses[0]"),
       std::string::npos);
+}
+
+// The strategy's seed is keyed by the trial's label (a variant's name, or the strategy's), the
+// start and the run's seed: two variants of one strategy draw apart, one label draws alike.
+TEST(Scenario, TheStrategySeedIsKeyedByTheLabelTheStartAndTheRunSeed) {
+  const LoadedScenario l = shipped("lab_c", 5);
+  const robot::JointVector q = start_pose(l, 0).q;
+  const auto seed = [&](const std::string& strategy, int start, std::uint64_t run_seed,
+                        const std::string& label) {
+    return trial_setup(l, strategy, start, q, run_seed, 1, label).strategy_seed;
+  };
+  EXPECT_EQ(seed("rand", 0, 1, ""), seed("rand", 0, 1, "rand"));
+  EXPECT_EQ(seed("rand", 0, 1, "mine"), seed("sfnn", 0, 1, "mine"));  // the label, not the name
+  const std::set<std::uint64_t> seeds = {seed("rand", 0, 1, ""), seed("rand", 0, 1, "rand_b"),
+                                         seed("rand", 1, 1, ""), seed("rand", 0, 2, "")};
+  EXPECT_EQ(seeds.size(), 4u);
+  const exploration::TrialSetup t = trial_setup(l, "nn", 0, q, 1, 2, "");
+  EXPECT_EQ(t.strategy, "nn");
+  EXPECT_EQ(t.threads, 2);
+  EXPECT_EQ(t.c_max, 5);
+  EXPECT_TRUE(t.start.isApprox(q));
+  EXPECT_EQ(t.base, l.scenario.base);
+}
+
+// load_like shares what two scenarios name alike (the scene, the robot, the prior's truth on the
+// same grid) and loads what differs; the base named resolves to the scene's site.
+TEST(Scenario, LoadLikeSharesTheSceneAndLoadsWhatDiffers) {
+  const LoadedScenario a = shipped("girder_b", 5);
+  Scenario same = a.scenario;
+  same.c_max = 7;
+  const LoadedScenario b = load_like(same, a);
+  EXPECT_EQ(b.shared_scene, a.shared_scene);
+  EXPECT_EQ(b.prior_truth, a.prior_truth);
+  EXPECT_EQ(b.scenario.c_max, 7);
+  Scenario finer = a.scenario;
+  finer.map.resolution = a.scenario.map.resolution / 2;
+  const LoadedScenario c = load_like(finer, a);
+  EXPECT_EQ(c.shared_scene, a.shared_scene);
+  EXPECT_NE(c.prior_truth, a.prior_truth);  // another grid, another truth of its cells
+  EXPECT_FALSE(a.scenario.base.empty());
+  EXPECT_TRUE(a.X_WB.isApprox(robot::attach_base(a.scene.base(a.scenario.base))));
+  Scenario elsewhere = a.scenario;
+  elsewhere.base = "no_such_base";
+  EXPECT_NE(test::error_of([&] { load_like(elsewhere, a); }).find("no_such_base"),
+            std::string::npos);
 }
 
 }  // namespace
