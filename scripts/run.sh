@@ -47,6 +47,12 @@ run_config() {
   rm -f "$keep"/starts/*.timing.csv
 }
 
+# The run's one page, results/$1/report.html, from the files kept there (once they are all in).
+page() {
+  "$cli" -q report "results/$1"
+  echo "run: results/$1/report.html"
+}
+
 # Plots, per-trial evidence and the OMPL export of a run with a Table II.
 report() {
   local run=$1 work=results/latest/$1 keep=results/$1
@@ -78,6 +84,7 @@ for trial in "${filmstrips[@]}"; do
   cmp "$dir/steps.csv" "results/latest/table2/trials/$map/$strategy/start_$start/steps.csv"
   cp "$dir/filmstrip.png" "results/table2/filmstrips/${map}_${strategy}_start${start}.png"
 done
+page table2
 echo "run: Table II in results/table2/table2.md (every file in results/latest/table2/)"
 [[ "${1:-}" == --table2-only ]] && exit 0
 
@@ -87,6 +94,7 @@ run_config fidelity
 cp results/latest/fidelity/difficulty.png results/fidelity/
 "$python" scripts/trial_evidence.py results/latest/fidelity --strategy sfnn
 cp results/latest/fidelity/evidence.md results/fidelity/
+page fidelity
 
 announce "the calibration of the start protocol's k (RAND on map a, 480 trials)" 4
 run_config calibration
@@ -97,13 +105,16 @@ if [[ "$got" != "$want" ]]; then
        "results/calibration/calibration.md says why; the scenario files must follow the rule" >&2
   exit 1
 fi
+page calibration
 
 for run in ablation_dq ablation_objective; do
   announce "the SFNN ablation $run" 3
   run_config "$run"
   report "$run"
+  page "$run"
 done
 announce "a Python strategy beside the paper's four (examples/frontier_sfnn.py, 300 trials)" 3
 run_config python_example
 report python_example
+page python_example
 echo "run: every result in results/ (every file in results/latest/)"

@@ -24,6 +24,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev liboctomap-dev ompl-demos
   python3-matplotlib python3-numpy python3-open3d
   python3-dev pybind11-dev python3-pybind11 python3-pandas python3-pytest python3-yaml
+  libcmark-gfm-dev libcmark-gfm-extensions-dev chromium chromium-driver python3-selenium
 )
 if [ "${SFNN_FUZZ:-0}" = 1 ]; then
   packages+=(clang-14 libfuzzer-14-dev libomp-14-dev)

@@ -8,7 +8,7 @@ target_compile_definitions(sfnn_test_support PUBLIC
   SFNN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SFNN_CLI_PATH="$<TARGET_FILE:sfnn-bench>")
 
-foreach(module core world sensor robot perception detection mapping exploration simulation study render app)
+foreach(module core world sensor robot perception detection mapping exploration simulation study report render app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -8,6 +8,7 @@ set(SFNN_APP_SOURCES
   explore_command.cc
   main.cc
   options.cc
+  report_command.cc
   robot_command.cc
   robot_options.cc
   run_command.cc
@@ -21,7 +22,7 @@ sfnn_unity(sfnn-bench)  # each file parses CLI11, a header-only library, again: 
 target_compile_options(sfnn-bench PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sfnn-bench PRIVATE CLI11::CLI11 sfnn::core sfnn::world sfnn::sensor
                       sfnn::perception sfnn::detection sfnn::detection_scoring
-                      sfnn::render sfnn::robot sfnn::robot_collision sfnn::study)
+                      sfnn::render sfnn::report sfnn::robot sfnn::robot_collision sfnn::study)
 if(SFNN_PYTHON)
   # python:FILE.py:FUNCTION strategies, in an embedded interpreter.
   target_link_libraries(sfnn-bench PRIVATE sfnn::python_strategy)

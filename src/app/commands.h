@@ -10,6 +10,7 @@ void add_detect_command(CLI::App& app);
 void add_detect_sweep_command(CLI::App& app);
 void add_explore_command(CLI::App& app);
 void add_robot_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
 void add_scene_command(CLI::App& app);

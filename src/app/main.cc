@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   sfnn::app::add_detect_sweep_command(app);
   sfnn::app::add_explore_command(app);
   sfnn::app::add_robot_command(app);
+  sfnn::app::add_report_command(app);
   sfnn::app::add_run_command(app);
   sfnn::app::add_scan_command(app);
   sfnn::app::add_scene_command(app);
