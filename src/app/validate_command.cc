@@ -20,6 +20,7 @@
 #include "study/thresholds.h"
 #include "world/ground_truth.h"
 #include "world/scene.h"
+#include "world/scene_family.h"
 
 namespace sfnn::app {
 namespace {
@@ -35,6 +36,16 @@ std::string summarise_scene(const std::string& path) {
   return "scene '" + scene.name + "': " + std::to_string(scene.mesh.triangle_count()) +
          " triangles, " + std::to_string(scene.truth.planes.size()) + " planes, " +
          std::to_string(scene.truth.manholes.size()) + " manholes";
+}
+
+// A family file is read, and its scene 0 drawn and read as any scene file is.
+std::string summarise_family(const std::string& path) {
+  const world::SceneFamily family = world::load_scene_family(path);
+  const world::DrawnScene first = world::draw_scene(family, 0);
+  return "scene family '" + family.name + "': scene 0 '" + first.scene.name + "' drawn (" +
+         std::to_string(first.redrawn.size()) + " redraws), " +
+         std::to_string(first.scene.mesh.triangle_count()) + " triangles, " +
+         std::to_string(first.scene.truth.manholes.size()) + " manholes";
 }
 
 std::string summarise_camera(const std::string& path) {
@@ -100,11 +111,17 @@ std::string summarise_ground_truth(const std::string& path) {
 
 const std::vector<ConfigKind>& config_kinds() {
   static const std::vector<ConfigKind> kKinds = {
-      {"scene", summarise_scene},           {"camera", summarise_camera},
-      {"noise", summarise_noise},           {"robot", summarise_robot},
-      {"perception", summarise_perception}, {"detection", summarise_detection},
-      {"scenario", summarise_scenario},     {"experiment", summarise_experiment},
-      {"thresholds", summarise_thresholds}, {"ground_truth", summarise_ground_truth},
+      {"scene", summarise_scene},
+      {"family", summarise_family},
+      {"camera", summarise_camera},
+      {"noise", summarise_noise},
+      {"robot", summarise_robot},
+      {"perception", summarise_perception},
+      {"detection", summarise_detection},
+      {"scenario", summarise_scenario},
+      {"experiment", summarise_experiment},
+      {"thresholds", summarise_thresholds},
+      {"ground_truth", summarise_ground_truth},
   };
   return kKinds;
 }

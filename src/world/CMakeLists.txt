@@ -17,5 +17,6 @@ sfnn_library(world
     mesh_text.cc
     ply_header.cc
     scene.cc
+    scene_family.cc
   PUBLIC_DEPS sfnn::core
   PRIVATE_DEPS assimp::assimp)
