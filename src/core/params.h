@@ -53,6 +53,9 @@ class ParamsReader {
     }
     value = map_.choice_or(key, names, value);
   }
+  void vec3(const std::string& key, Vec3& value, const NumberRule& rule) {
+    value = map_.vec3_or(key, rule, value);
+  }
   // [lo, hi] with lo <= hi, each obeying `rule`.
   void interval(const std::string& key, double& lo, double& hi, const NumberRule& rule) {
     const auto node = map_.find(key);
@@ -114,6 +117,9 @@ class ParamsWriter {
   void name(const std::string& key, const std::string& value, const std::vector<std::string>&) {
     out_.key(key).value(value);
   }
+  void vec3(const std::string& key, const Vec3& value, const NumberRule&) {
+    out_.key(key).numbers({value.x(), value.y(), value.z()});
+  }
   void interval(const std::string& key, double lo, double hi, const NumberRule&) {
     out_.key(key).numbers({lo, hi});
   }
@@ -161,6 +167,11 @@ class ParamsChecker {
             const std::vector<std::string>& names) {
     if (std::find(names.begin(), names.end(), value) == names.end()) {
       fail(key, "one of " + join(names), "\"" + value + "\"");
+    }
+  }
+  void vec3(const std::string& key, const Vec3& value, const NumberRule& rule) {
+    for (int k = 0; k < 3; ++k) {
+      if (!rule.accepts(value[k])) fail(key, "three of " + rule.expected, format_double(value[k]));
     }
   }
   template <typename Element>
@@ -211,6 +222,9 @@ class ParamsValues {
   }
   void name(const std::string&, const std::string& value, const std::vector<std::string>&) {
     names.push_back(value);
+  }
+  void vec3(const std::string&, const Vec3& value, const NumberRule&) {
+    values.insert(values.end(), {value.x(), value.y(), value.z()});
   }
   void interval(const std::string&, double lo, double hi, const NumberRule&) {
     values.push_back(lo);

@@ -34,17 +34,6 @@ std::unique_ptr<sensor::NoiseModel> read_noise(const ConfigNode& node) {
   return sensor::load_noise_model(node.to_existing_file("noise config"));
 }
 
-Eigen::AlignedBox3d read_box(const ConfigNode& node) {
-  const MapReader map(node);
-  const Vec3 lo = map.vec3("min", NumberRule::any("metres"));
-  const Vec3 hi = map.vec3("max", NumberRule::any("metres"));
-  if ((hi.array() <= lo.array()).any()) {
-    map.get("max").fail_expected("a corner above 'min' on every axis");
-  }
-  map.finish();
-  return Eigen::AlignedBox3d(lo, hi);
-}
-
 }  // namespace
 
 struct PriorTruth {
@@ -74,17 +63,6 @@ void read_sensor(const ConfigNode& node, Scenario& s) {
   sensor.finish();
 }
 
-void read_prior_free(const ConfigNode& node, Scenario& s) {
-  const MapReader p(node);
-  s.start_margin = p.number_or("start_margin", NumberRule::between(0, 1, "metres"), s.start_margin);
-  s.swept_from_default = p.boolean_or("swept_from_default_pose", s.swept_from_default);
-  s.walked_corridor = p.boolean_or("walked_corridor", s.walked_corridor);
-  if (const auto boxes = p.find("boxes")) {
-    for (const ConfigNode& box : boxes->elements()) s.free_boxes.push_back(read_box(box));
-  }
-  p.finish();
-}
-
 }  // namespace
 
 Scenario read_scenario(const ConfigNode& root) {
@@ -106,7 +84,7 @@ Scenario read_scenario(const ConfigNode& root) {
   s.perception_file = map.file_or("perception", "perception config");
   s.detection_file = map.file_or("detection", "detection config");
   if (const auto map_node = map.find("map")) s.map = mapping::read_map_params(*map_node);
-  if (const auto prior = map.find("prior_free")) read_prior_free(*prior, s);
+  if (const auto prior = map.find("prior_free")) s.prior_free = read_params<PriorFree>(*prior);
   if (const auto exploration = map.find("exploration")) {
     s.exploration = exploration::read_exploration_params(*exploration);
   }
@@ -243,10 +221,10 @@ exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::str
   t.intrinsics = loaded.intrinsics;
   t.map = s.map;
   t.map_bounds = loaded.scene.mesh.bounds();
-  t.start_margin = s.start_margin;
-  if (s.swept_from_default) t.swept_from = loaded.model.default_q();
-  t.free_boxes = s.free_boxes;
-  if (s.walked_corridor) {
+  t.start_margin = s.prior_free.start_margin;
+  if (s.prior_free.swept_from_default) t.swept_from = loaded.model.default_q();
+  for (const PriorFree::Box& box : s.prior_free.boxes) t.free_boxes.emplace_back(box.min, box.max);
+  if (s.prior_free.walked_corridor) {
     const auto corridor = walked_corridor(loaded);
     if (!corridor) {
       throw DataError(s.source +

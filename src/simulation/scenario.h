@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/params.h"
 #include "detection/detection_params.h"
 #include "exploration/exploration_params.h"
 #include "exploration/trial.h"
@@ -24,6 +25,36 @@
 #include "world/scene.h"
 
 namespace sfnn::experiment {
+
+// The free space the robot is told of before its first scan (`prior_free:`): what a robot that
+// has just attached would know. The simulator keeps it true (trial_setup).
+struct PriorFree {
+  double start_margin = 0.0;        // the start body grown by this, m
+  bool swept_from_default = false;  // the body's sweep from its default pose
+  // The tunnel's whole cross-section from its open start to the base, along its axis (the robot
+  // walked in along it, looking ahead); from the truth's tunnel.
+  bool walked_corridor = false;
+  struct Box {
+    Vec3 min = Vec3::Zero();
+    Vec3 max = Vec3::Zero();
+  };
+  std::vector<Box> boxes;  // world frame
+};
+
+template <typename Fields>
+void fields(PriorFree::Box& b, Fields& f) {
+  f.vec3("min", b.min, NumberRule::any("metres"));
+  f.vec3("max", b.max, NumberRule::any("metres"));
+  f.require((b.max.array() > b.min.array()).all(), "max", "a corner above 'min' on every axis");
+}
+
+template <typename Fields>
+void fields(PriorFree& p, Fields& f) {
+  f.number("start_margin", p.start_margin, NumberRule::between(0, 1, "metres"));
+  f.boolean("swept_from_default_pose", p.swept_from_default);
+  f.boolean("walked_corridor", p.walked_corridor);
+  f.list("boxes", p.boxes, "a list of {min: [x, y, z], max: [x, y, z]}");
+}
 
 struct Scenario {
   std::string source;  // the scenario file
@@ -40,12 +71,7 @@ struct Scenario {
   std::string perception_file;     // "" for the built-in defaults
   std::string detection_file;
   mapping::MapParams map;
-  double start_margin = 0.0;        // prior free: the start body grown by this, m
-  bool swept_from_default = false;  // prior free: the body's sweep from its default pose
-  std::vector<Eigen::AlignedBox3d> free_boxes;  // prior free: boxes, world frame
-  // Prior free: the tunnel's whole cross-section from its open start to the base, along its
-  // axis (the robot walked in along it, looking ahead); from the truth's tunnel.
-  bool walked_corridor = false;
+  PriorFree prior_free;
   exploration::ExplorationParams exploration;
   StartProtocol starts;
   std::uint64_t seed = 1;

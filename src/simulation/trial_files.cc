@@ -131,8 +131,8 @@ void write_exploration(YamlWriter& out, const Scenario& s) {
   out.key("plane_set").value(e.merge_planes ? "merged" : "latest");
   out.key("map_resolution").value(s.map.resolution);
   out.key("prior_free").begin_map();
-  out.key("start_margin").value(s.start_margin);
-  out.key("boxes").value(static_cast<int>(s.free_boxes.size()));
+  out.key("start_margin").value(s.prior_free.start_margin);
+  out.key("boxes").value(static_cast<int>(s.prior_free.boxes.size()));
   out.end_map();
   out.end_map();
 }

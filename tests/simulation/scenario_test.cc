@@ -203,7 +203,7 @@ TEST(Trial, ThePriorFreesNoCellBeyondItsStatedRegions) {
 TEST(Trial, TheWalkedCorridorPriorFreesTheTunnelUpToTheBase) {
   const LoadedScenario plain = shipped("girder_b", 20);
   Scenario s = plain.scenario;
-  s.walked_corridor = true;
+  s.prior_free.walked_corridor = true;
   const LoadedScenario corridor = load_like(s, plain);
   const robot::JointVector q = start_pose(plain, 0).q;
   const auto map_of = [&](const LoadedScenario& l) {
@@ -318,6 +318,29 @@ TEST(Scenario, LoadLikeSharesTheSceneAndLoadsWhatDiffers) {
   elsewhere.base = "no_such_base";
   EXPECT_NE(test::error_of([&] { load_like(elsewhere, a); }).find("no_such_base"),
             std::string::npos);
+}
+
+// The prior's keys are one field list: what it writes reads back the same, and a box is checked
+// by its rule wherever it is given.
+TEST(Scenario, ThePriorIsOneFieldList) {
+  PriorFree p;
+  p.start_margin = 0.05;
+  p.walked_corridor = true;
+  p.boxes = {{Vec3(0, -0.5, 0), Vec3(1, 0.5, 1.5)}};
+  const ConfigNode root = ConfigNode::parse_string(params_yaml("prior_free", p), "prior.yaml");
+  const PriorFree back = read_params<PriorFree>(MapReader(root).get("prior_free"));
+  EXPECT_TRUE(same_params(back, p));
+  EXPECT_FALSE(same_params(back, PriorFree{}));
+  p.boxes[0].max.x() = -1;
+  EXPECT_EQ(params_problem(p),
+            "boxes[0].max: expected a corner above 'min' on every axis, got otherwise");
+  EXPECT_EQ(test::error_of([] {
+              read_params<PriorFree>(ConfigNode::parse_string(
+                  "boxes: [{min: [0, 0, 0], max: [1, 1, 1]}, {max: [1, 1, 1], min: [0, 2, 0]}]\n",
+                  "prior.yaml"));
+            }),
+            "prior.yaml:1:49: key 'boxes[1].max': expected a corner above 'min' on every axis, got "
+            "a list");
 }
 
 }  // namespace
