@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -72,8 +73,7 @@ std::string figure(const std::string& png, const std::string& caption, const std
   std::ostringstream html;
   html << "<figure" << (id.empty() ? "" : " id=\"" + id + "\"")
        << (cls.empty() ? "" : " class=\"" + cls + "\"") << "><img alt=\"" << escape_html(caption)
-       << "\" src=\""
-       << data_uri(read_text_file(png, "report picture", std::size_t(64) << 20), "image/png")
+       << "\" src=\"" << data_uri(read_text_file(png, "report picture"), "image/png")
        << "\"><figcaption>" << escape_html(caption) << "</figcaption></figure>\n";
   return html.str();
 }
@@ -128,14 +128,27 @@ std::string filmstrips_section(const std::string& dir, const std::vector<TrialRe
   return html + "</section>\n";
 }
 
-// run.yaml's headline keys, its libraries, and the whole file.
-std::string provenance_section(const std::string& dir) {
-  const std::string text = read_if_there(dir, "run.yaml");
-  std::string html = "<section id=\"provenance\">\n<h2>Provenance (run.yaml)</h2>\n";
-  if (text.empty())
-    return html + "<p class=\"missing\">No run.yaml in the run folder.</p>\n</section>\n";
-  const ConfigNode root = ConfigNode::parse_string(text, path_in(dir, "run.yaml"));
+// run.yaml as written, and its `run:` map when it has one.
+struct RunYaml {
+  std::string text;
+  std::optional<ConfigNode> run;
+};
+
+RunYaml read_run_yaml(const std::string& dir) {
+  RunYaml y{read_if_there(dir, "run.yaml"), std::nullopt};
+  if (y.text.empty()) return y;
+  const ConfigNode root = ConfigNode::parse_string(y.text, path_in(dir, "run.yaml"));
   const auto run = MapReader(root).find("run");
+  if (run && run->kind() == ConfigNode::Kind::kMap) y.run = run;
+  return y;
+}
+
+// run.yaml's headline keys, its libraries, and the whole file.
+std::string provenance_section(const RunYaml& y) {
+  std::string html = "<section id=\"provenance\">\n<h2>Provenance (run.yaml)</h2>\n";
+  if (y.text.empty())
+    return html + "<p class=\"missing\">No run.yaml in the run folder.</p>\n</section>\n";
+  const std::optional<ConfigNode>& run = y.run;
   html += "<table id=\"provenance-table\">\n";
   if (run && run->kind() == ConfigNode::Kind::kMap) {
     const MapReader keys(*run);
@@ -157,20 +170,15 @@ std::string provenance_section(const std::string& dir) {
   html +=
       "</table>\n<details><summary>run.yaml as written, with the config and scenarios as run"
       "</summary>\n<pre>" +
-      escape_html(text) + "</pre></details>\n";
+      escape_html(y.text) + "</pre></details>\n";
   return html + "</section>\n";
 }
 
 // run.yaml's name, else the folder's.
-std::string run_name(const std::string& dir) {
-  const std::string text = read_if_there(dir, "run.yaml");
-  if (!text.empty()) {
-    const ConfigNode root = ConfigNode::parse_string(text, path_in(dir, "run.yaml"));
-    if (const auto run = MapReader(root).find("run");
-        run && run->kind() == ConfigNode::Kind::kMap) {
-      const auto name = MapReader(*run).find("name");
-      if (name && name->kind() == ConfigNode::Kind::kScalar) return name->to_string();
-    }
+std::string run_name(const std::string& dir, const RunYaml& y) {
+  if (y.run) {
+    const auto name = MapReader(*y.run).find("name");
+    if (name && name->kind() == ConfigNode::Kind::kScalar) return name->to_string();
   }
   return fs::path(dir).lexically_normal().filename().string();
 }
@@ -180,7 +188,8 @@ std::string run_name(const std::string& dir) {
 std::string html_report(const std::string& run_dir) {
   require_readable_file(path_in(run_dir, "trials.csv"), "trials table");
   const std::vector<TrialRecord> records = experiment::read_trials_csv(run_dir);
-  const std::string name = run_name(run_dir);
+  const RunYaml run_yaml = read_run_yaml(run_dir);
+  const std::string name = run_name(run_dir, run_yaml);
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta "
           "charset=\"utf-8\">\n<title>sfnn-bench: "
@@ -204,7 +213,7 @@ std::string html_report(const std::string& run_dir) {
   html << markdown_section(run_dir, "factors.md", "factors", "Factors")
        << markdown_section(run_dir, "calibration.md", "calibration", "Calibration")
        << markdown_section(run_dir, "evidence.md", "evidence", "Evidence");
-  html << provenance_section(run_dir);
+  html << provenance_section(run_yaml);
   html << "<script>" << kScript << "</script>\n</body>\n</html>\n";
   return html.str();
 }
