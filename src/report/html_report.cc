@@ -209,7 +209,7 @@ std::string html_report(const std::string& run_dir) {
          "when the feature was not found). In view: the scan (Table II's count) at which the "
          "ground truth first had the feature in view. Rejected: the candidates each verdict "
          "turned down over the trial's choices. Click a heading to sort.</p>\n"
-      << trial_table_html(run_dir, records) << "</section>\n";
+      << "<div class=\"wide\">" << trial_table_html(run_dir, records) << "</div>\n</section>\n";
   html << markdown_section(run_dir, "factors.md", "factors", "Factors")
        << markdown_section(run_dir, "calibration.md", "calibration", "Calibration")
        << markdown_section(run_dir, "evidence.md", "evidence", "Evidence");

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include "core/error.h"
@@ -99,18 +100,23 @@ std::vector<TrialSteps> trial_steps(const std::string& run_dir,
   for (std::size_t l = 1; l < lines.size(); ++l) {
     const std::vector<std::string> cells = split(lines[l], ',');
     if (cells.size() <= c.manhole) continue;  // the last, empty line
-    const auto it = index.find({cells[c.map], cells[c.strategy], std::stoi(cells[c.start])});
-    if (it == index.end()) continue;
-    TrialSteps& s = steps[it->second];
-    const int count = std::stoi(cells[c.scan]) + 1;  // Table II's: the start scan is scan 1
-    if (cells[c.tunnel] == "1" && s.tunnel_in_view == 0) s.tunnel_in_view = count;
-    if (cells[c.manhole] == "1" && s.manhole_in_view == 0) s.manhole_in_view = count;
-    if (s.rejected.empty()) {
-      for (const auto& [name, at] : c.verdicts) s.rejected.emplace_back(name, 0);
-    }
-    for (std::size_t v = 0; v < c.verdicts.size(); ++v) {
-      const std::string& n = cells[c.verdicts[v].second];
-      s.rejected[v].second += n.empty() ? 0 : std::stoi(n);
+    try {
+      const auto it = index.find({cells[c.map], cells[c.strategy], std::stoi(cells[c.start])});
+      if (it == index.end()) continue;
+      TrialSteps& s = steps[it->second];
+      const int count = std::stoi(cells[c.scan]) + 1;  // Table II's: the start scan is scan 1
+      if (cells[c.tunnel] == "1" && s.tunnel_in_view == 0) s.tunnel_in_view = count;
+      if (cells[c.manhole] == "1" && s.manhole_in_view == 0) s.manhole_in_view = count;
+      if (s.rejected.empty()) {
+        for (const auto& [name, at] : c.verdicts) s.rejected.emplace_back(name, 0);
+      }
+      for (std::size_t v = 0; v < c.verdicts.size(); ++v) {
+        const std::string& n = cells[c.verdicts[v].second];
+        s.rejected[v].second += n.empty() ? 0 : std::stoi(n);
+      }
+    } catch (const std::logic_error&) {  // as records.cc reads trials.csv
+      throw DataError(file + ":" + std::to_string(l + 1) +
+                      ": a field that is not a number where one is expected");
     }
   }
   return steps;

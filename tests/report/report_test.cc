@@ -83,6 +83,10 @@ TEST(TrialTable, TheEvidenceOfEachTrialFromTheRunsSteps) {
   test::write_file(dir + "/filmstrips/b_nn_start0.png", "png");
   EXPECT_EQ(trial_filmstrip(dir, records[1]), dir + "/filmstrips/b_nn_start0.png");
   EXPECT_NE(trial_table_html(dir, records).find("href=\"#filmstrip-b-nn-0\""), std::string::npos);
+  test::write_file(dir + "/steps.csv",
+                   "map,strategy,start,scan,tunnel_visible,manhole_visible\nb,sfnn,zero,0,0,0\n");
+  EXPECT_EQ(test::error_of([&] { trial_steps(dir, records); }),
+            dir + "/steps.csv:2: a field that is not a number where one is expected");
   test::write_file(dir + "/steps.csv", "map,strategy,start,scan\n");
   EXPECT_NE(test::error_of([&] {
               trial_steps(dir, records);
