@@ -71,7 +71,8 @@ Scenario read_scenario(const ConfigNode& root) {
   Scenario s;
   s.source = root.file();
   s.name = map.string("name");
-  s.scene_file = map.file("scene", "scene file");
+  s.scene_file = world::scene_reference(
+      map.get("scene", "a scene file, or FAMILY.yaml#I for scene I of a family"));
   s.urdf = map.file("robot", "URDF");
   s.robot_config = map.file_or("robot_config", "robot config");
   s.base = map.string_or("base", "");
@@ -183,7 +184,8 @@ std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& lab
 
 // The box around the tunnel's cross-section from its open start (the truth's centre less half
 // its length along the axis) to the base's place along the axis; none without a tunnel or with the
-// base before the start.
+// base before the start. (Its corners from the centre, as it has always been computed: a box
+// built from the floor instead can differ in the last bit, and move a cell on its face.)
 std::optional<Eigen::AlignedBox3d> walked_corridor(const LoadedScenario& loaded) {
   const auto& tunnel = loaded.scene.truth.tunnel;
   if (!tunnel) return std::nullopt;
@@ -197,6 +199,27 @@ std::optional<Eigen::AlignedBox3d> walked_corridor(const LoadedScenario& loaded)
       for (const double high : {-0.5, 0.5}) {
         box.extend(tunnel->centre + along * tunnel->axis +
                    across * tunnel->width * tunnel->width_axis + high * tunnel->height * up);
+      }
+    }
+  }
+  return box;
+}
+
+// The walked path's box (PriorFree::WalkedPath), placed by the truth's tunnel; none as above.
+std::optional<Eigen::AlignedBox3d> walked_path(const LoadedScenario& loaded,
+                                               const PriorFree::WalkedPath& w) {
+  const auto& tunnel = loaded.scene.truth.tunnel;
+  if (!tunnel) return std::nullopt;
+  const Vec3 up = tunnel->axis.cross(tunnel->width_axis).normalized();
+  const double start = -0.5 * tunnel->length;
+  const double base = tunnel->axis.dot(loaded.X_WB.translation() - tunnel->centre);
+  if (!(base > start)) return std::nullopt;
+  const Vec3 floor = tunnel->centre - 0.5 * tunnel->height * up;
+  Eigen::AlignedBox3d box;
+  for (const double along : {start, base + w.past_base}) {
+    for (const double across : {-0.5 * w.width, 0.5 * w.width}) {
+      for (const double high : {w.bottom, w.top}) {
+        box.extend(floor + along * tunnel->axis + across * tunnel->width_axis + high * up);
       }
     }
   }
@@ -232,6 +255,15 @@ exploration::TrialSetup trial_setup(const LoadedScenario& loaded, const std::str
                       "has no tunnel, or the base lies before its open start");
     }
     t.free_boxes.push_back(*corridor);
+  }
+  if (s.prior_free.walked_path.width > 0.0) {
+    const auto path = walked_path(loaded, s.prior_free.walked_path);
+    if (!path) {
+      throw DataError(s.source +
+                      ": key 'scenario.prior_free.walked_path': the scene's truth "
+                      "has no tunnel, or the base lies before its open start");
+    }
+    t.free_boxes.push_back(*path);
   }
   // The prior is the scenario's statement; the simulator keeps it true: no prior free cell holds
   // steel or lies beyond a wall (those are left unknown, as they would be to a robot that swept

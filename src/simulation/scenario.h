@@ -39,7 +39,27 @@ struct PriorFree {
     Vec3 max = Vec3::Zero();
   };
   std::vector<Box> boxes;  // world frame
+  // The path the robot walked in by, placed by the truth's tunnel and the base: along the floor's
+  // centre line from the open start to `past_base` beyond the base, `width` across and from
+  // `bottom` to `top` above the floor. The same box as `boxes` gives for one scene, for scenes
+  // whose base moves (a family's); width 0: none.
+  struct WalkedPath {
+    double width = 0.0;
+    double bottom = 0.0;
+    double top = 0.0;
+    double past_base = 0.0;
+  };
+  WalkedPath walked_path;
 };
+
+template <typename Fields>
+void fields(PriorFree::WalkedPath& w, Fields& f) {
+  f.number("width", w.width, NumberRule::between(0, 20, "metres"));
+  f.number("bottom", w.bottom, NumberRule::between(0, 20, "metres"));
+  f.number("top", w.top, NumberRule::between(0, 20, "metres"));
+  f.number("past_base", w.past_base, NumberRule::between(0, 20, "metres"));
+  f.require(w.width == 0.0 || w.top > w.bottom, "top", "a height above 'bottom'");
+}
 
 template <typename Fields>
 void fields(PriorFree::Box& b, Fields& f) {
@@ -54,6 +74,7 @@ void fields(PriorFree& p, Fields& f) {
   f.boolean("swept_from_default_pose", p.swept_from_default);
   f.boolean("walked_corridor", p.walked_corridor);
   f.list("boxes", p.boxes, "a list of {min: [x, y, z], max: [x, y, z]}");
+  f.section("walked_path", p.walked_path);
 }
 
 struct Scenario {

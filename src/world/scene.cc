@@ -1,5 +1,7 @@
 #include "world/scene.h"
 
+#include "world/scene_family.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "core/yaml_writer.h"
 #include "world/box_girder.h"
 #include "world/mesh_io.h"
+#include "world/scene_family.h"
 
 namespace sfnn::world {
 
@@ -166,7 +169,35 @@ Scene read_scene(const ConfigNode& root) {
   return scene;
 }
 
-Scene load_scene(const std::string& path) { return read_scene(ConfigNode::parse_file(path)); }
+std::optional<FamilyScene> family_scene(const std::string& reference) {
+  const std::size_t hash = reference.rfind('#');
+  if (hash == std::string::npos || hash + 1 == reference.size() || hash == 0) return std::nullopt;
+  const std::string digits = reference.substr(hash + 1);
+  if (digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    return std::nullopt;
+  }
+  return FamilyScene{reference.substr(0, hash), std::stoi(digits)};
+}
+
+std::string scene_reference(const ConfigNode& node) {
+  const auto drawn = family_scene(node.to_string());
+  if (!drawn) return node.to_existing_file("scene file");
+  const std::string family = resolve_relative_to(node.file(), drawn->family_file);
+  try {
+    require_readable_file(family, "scene family");
+  } catch (const MissingInputError& e) {
+    throw MissingInputError(node.location() + ": key '" + node.key_path() + "': " + e.what());
+  }
+  return family + "#" + std::to_string(drawn->index);
+}
+
+Scene load_scene(const std::string& path) {
+  if (const auto drawn = family_scene(path)) {
+    return draw_scene(load_scene_family(drawn->family_file), drawn->index).scene;
+  }
+  return read_scene(ConfigNode::parse_file(path));
+}
 
 std::string export_scene(const Scene& scene, const std::string& dir,
                          const std::string& mesh_extension) {

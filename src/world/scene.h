@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,8 +55,19 @@ struct Scene {
 constexpr double kReachMargin = 5.0;
 
 // Reads a scene file: either a procedural `box_girder` or a user `mesh` (PLY, OBJ or STL) with
-// a ground-truth sidecar. Throws MissingInputError or DataError naming file, line and key.
+// a ground-truth sidecar; or, for "FAMILY.yaml#I", scene I drawn from a family file
+// (world/scene_family.h). Throws MissingInputError or DataError naming file, line and key.
 Scene load_scene(const std::string& path);
+
+// "FAMILY.yaml#I" as the family file and I; nullopt for anything else (a scene file's path).
+struct FamilyScene {
+  std::string family_file;
+  int index = 0;
+};
+std::optional<FamilyScene> family_scene(const std::string& reference);
+// A config's scene value (a scene file or FAMILY.yaml#I), its file resolved against the config's
+// folder and required to exist, as ConfigNode::to_existing_file.
+std::string scene_reference(const ConfigNode& node);
 Scene read_scene(const ConfigNode& root);
 
 // Reads a `{eye: [x, y, z], target: [x, y, z]}` map.

@@ -64,6 +64,7 @@ void read_details(const MapReader& f, SceneFamily& s) {
     b.finish();
   }
   if (const auto node = f.find("rivets")) {
+    s.rivets = true;
     const MapReader r(*node);
     s.rivet_pitch = read_range(r, "pitch", metres, s.rivet_pitch);
     s.rivet_radius = read_range(r, "radius", metres, s.rivet_radius);
@@ -73,6 +74,7 @@ void read_details(const MapReader& f, SceneFamily& s) {
     r.finish();
   }
   if (const auto node = f.find("rust")) {
+    s.rust = true;
     const MapReader r(*node);
     s.rust_patches =
         read_range(r, "patches", NumberRule::whole_between(0, 10000, "patches"), s.rust_patches);
@@ -83,10 +85,10 @@ void read_details(const MapReader& f, SceneFamily& s) {
   }
 }
 
-void read_plates_and_base(const MapReader& f, SceneFamily& s) {
+void read_plates(const ConfigNode& node, SceneFamily& s) {
   const NumberRule metres = NumberRule::positive("metres");
-  const MapReader m(f.get("manhole_plates", "a map of the plates' count, places and holes"));
-  s.plates = read_range(m, "count", NumberRule::whole_between(1, 20, "plates"), s.plates);
+  const MapReader m(node);
+  s.plates = read_range(m, "count", NumberRule::whole_between(1, 20, "plates"), {1, 1});
   s.first_plate_x = required_range(m, "first_x", metres);
   s.plate_spacing = read_range(m, "spacing", metres, s.plate_spacing);
   s.plate_thickness =
@@ -100,8 +102,26 @@ void read_plates_and_base(const MapReader& f, SceneFamily& s) {
     o.finish();
   }
   m.finish();
-  const MapReader b(f.get("base", "a map with before_first_plate"));
-  s.base_before_plate = required_range(b, "before_first_plate", NumberRule::non_negative("metres"));
+}
+
+void read_plates_and_base(const MapReader& f, SceneFamily& s) {
+  const NumberRule metres = NumberRule::positive("metres");
+  const auto plates = f.find("manhole_plates");
+  if (plates) read_plates(*plates, s);
+  const ConfigNode base = f.get("base", "a map with before_first_plate or from_open_start");
+  const MapReader b(base);
+  const bool before = b.has("before_first_plate"), from_start = b.has("from_open_start");
+  if (before == from_start) {
+    base.fail_expected("exactly one of 'before_first_plate' and 'from_open_start'");
+  }
+  if (before && !plates) {
+    b.get("before_first_plate")
+        .fail("a family without 'manhole_plates' has no first plate: give 'from_open_start'");
+  }
+  s.base_rule =
+      before ? SceneFamily::BaseRule::kBeforeFirstPlate : SceneFamily::BaseRule::kFromOpenStart;
+  s.base_distance = required_range(b, before ? "before_first_plate" : "from_open_start",
+                                   NumberRule::non_negative("metres"));
   b.finish();
   if (const auto folded = f.find("folded_robot")) {
     const MapReader r(*folded);
@@ -131,13 +151,19 @@ SceneFamily read_scene_family(const ConfigNode& root) {
     node.fail("no tunnel of this family holds the robot folded (" + format_double(s.folded_width) +
               " m wide, " + format_double(s.folded_height) + " m tall): widen 'tunnel'");
   }
-  if (s.hole_width.lo + 0.1 >= s.width.hi || s.hole_height.lo + 0.1 >= s.height.hi) {
+  const bool has_plates = s.plates.hi > 0;
+  if (has_plates &&
+      (s.hole_width.lo + 0.1 >= s.width.hi || s.hole_height.lo + 0.1 >= s.height.hi)) {
     node.fail(
         "no hole of this family leaves 0.05 m of plate round it in any of its tunnels: "
         "narrow 'manhole_plates.hole_width' or 'hole_height', or widen 'tunnel'");
   }
-  if (s.first_plate_x.lo >= s.length.hi) {
+  if (has_plates && s.first_plate_x.lo >= s.length.hi) {
     node.fail("'manhole_plates.first_x' lies beyond every tunnel of this family");
+  }
+  if (s.base_rule == SceneFamily::BaseRule::kFromOpenStart &&
+      s.base_distance.lo + 0.3 > s.length.hi) {
+    node.fail("'base.from_open_start' lies beyond every tunnel of this family");
   }
   return s;
 }
@@ -212,18 +238,20 @@ Draw draw_girder(const SceneFamily& f, int index, Rng& rng, std::vector<std::str
   d.rust_max = std::max(d.rust_min, draw(rng, f.rust_max_radius));
   // Seeds a scene file holds exactly (integers a double keeps).
   d.wall_seed = rng.uniform_index(1000000000), d.rust_seed = rng.uniform_index(1000000000);
-  draw_until(
-      f, index, "each plate lies inside the tunnel", redrawn,
-      [&] {
-        d.plates.assign(static_cast<std::size_t>(draw_int(rng, f.plates)), {});
-        double x = draw(rng, f.first_plate_x);
-        for (Draw::Plate& p : d.plates) {
-          p.x = x;
-          p.thickness = draw(rng, f.plate_thickness);
-          x += draw(rng, f.plate_spacing);
-        }
-      },
-      [&] { return d.plates.back().x + d.plates.back().thickness / 2 + 0.1 < d.length; });
+  if (f.plates.hi > 0) {
+    draw_until(
+        f, index, "each plate lies inside the tunnel", redrawn,
+        [&] {
+          d.plates.assign(static_cast<std::size_t>(draw_int(rng, f.plates)), {});
+          double x = draw(rng, f.first_plate_x);
+          for (Draw::Plate& p : d.plates) {
+            p.x = x;
+            p.thickness = draw(rng, f.plate_thickness);
+            x += draw(rng, f.plate_spacing);
+          }
+        },
+        [&] { return d.plates.back().x + d.plates.back().thickness / 2 + 0.1 < d.length; });
+  }
   for (Draw::Plate& p : d.plates) {
     draw_until(
         f, index, "each hole leaves 0.05 m of plate round it", redrawn,
@@ -237,28 +265,53 @@ Draw draw_girder(const SceneFamily& f, int index, Rng& rng, std::vector<std::str
         });
   }
   // The footpad is 0.28 m across: clear of the plate's face and of the open start by 0.3 m.
-  const Draw::Plate& first = d.plates.front();
-  draw_until(
-      f, index, "the base stands on the floor, clear of every plate by 0.3 m", redrawn,
-      [&] { d.base_x = first.x - draw(rng, f.base_before_plate); },
-      [&] { return d.base_x >= 0.3 && first.x - first.thickness / 2 - d.base_x >= 0.3; });
+  if (f.base_rule == SceneFamily::BaseRule::kBeforeFirstPlate) {
+    const Draw::Plate& first = d.plates.front();
+    draw_until(
+        f, index, "the base stands on the floor, clear of every plate by 0.3 m", redrawn,
+        [&] { d.base_x = first.x - draw(rng, f.base_distance); },
+        [&] { return d.base_x >= 0.3 && first.x - first.thickness / 2 - d.base_x >= 0.3; });
+  } else {
+    draw_until(
+        f, index, "the base stands on the floor, 0.3 m inside the tunnel's ends", redrawn,
+        [&] { d.base_x = draw(rng, f.base_distance); },
+        [&] {
+          const bool clear = std::all_of(d.plates.begin(), d.plates.end(), [&](const auto& p) {
+            return std::abs(p.x - d.base_x) - p.thickness / 2 >= 0.3;
+          });
+          return clear && d.base_x >= 0.3 && d.base_x <= d.length - 0.3;
+        });
+  }
   return d;
 }
 
+}  // namespace
+
+std::string scene_name(const SceneFamily& family, int index) {
+  char digits[16];
+  std::snprintf(digits, sizeof digits, "%03d", index);
+  return family.name + "_" + digits;
+}
+
+namespace {
+
 std::string scene_yaml(const SceneFamily& f, int index, const Draw& d) {
-  char name[256];
-  std::snprintf(name, sizeof name, "%s_%03d", f.name.c_str(), index);
+  const std::string name = scene_name(f, index);
   YamlWriter out;
   out.comment("Scene " + std::to_string(index) + " of the family '" + f.name + "' (" + f.source +
               ", seed " + std::to_string(f.seed) + ")");
   out.begin_map().key("scene").begin_map();
-  out.key("name").value(std::string(name));
+  out.key("name").value(name);
   out.key("description").value("drawn from the family " + f.name);
   const double eye_z = std::min(0.75, 0.5 * d.height);
   out.key("default_view").begin_map();
-  out.key("eye").numbers({d.base_x, 0.0, eye_z}).key("target").numbers({d.plates[0].x, 0.0, eye_z});
+  // Looking down the tunnel from the base, at the first plate or the far end.
+  const double target_x = d.plates.empty() ? d.length : d.plates[0].x;
+  out.key("eye").numbers({d.base_x, 0.0, eye_z}).key("target").numbers({target_x, 0.0, eye_z});
   out.end_map();
-  out.key("bases").begin_list().begin_map().key("name").value("floor_before_manhole");
+  const bool before_plate = f.base_rule == SceneFamily::BaseRule::kBeforeFirstPlate;
+  out.key("bases").begin_list().begin_map().key("name").value(
+      std::string(before_plate ? "floor_before_manhole" : "floor_on_centre_line"));
   out.key("point").numbers({d.base_x, 0.0, 0.0}).key("normal").numbers({0.0, 0.0, 1.0});
   out.key("heading_deg").value(0.0).end_map().end_list();
   out.key("box_girder").begin_map();
@@ -269,19 +322,26 @@ std::string scene_yaml(const SceneFamily& f, int index, const Draw& d) {
   out.key("seed").value(static_cast<std::int64_t>(d.wall_seed)).end_map();
   out.key("l_beams").begin_map().key("leg").value(d.leg).key("thickness").value(d.leg_thickness);
   out.end_map();
-  out.key("rivets").begin_map().key("pitch").value(d.pitch).key("radius").value(d.radius);
-  out.key("head_height").value(d.head).key("l_beam_pitch").value(d.beam_pitch).end_map();
-  out.key("rust").begin_map().key("patches").value(d.rust_patches);
-  out.key("min_radius").value(d.rust_min).key("max_radius").value(d.rust_max);
-  out.key("cell").value(f.rust_cell).key("seed").value(static_cast<std::int64_t>(d.rust_seed));
-  out.end_map();
-  out.key("manhole_plates").begin_list();
-  for (const Draw::Plate& p : d.plates) {
-    out.begin_map().key("x").value(p.x).key("thickness").value(p.thickness);
-    out.key("hole_width").value(p.hole_width).key("hole_height").value(p.hole_height);
-    out.key("hole_offset").numbers({p.hole_y, p.hole_z}).end_map();
+  if (f.rivets) {
+    out.key("rivets").begin_map().key("pitch").value(d.pitch).key("radius").value(d.radius);
+    out.key("head_height").value(d.head).key("l_beam_pitch").value(d.beam_pitch).end_map();
   }
-  out.end_list().end_map();
+  if (f.rust) {
+    out.key("rust").begin_map().key("patches").value(d.rust_patches);
+    out.key("min_radius").value(d.rust_min).key("max_radius").value(d.rust_max);
+    out.key("cell").value(f.rust_cell).key("seed").value(static_cast<std::int64_t>(d.rust_seed));
+    out.end_map();
+  }
+  if (!d.plates.empty()) {
+    out.key("manhole_plates").begin_list();
+    for (const Draw::Plate& p : d.plates) {
+      out.begin_map().key("x").value(p.x).key("thickness").value(p.thickness);
+      out.key("hole_width").value(p.hole_width).key("hole_height").value(p.hole_height);
+      out.key("hole_offset").numbers({p.hole_y, p.hole_z}).end_map();
+    }
+    out.end_list();
+  }
+  out.end_map();
   out.end_map().end_map();
   return out.str();
 }

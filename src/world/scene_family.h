@@ -30,18 +30,24 @@ struct SceneFamily {
   Range width, height, length;  // inside, m
   Range plates_per_wall{1, 1}, max_tilt_deg, max_offset, lap{0.03, 0.03};
   Range l_beam_leg{0.10, 0.10}, l_beam_thickness{0.01, 0.01};
+  bool rivets = false;  // a family without `rivets:` draws girders without rivets
   Range rivet_pitch{0.08, 0.08}, rivet_radius{0.008, 0.008}, rivet_head_height{0.007, 0.007};
   Range l_beam_pitch;  // 0: no rivets along the L-beams
+  bool rust = false;   // and without `rust:`, girders without rust
   Range rust_patches, rust_min_radius{0.08, 0.08}, rust_max_radius{0.3, 0.3};
   double rust_cell = 0.05;
   // The manhole plates: how many, the first's distance from the open start, the spacing of the
   // rest, their thickness, and each one's hole (its size, and its centre's offset from the
-  // tunnel's centre line across and up).
-  Range plates{1, 1}, first_plate_x, plate_spacing{3, 3}, plate_thickness{0.012, 0.012};
+  // tunnel's centre line across and up). A family without `manhole_plates:` has none: a plain
+  // tunnel, as the paper's map (a).
+  Range plates{0, 0}, first_plate_x, plate_spacing{3, 3}, plate_thickness{0.012, 0.012};
   Range hole_width, hole_height, hole_offset_y, hole_offset_z;
-  // The base: on the floor's centre line, this far before the first plate, facing down the
-  // tunnel.
-  Range base_before_plate;
+  // The base, on the floor's centre line facing down the tunnel: this far before the first plate
+  // (`before_first_plate`, the base site floor_before_manhole), or this far from the open start
+  // (`from_open_start`, the base site floor_on_centre_line); a family gives one of the two.
+  enum class BaseRule { kBeforeFirstPlate, kFromOpenStart };
+  BaseRule base_rule = BaseRule::kBeforeFirstPlate;
+  Range base_distance;
   // The robot at its default pose, facing down the tunnel, must fit the cross-section:
   // robots/climber.yaml's stands 0.9 m tall (the top of shank_b's ellipsoid) and 0.28 m across
   // (its footpads), 0.3 m with a margin.
@@ -65,10 +71,14 @@ struct DrawnScene {
 //   "each plate lies inside the tunnel"           redraws the plates' count, first place, spacing
 //   "each hole leaves 0.05 m of plate round it"   redraws that plate's hole
 //   "the base stands on the floor, clear of every plate by 0.3 m"  redraws the base's distance
+//   "the base stands on the floor, 0.3 m inside the tunnel's ends"  redraws the base's distance
 // At most kMaxRedraws redraws per rule and scene; past them the family is refused.
 constexpr int kMaxRedraws = 200;
 
-// Scene `index` (>= 0) of the family, named <family>_<index>; throws DataError naming the family
+// The name of scene `index` of the family: <family>_<index>, the index in three digits or more.
+std::string scene_name(const SceneFamily& family, int index);
+
+// Scene `index` (>= 0) of the family, named by scene_name; throws DataError naming the family
 // file and the rule a draw kept breaking.
 DrawnScene draw_scene(const SceneFamily& family, int index);
 

@@ -233,6 +233,53 @@ TEST(Trial, TheWalkedCorridorPriorFreesTheTunnelUpToTheBase) {
   EXPECT_GT(with->counts()[1], 2 * without->counts()[1]);
 }
 
+// The walked path placed by the truth's tunnel and base is, on girder_b, the box its scenario
+// states by hand (the walk in: x 0 to 3.3 m, 0.5 m wide, 0.06-1.0 m above the floor), so a
+// family's scenario can state the same prior for scenes whose base moves.
+TEST(Trial, TheWalkedPathIsTheWalkInBoxPlacedByTheTunnelAndTheBase) {
+  const LoadedScenario plain = shipped("girder_b", 20);
+  ASSERT_EQ(plain.scenario.prior_free.boxes.size(), 1u);
+  const PriorFree::Box stated = plain.scenario.prior_free.boxes[0];
+  Scenario s = plain.scenario;
+  s.prior_free.boxes.clear();
+  s.prior_free.walked_path = {0.5, 0.06, 1.0, 0.3};
+  const LoadedScenario path = load_like(s, plain);
+  const robot::JointVector q = start_pose(plain, 0).q;
+  const exploration::TrialSetup t = trial_setup(path, "sfnn", 0, q, 1, 1);
+  ASSERT_EQ(t.free_boxes.size(), 1u);
+  EXPECT_TRUE(t.free_boxes[0].min().isApprox(stated.min, 1e-12)) << t.free_boxes[0].min();
+  EXPECT_TRUE(t.free_boxes[0].max().isApprox(stated.max, 1e-12)) << t.free_boxes[0].max();
+  PriorFree upside_down;
+  upside_down.walked_path = {0.5, 1.0, 0.5, 0.3};
+  EXPECT_EQ(params_problem(upside_down),
+            "walked_path.top: expected a height above 'bottom', got otherwise");
+}
+
+// A scenario's scene may be scene I of a family (FAMILY.yaml#I), its file found beside the
+// scenario as any file it names.
+TEST(Scenario, ItsSceneMayBeAFamilysDrawnScene) {
+  const std::string dir = test::fresh_temp_dir();
+  const std::string robot = test::source_path("robots/climber.urdf");
+  test::write_file(dir + "/f.yaml",
+                   test::read_file(test::source_path("families/girder_b_like.yaml")));
+  const auto write = [&](const std::string& scene) {
+    test::write_file(dir + "/s.yaml", "scenario:\n  name: x\n  scene: " + scene +
+                                          "\n  robot: " + robot +
+                                          "\n  starts: {protocol: listed, poses: [[0, 0, 0, 45, "
+                                          "50, 0, 0]]}\n");
+    return dir + "/s.yaml";
+  };
+  const Scenario s = load_scenario(write("f.yaml#4"));
+  EXPECT_EQ(s.scene_file, dir + "/f.yaml#4");
+  const LoadedScenario l = load_all(s);
+  EXPECT_EQ(l.scene.name, "girder_b_like_004");
+  EXPECT_EQ(l.scenario.base, "floor_before_manhole");
+  EXPECT_NE(test::error_of([&] {
+              load_scenario(write("g.yaml#4"));
+            }).find("key 'scenario.scene': scene family '" + dir + "/g.yaml' does not exist"),
+            std::string::npos);
+}
+
 TEST(Scenario, FilesAreReadStrictly) {
   const std::string dir = test::fresh_temp_dir();
   const std::string scene = test::source_path("scenes/lab_c.yaml");

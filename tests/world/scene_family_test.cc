@@ -62,8 +62,8 @@ TEST(SceneFamily, EveryDrawnValueLiesInItsRange) {
     EXPECT_GE(2 * first.semi_major, f.hole_height.lo - 1e-9);
     ASSERT_EQ(s.bases.size(), 1u);
     const double before = first.centre.x() - s.bases[0].point.x();
-    EXPECT_GE(before, f.base_before_plate.lo - 1e-9);
-    EXPECT_LE(before, f.base_before_plate.hi + 1e-9);
+    EXPECT_GE(before, f.base_distance.lo - 1e-9);
+    EXPECT_LE(before, f.base_distance.hi + 1e-9);
   }
   EXPECT_EQ(plate_counts, (std::set<std::size_t>{1, 2}));  // both counts in 12 draws
 }
@@ -93,7 +93,7 @@ TEST(SceneFamily, ADrawThatBreaksARuleIsRedrawnAndSaysWhich) {
 TEST(SceneFamily, AFamilyThatCannotKeepARuleIsRefusedWithIt) {
   // Every base within 0.3 m of the first plate: refused after the bound of redraws.
   SceneFamily close = shipped();
-  close.base_before_plate = {0.0, 0.1};
+  close.base_distance = {0.0, 0.1};
   EXPECT_NE(test::error_of([&] { draw_scene(close, 0); })
                 .find("redraws in a row break the rule 'the base stands on the floor, clear of "
                       "every plate by 0.3 m'"),
@@ -113,6 +113,66 @@ TEST(SceneFamily, AFamilyThatCannotKeepARuleIsRefusedWithIt) {
   EXPECT_NE(test::error_of([] {
               edited("  seed: 11\n", "  seed: 11\n  colour: red\n");
             }).find("unknown key 'family.colour'"),
+            std::string::npos);
+}
+
+// A family without manhole plates, rivets or rust (families/tunnel_a_like.yaml, like map (a)):
+// plain tunnels, the base on the floor's centre line at its drawn distance from the open start.
+TEST(SceneFamily, APlainTunnelFamilyDrawsNoPlatesRivetsOrRust) {
+  const SceneFamily f = load_scene_family(test::source_path("families/tunnel_a_like.yaml"));
+  EXPECT_EQ(f.base_rule, SceneFamily::BaseRule::kFromOpenStart);
+  for (int i = 0; i < 8; ++i) {
+    const DrawnScene d = draw_scene(f, i);
+    for (const char* part : {"rivets", "rust", "manhole_plates"}) {
+      EXPECT_EQ(d.yaml.find(part), std::string::npos) << part << "\n" << d.yaml;
+    }
+    ASSERT_TRUE(d.scene.truth.tunnel) << i;
+    EXPECT_TRUE(d.scene.truth.manholes.empty());
+    EXPECT_LT(d.scene.mesh.triangles.size(), 100u);  // walls and L-beams only
+    ASSERT_EQ(d.scene.bases.size(), 1u);
+    EXPECT_EQ(d.scene.bases[0].name, "floor_on_centre_line");
+    const double x = d.scene.bases[0].point.x();
+    EXPECT_GE(x, f.base_distance.lo);
+    EXPECT_LE(x, f.base_distance.hi);
+  }
+}
+
+TEST(SceneFamily, TheBaseRuleIsOneOfTwoAndNeedsWhatItNames) {
+  EXPECT_NE(test::error_of([] {
+              edited("    before_first_plate: [1.0, 3.0]",
+                     "    before_first_plate: [1.0, 3.0]\n    from_open_start: 2");
+            }).find("expected exactly one of 'before_first_plate' and 'from_open_start'"),
+            std::string::npos);
+  const std::string text = test::read_file(test::source_path("families/tunnel_a_like.yaml"));
+  const auto read = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    return test::error_of([&] { read_scene_family(ConfigNode::parse_string(t, "a.yaml")); });
+  };
+  EXPECT_NE(read("    from_open_start: [2.5, 6.0]", "    before_first_plate: 1")
+                .find("a family without 'manhole_plates' has no first plate"),
+            std::string::npos);
+  EXPECT_NE(read("    from_open_start: [2.5, 6.0]", "    from_open_start: 20")
+                .find("'base.from_open_start' lies beyond every tunnel of this family"),
+            std::string::npos);
+}
+
+// "FAMILY.yaml#I" names scene I of a family wherever a scene file is read.
+TEST(SceneFamily, ASceneReferenceLoadsTheDrawnScene) {
+  EXPECT_FALSE(family_scene("scenes/girder_b.yaml"));
+  EXPECT_FALSE(family_scene("a.yaml#"));
+  EXPECT_FALSE(family_scene("a.yaml#x1"));
+  EXPECT_FALSE(family_scene("#3"));
+  const auto ref = family_scene("dir/f.yaml#12");
+  ASSERT_TRUE(ref);
+  EXPECT_EQ(ref->family_file, "dir/f.yaml");
+  EXPECT_EQ(ref->index, 12);
+  const std::string file = test::source_path("families/girder_b_like.yaml");
+  const Scene loaded = load_scene(file + "#2");
+  const DrawnScene drawn = draw_scene(shipped(), 2);
+  EXPECT_EQ(loaded.name, "girder_b_like_002");
+  EXPECT_EQ(loaded.mesh.triangles.size(), drawn.scene.mesh.triangles.size());
+  EXPECT_NE(test::error_of([&] { load_scene(file + ".missing#2"); }).find("scene family"),
             std::string::npos);
 }
 
