@@ -7,6 +7,11 @@
 # not (another machine's floating point can move a depth image in its last bits, and a plane fit
 # with it) moves a success rate on 8 starts by 1/8 and a mean by up to (20 - its scans) / 8, at
 # most 2.4 scans. A real regression moves several trials and fails; one flipped trial does not.
+#
+# No bound here is on time: a test's wall time depends on the machine and on what else runs on it
+# (a step_ms bound of 3x the development machine's mean failed once under a concurrent build).
+# Speed is measured by bench/ (docs/PERFORMANCE.md); `step_ms` stays a metric for a user's own
+# thresholds (configs/thresholds_full.yaml bounds the reference run's).
 thresholds:
   - name: the robot never touches the steel or itself (ground-truth audit)
     metric: collisions
@@ -45,8 +50,3 @@ thresholds:
     map: tunnel_a
     strategy: sampled_nbv
     min: 0.62           # 6 of 8 here (14 of 20 on all); less one trial
-  - name: a step's budget (every stage, one thread per trial)
-    metric: step_ms
-    max: 300            # 80 ms mean in the full run on the 2-core development machine (two
-                        # trials at once); 3x for slower CI machines, still under the paper's
-                        # 400-600 ms for SFNN's choice alone
