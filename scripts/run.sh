@@ -5,6 +5,8 @@
 #   2. the fidelity study (configs/fidelity.yaml): the difficulty curve and the factor table;
 #   3. the calibration of the start protocol's k (configs/calibration.yaml), which checks that its
 #      rule still gives the scenario files' k;
+#   3b. generalisation (configs/generalisation.yaml): every strategy on 30 drawn girders like
+#      map a and 30 like map b (families/*.yaml), pooled over the scenes;
 #   4. the SFNN ablations (configs/ablation_dq.yaml, configs/ablation_objective.yaml);
 #   5. a strategy written in Python beside the paper's four (configs/python_example.yaml,
 #      examples/frontier_sfnn.py).
@@ -106,6 +108,11 @@ if [[ "$got" != "$want" ]]; then
   exit 1
 fi
 page calibration
+
+announce "generalisation: every strategy on 60 drawn girders (900 trials)" 12
+run_config generalisation
+report generalisation
+page generalisation
 
 for run in ablation_dq ablation_objective; do
   announce "the SFNN ablation $run" 3

@@ -125,13 +125,18 @@ def report(trials, focus):
     lines.append("| map | start | q_start (deg) | scans | ended | in view at scans | planes (max) | "
                  "scans with no plane | roll-only moves | camera travel, m |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    # A family map's trials say which of its scenes they ran on (trials.csv's `scene`).
+    scenes = collections.defaultdict(set)
+    for t in trials:
+        scenes[t.record["map"]].add(t.record.get("scene", "0"))
     for t in trials:
         r = t.record
         if r["strategy"] != focus or t.found:
             continue
         seen = sorted(set(t.tunnel_seen + t.manhole_seen))
+        where = r["map"] + (f" (scene {r['scene']})" if len(scenes[r["map"]]) > 1 else "")
         lines.append(
-            f"| {r['map']} | {r['start']} | {r['q_start_deg'].replace(';', ', ')} | {r['scans']} | "
+            f"| {where} | {r['start']} | {r['q_start_deg'].replace(';', ', ')} | {r['scans']} | "
             f"{r['end']} | {', '.join(str(k + 1) for k in seen) or 'never'} | {t.max_planes} | "
             f"{t.planeless} | {t.roll_only}/{len(t.travel)} | {sum(t.travel):.2f} |")
     lines.append("")

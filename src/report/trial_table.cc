@@ -141,6 +141,7 @@ std::string trial_table_html(const std::string& run_dir, const std::vector<Trial
   std::ostringstream html;
   // data-type: how the page's script compares a column's cells.
   const std::vector<std::pair<const char*, const char*>> columns = {{"map", "text"},
+                                                                    {"scene", "number"},
                                                                     {"strategy", "text"},
                                                                     {"start", "number"},
                                                                     {"scans", "number"},
@@ -167,6 +168,7 @@ std::string trial_table_html(const std::string& run_dir, const std::vector<Trial
     const std::string film = trial_filmstrip(run_dir, r);
     const std::vector<std::string> cells = {
         r.map,
+        std::to_string(r.scene),
         r.variant,
         std::to_string(r.start),
         std::to_string(r.scans_table2),

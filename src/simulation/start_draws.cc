@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -149,7 +150,20 @@ SetupChecks& checks_for(const LoadedScenario& loaded, StartCache* cache,
   }
   StartCache::Impl& impl = StartCacheAccess::of(*cache);
   std::lock_guard<std::mutex> lock(impl.mutex);
-  auto& entry = impl.checks[{std::this_thread::get_id(), &loaded}];
+  const auto key = std::make_pair(std::this_thread::get_id(), &loaded);
+  if (!impl.checks.count(key)) {
+    // A thread keeps the checks of its last few scenes (a family map has many, drawn scene by
+    // scene), so that memory does not grow with them; none is in use between two calls.
+    constexpr int kChecksKept = 4;
+    int mine = 0;
+    for (const auto& [k, checks] : impl.checks) mine += k.first == key.first;
+    if (mine >= kChecksKept) {
+      for (auto it = impl.checks.begin(); it != impl.checks.end();) {
+        it = it->first.first == key.first ? impl.checks.erase(it) : std::next(it);
+      }
+    }
+  }
+  auto& entry = impl.checks[key];
   if (!entry) entry = std::make_unique<SetupChecks>(loaded);
   entry->new_start();
   return *entry;

@@ -38,21 +38,24 @@ std::string join_degrees(const std::vector<double>& q) {
   return text;
 }
 
-constexpr std::size_t kFields = 19;
+constexpr std::size_t kFields = 20;
+// trials.csv before a map could hold several scenes: no `scene` column (every scene 0).
+constexpr std::size_t kFieldsWithoutScene = 19;
 
 }  // namespace
 
 std::string TrialRecord::csv_header() {
-  return "map,paper_map,strategy,registered_strategy,start,seed,c_max,scans,scans_table2,found,end,"
+  return "map,scene,paper_map,strategy,registered_strategy,start,seed,c_max,scans,scans_table2,"
+         "found,end,"
          "false_detections,collisions,min_distance_m,q_start_deg,protocol,steps,source_q_deg,"
          "difficulty";
 }
 
 std::string TrialRecord::csv_row() const {
   std::ostringstream row;
-  row << map << ',' << paper_map << ',' << variant << ',' << strategy << ',' << start << ',' << seed
-      << ',' << c_max << ',' << scans << ',' << scans_table2 << ',' << found << ','
-      << to_string(end) << ',' << false_detections << ',' << collisions << ','
+  row << map << ',' << scene << ',' << paper_map << ',' << variant << ',' << strategy << ','
+      << start << ',' << seed << ',' << c_max << ',' << scans << ',' << scans_table2 << ',' << found
+      << ',' << to_string(end) << ',' << false_detections << ',' << collisions << ','
       << (std::isfinite(min_distance) ? format_significant(min_distance) : "") << ','
       << join_degrees(q_start_deg) << ',' << protocol << ',' << steps << ','
       << join_degrees(source_deg) << ',' << difficulty;
@@ -60,7 +63,8 @@ std::string TrialRecord::csv_row() const {
 }
 
 TrialRecord TrialRecord::from_csv_row(const std::string& row, const std::string& where) {
-  const std::vector<std::string> c = split(row, ',');
+  std::vector<std::string> c = split(row, ',');
+  if (c.size() == kFieldsWithoutScene) c.insert(c.begin() + 1, "0");
   if (c.size() != kFields) {
     throw DataError(where + ": expected " + std::to_string(kFields) + " fields, got " +
                     std::to_string(c.size()));
@@ -68,33 +72,34 @@ TrialRecord TrialRecord::from_csv_row(const std::string& row, const std::string&
   try {
     TrialRecord r;
     r.map = c[0];
-    r.paper_map = c[1];
-    r.variant = c[2];
-    r.strategy = c[3];
-    r.start = std::stoi(c[4]);
-    r.seed = std::stoull(c[5]);
-    r.c_max = std::stoi(c[6]);
-    r.scans = std::stoi(c[7]);
-    r.scans_table2 = std::stoi(c[8]);
-    r.found = c[9];
-    const auto end = value_of(exploration::trial_ends(), c[10]);
+    r.scene = std::stoi(c[1]);
+    r.paper_map = c[2];
+    r.variant = c[3];
+    r.strategy = c[4];
+    r.start = std::stoi(c[5]);
+    r.seed = std::stoull(c[6]);
+    r.c_max = std::stoi(c[7]);
+    r.scans = std::stoi(c[8]);
+    r.scans_table2 = std::stoi(c[9]);
+    r.found = c[10];
+    const auto end = value_of(exploration::trial_ends(), c[11]);
     if (!end) {
       throw DataError(where + ": field 'end': expected one of " +
-                      joined_names(exploration::trial_ends()) + ", got '" + c[10] + "'");
+                      joined_names(exploration::trial_ends()) + ", got '" + c[11] + "'");
     }
     r.end = *end;
-    r.false_detections = std::stoi(c[11]);
-    r.collisions = std::stoi(c[12]);
-    r.min_distance = c[13].empty() ? std::numeric_limits<double>::infinity() : std::stod(c[13]);
-    for (const std::string& d : split(c[14], ';')) {
+    r.false_detections = std::stoi(c[12]);
+    r.collisions = std::stoi(c[13]);
+    r.min_distance = c[14].empty() ? std::numeric_limits<double>::infinity() : std::stod(c[14]);
+    for (const std::string& d : split(c[15], ';')) {
       if (!d.empty()) r.q_start_deg.push_back(std::stod(d));
     }
-    r.protocol = c[15];
-    r.steps = std::stoi(c[16]);
-    for (const std::string& d : split(c[17], ';')) {
+    r.protocol = c[16];
+    r.steps = std::stoi(c[17]);
+    for (const std::string& d : split(c[18], ';')) {
       if (!d.empty()) r.source_deg.push_back(std::stod(d));
     }
-    r.difficulty = c[18];
+    r.difficulty = c[19];
     return r;
   } catch (const std::logic_error&) {
     throw DataError(where + ": a field that is not a number where one is expected");
@@ -111,10 +116,12 @@ std::vector<RunMap> run_maps(const RunConfig& config) {
   for (const MapEntry& entry : config.maps) {
     RunMap m;
     m.entry = &entry;
-    m.scenario = map_scenario(entry);
+    m.scenario = scene_scenario(map_scenario(entry), entry, 0);
     m.label = map_label(entry, m.scenario);
     const int all = m.scenario.start_count();
-    m.starts = entry.starts > 0 ? std::min(all, entry.starts) : all;
+    m.scenes = entry.family_file.empty() ? 1 : entry.scenes;
+    m.starts_per_scene = entry.starts > 0 ? std::min(all, entry.starts) : all;
+    m.starts = m.scenes * m.starts_per_scene;
     maps.push_back(std::move(m));
   }
   std::set<std::string> labels;
@@ -209,13 +216,14 @@ std::vector<double> successes(const std::vector<const TrialRecord*>& rows) {
 }
 
 TrialRecord record_of(const TrialRun& run, const RunMap& map, const std::string& variant,
-                      const LoadedScenario& loaded, const StartPose& start) {
+                      const LoadedScenario& loaded, int start_index, const StartPose& start) {
   TrialRecord r;
   r.map = map.label;
+  r.scene = map.scene_of(start_index);
   r.paper_map = map.entry->paper_map;
   r.variant = variant;
   r.strategy = run.strategy;
-  r.start = run.start;
+  r.start = start_index;
   r.seed = run.seed;
   r.c_max = loaded.scenario.c_max;
   r.scans = run.result.scans;

@@ -19,6 +19,7 @@ namespace sfnn::experiment {
 // One row of trials.csv.
 struct TrialRecord {
   std::string map;        // the map's label in the run (the scenario's name unless relabelled)
+  int scene = 0;          // the scene's index in its map: a family's 0 .. scenes - 1, else 0
   std::string paper_map;  // a-d, or ""
   std::string variant;
   std::string strategy;
@@ -51,20 +52,28 @@ struct TrialRecord {
 std::string trial_dir(const std::string& root, const std::string& map, const std::string& variant,
                       int start);
 
-// The maps of a run with their scenarios (their `set:` applied), labels and start counts.
+// The maps of a run with their scenarios (their `set:` applied), labels and start counts. A
+// family map's starts are numbered over its scenes: start s is start s % starts_per_scene of
+// scene s / starts_per_scene.
 struct RunMap {
   const MapEntry* entry = nullptr;
-  Scenario scenario;
+  Scenario scenario;  // scene 0's
   std::string label;
-  int starts = 0;
+  int scenes = 1;
+  int starts_per_scene = 0;
+  int starts = 0;  // of every scene: scenes * starts_per_scene
+
+  int scene_of(int start) const { return start / starts_per_scene; }
+  int start_in_scene(int start) const { return start % starts_per_scene; }
 };
 // Throws DataError when two maps share a label, or a variant or the factors name a map the run
 // has not.
 std::vector<RunMap> run_maps(const RunConfig& config);
 
-// The record of a finished trial of `variant` on `map` from `start`.
+// The record of a finished trial of `variant` on `map` from its start `start_index` (over the
+// map's scenes), whose pose is `start`.
 TrialRecord record_of(const TrialRun& run, const RunMap& map, const std::string& variant,
-                      const LoadedScenario& loaded, const StartPose& start);
+                      const LoadedScenario& loaded, int start_index, const StartPose& start);
 
 // The records of the finished trials of a run folder, in the canonical order.
 std::vector<TrialRecord> read_trial_records(const RunConfig& config, const std::string& dir);

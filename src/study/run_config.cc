@@ -8,6 +8,7 @@
 #include "core/files.h"
 #include "exploration/strategy.h"
 #include "study/records.h"
+#include "world/scene_family.h"
 
 namespace sfnn::experiment {
 
@@ -40,6 +41,15 @@ MapEntry read_map_entry(const ConfigNode& node) {
   const MapReader m(node);
   MapEntry e;
   e.scenario_file = m.file("scenario", "scenario");
+  e.family_file = m.file_or("family", "scene family");
+  e.scenes = m.int_value_or("scenes", NumberRule::whole_between(1, 100000, "scenes"), 0);
+  if (!e.family_file.empty() && e.scenes == 0) {
+    node.fail("a family map gives 'scenes: N', the number of its scenes to draw and run");
+  }
+  if (e.family_file.empty() && e.scenes > 0) {
+    m.get("scenes").fail("'scenes' counts a family's scenes: give the family file in 'family:'");
+  }
+  if (!e.family_file.empty()) world::load_scene_family(e.family_file);  // its errors now
   e.label = m.string_or("label", "");
   e.paper_map = m.string_or("paper", "");
   e.starts = m.int_value_or("starts", NumberRule::non_negative_integer("starts"), 0);
@@ -292,8 +302,16 @@ Scenario variant_scenario(const MapEntry& map, const Variant& variant) {
   return load_scenario(map.scenario_file, overrides);
 }
 
+Scenario scene_scenario(Scenario scenario, const MapEntry& map, int scene) {
+  if (map.family_file.empty()) return scenario;
+  scenario.scene_file = map.family_file + "#" + std::to_string(scene);
+  scenario.name = world::scene_name(world::load_scene_family(map.family_file), scene);
+  return scenario;
+}
+
 std::string map_label(const MapEntry& map, const Scenario& scenario) {
-  return map.label.empty() ? scenario.name : map.label;
+  if (!map.label.empty()) return map.label;
+  return map.family_file.empty() ? scenario.name : world::load_scene_family(map.family_file).name;
 }
 
 }  // namespace sfnn::experiment

@@ -22,11 +22,17 @@ namespace sfnn::experiment {
 
 struct MapEntry {
   std::string scenario_file;
+  // A family map (`family:` with `scenes:`): scenes 0 .. scenes - 1 drawn from the family file
+  // (FAMILY.yaml#I), each run under the scenario with its scene replaced, `starts` starts on each;
+  // "" and 0 for a map of the scenario's own scene.
+  std::string family_file;
+  int scenes = 0;
   // The map's name in the run (its folders, starts file and table columns); "" for the
   // scenario's own name. Two entries of one scenario (two start protocols) need labels.
   std::string label;
   std::string paper_map;  // the paper's map letter (a-d), "" when the paper has none
-  int starts = 0;         // the first this many start poses; 0: all of the scenario's
+  int starts = 0;         // the first this many start poses (of each scene); 0: all of the
+                          // scenario's
   std::string table;      // the name of the Table II it is a column of in table2.md ("": one
                           // table of every map without a name)
   std::vector<ConfigOverride> overrides;  // scenario keys changed for this map (`set:`)
@@ -98,7 +104,11 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text);
 Scenario map_scenario(const MapEntry& map);
 Scenario variant_scenario(const MapEntry& map, const Variant& variant);
 
-// The map's label: its own, or the scenario's name.
+// The scenario of scene `scene` of a family map: `scenario` with its scene replaced by the
+// family's scene (and named for it); `scenario` itself for a map of one scene.
+Scenario scene_scenario(Scenario scenario, const MapEntry& map, int scene);
+
+// The map's label: its own, or the family's name, or the scenario's name.
 std::string map_label(const MapEntry& map, const Scenario& scenario);
 
 }  // namespace sfnn::experiment

@@ -57,8 +57,10 @@ std::vector<std::vector<StartPose>> start_poses(const RunScenarios& scenarios,
   parallel_for(static_cast<int>(todo.size()), threads, [&](int i, int) {
     const auto [m, k] = todo[static_cast<std::size_t>(i)];
     progress.started();
-    StartPose start = start_pose(scenarios.base(m), k, &cache);
-    measure_difficulty(scenarios.base(m), start, &cache);
+    // A family map's start k is start k % n of its scene (each scene's starts its own).
+    const LoadedScenario& scene = scenarios.base_of_start(m, k);
+    StartPose start = start_pose(scene, scenarios.map(m).start_in_scene(k), &cache);
+    measure_difficulty(scene, start, &cache);
     const std::string difficulty = start.difficulty_text();
     starts[m][static_cast<std::size_t>(k)] = std::move(start);
     progress.finished("start", scenarios.map(m).label + " start " + std::to_string(k) +

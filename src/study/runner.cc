@@ -28,7 +28,7 @@ namespace {
 struct TrialTask {
   int index = 0;  // in the run's canonical order: map, start, variant
   int map = 0;
-  int start = 0;
+  int start = 0;  // over the map's scenes
   int variant = 0;
 };
 
@@ -66,7 +66,7 @@ std::vector<TrialTask> shard_tasks(const RunConfig& config, const RunOptions& op
   for (std::size_t m = 0; m < scenarios.size(); ++m) {
     for (int k = 0; k < scenarios.starts(m); ++k) {
       for (std::size_t v = 0; v < config.variants.size(); ++v) {
-        if (!scenarios.arm(m, v)) continue;
+        if (!scenarios.arm(m, scenarios.map(m).scene_of(k), v)) continue;
         if (index++ % options.shards != options.shard) continue;
         ++*in_shard;
         const std::string folder =
@@ -107,8 +107,14 @@ class TrialScheduler {
   TrialRecord run(const TrialTask& task, int worker) {
     const std::size_t m = static_cast<std::size_t>(task.map);
     const Variant& variant = config_.variants[static_cast<std::size_t>(task.variant)];
-    const LoadedScenario& loaded = *scenarios_.arm(m, static_cast<std::size_t>(task.variant));
-    auto& workspace = workspaces_[static_cast<std::size_t>(worker)][workspace_key(loaded)];
+    const RunMap& map = scenarios_.map(m);
+    const LoadedScenario& loaded = *arm_of(task);
+    auto& workspaces = workspaces_[static_cast<std::size_t>(worker)];
+    // A family map's scenes each need their own: a thread keeps its last few (a run's tasks come
+    // map by map and scene by scene), so that memory does not grow with the scenes.
+    const std::string key = workspace_key(loaded);
+    if (!workspaces.count(key) && workspaces.size() >= kWorkspacesKept) workspaces.clear();
+    auto& workspace = workspaces[key];
     if (!workspace) workspace = std::make_unique<TrialWorkspace>(loaded, 1);
     const std::string folder = trial_dir(dir_, scenarios_.map(m).label, variant.name, task.start);
     TrialRunOptions options;
@@ -121,8 +127,9 @@ class TrialScheduler {
     SharedStartScan& start_scan = start_scans_.at(start_key(task));
     options.start_share = start_scan.share.get();
     const StartPose& start = starts_[m][static_cast<std::size_t>(task.start)];
-    const TrialRun run =
-        run_trial(loaded, *workspace, variant.strategy, task.start, start.q, config_.seed, options);
+    // Its draws keyed by the start's index in its scene, as the start's own were.
+    const TrialRun run = run_trial(loaded, *workspace, variant.strategy,
+                                   map.start_in_scene(task.start), start.q, config_.seed, options);
     {
       const std::lock_guard<std::mutex> lock(start_scans_mutex_);
       if (--start_scan.trials_left == 0) start_scan.share.reset();
@@ -132,7 +139,7 @@ class TrialScheduler {
       log_warning(scenarios_.map(m).label + " " + variant.name + " start " +
                   std::to_string(task.start) + ": the strategy failed: " + run.result.failure);
     }
-    TrialRecord record = record_of(run, scenarios_.map(m), variant.name, loaded, start);
+    TrialRecord record = record_of(run, map, variant.name, loaded, task.start, start);
     write_text_file(folder + "/record.csv",
                     TrialRecord::csv_header() + "\n" + record.csv_row() + "\n");
     return record;
@@ -145,10 +152,15 @@ class TrialScheduler {
     std::unique_ptr<StartShare> share = std::make_unique<StartShare>();
     int trials_left = 0;
   };
-  std::pair<const LoadedScenario*, int> start_key(const TrialTask& t) const {
-    return {scenarios_.arm(static_cast<std::size_t>(t.map), static_cast<std::size_t>(t.variant)),
-            t.start};
+  const LoadedScenario* arm_of(const TrialTask& t) const {
+    const auto m = static_cast<std::size_t>(t.map);
+    return scenarios_.arm(m, scenarios_.map(m).scene_of(t.start),
+                          static_cast<std::size_t>(t.variant));
   }
+  std::pair<const LoadedScenario*, int> start_key(const TrialTask& t) const {
+    return {arm_of(t), t.start};
+  }
+  static constexpr std::size_t kWorkspacesKept = 4;
 
   const RunConfig& config_;
   const RunScenarios& scenarios_;

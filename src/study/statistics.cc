@@ -111,6 +111,63 @@ Interval bootstrap_mean_interval(const std::vector<double>& values, double level
           quantile_of_sorted(means, (1.0 + level) / 2.0)};
 }
 
+Interval two_level_bootstrap_mean_interval(const std::vector<std::vector<double>>& clusters,
+                                           double level, int resamples, std::uint64_t seed) {
+  std::vector<const std::vector<double>*> kept;
+  for (const auto& c : clusters) {
+    if (!c.empty()) kept.push_back(&c);
+  }
+  if (kept.size() == 1) return bootstrap_mean_interval(*kept.front(), level, resamples, seed);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (kept.empty() || resamples < 1) return {nan, nan};
+  Rng rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  for (double& mean : means) {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      const std::vector<double>& cluster = *kept[rng.uniform_index(kept.size())];
+      for (std::size_t j = 0; j < cluster.size(); ++j) {
+        sum += cluster[rng.uniform_index(cluster.size())];
+      }
+      count += cluster.size();
+    }
+    mean = sum / static_cast<double>(count);
+  }
+  std::sort(means.begin(), means.end());
+  return {quantile_of_sorted(means, (1.0 - level) / 2.0),
+          quantile_of_sorted(means, (1.0 + level) / 2.0)};
+}
+
+double between_cluster_share(const std::vector<std::vector<double>>& clusters) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  double total = 0.0, sum_sq_sizes = 0.0;
+  std::size_t n = 0, k = 0;
+  for (const auto& c : clusters) {
+    if (c.empty()) continue;
+    ++k;
+    n += c.size();
+    sum_sq_sizes += static_cast<double>(c.size() * c.size());
+    for (const double v : c) total += v;
+  }
+  if (k < 2 || n <= k) return nan;
+  const double grand = total / static_cast<double>(n);
+  double between = 0.0, within = 0.0;
+  for (const auto& c : clusters) {
+    if (c.empty()) continue;
+    const double m = mean_of(c);
+    between += static_cast<double>(c.size()) * (m - grand) * (m - grand);
+    for (const double v : c) within += (v - m) * (v - m);
+  }
+  const double ms_between = between / static_cast<double>(k - 1);
+  const double ms_within = within / static_cast<double>(n - k);
+  const double n0 =
+      (static_cast<double>(n) - sum_sq_sizes / static_cast<double>(n)) / static_cast<double>(k - 1);
+  const double var_between = std::max(0.0, (ms_between - ms_within) / n0);
+  const double var_total = var_between + ms_within;
+  return var_total > 0.0 ? var_between / var_total : nan;
+}
+
 std::vector<double> isotonic_fit(const std::vector<double>& values,
                                  const std::vector<double>& weights) {
   if (values.size() != weights.size()) throw std::invalid_argument("isotonic_fit: sizes differ");

@@ -56,6 +56,20 @@ struct Interval {
 Interval bootstrap_mean_interval(const std::vector<double>& values, double level, int resamples,
                                  std::uint64_t seed);
 
+// The same for values grouped in clusters (a family's scenes, each with its starts), resampled at
+// both levels: each resample draws as many clusters as there are, with replacement, then within
+// each drawn cluster as many of its values, with replacement, and takes the mean of every value
+// drawn. The interval so covers both the spread between scenes and that between starts. One
+// cluster: bootstrap_mean_interval, draw for draw. NaN for no values; empty clusters are dropped.
+Interval two_level_bootstrap_mean_interval(const std::vector<std::vector<double>>& clusters,
+                                           double level, int resamples, std::uint64_t seed);
+
+// The share of the variance of values that lies between clusters: the random-intercept model
+// y = mu + scene + start, its two variance components estimated by one-way ANOVA (the method of
+// moments, with n0 for clusters of unequal size); the between-cluster component is clipped at 0.
+// NaN for fewer than two clusters, no value left within them, or no variance at all.
+double between_cluster_share(const std::vector<std::vector<double>>& clusters);
+
 // The non-decreasing sequence nearest to `values` in weighted least squares (isotonic regression
 // by pool-adjacent-violators): where a value falls below the one before, the two are pooled
 // into their weighted mean, until none does. Weights must be positive.

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "core/random.h"
 #include "study/statistics.h"
 
 namespace sfnn::experiment {
@@ -49,12 +51,40 @@ std::string mean_sd(double mean, double sd) {
   return text;
 }
 
+// A map's trials of one variant, grouped by scene: the intervals of the mean scans and of the
+// success rate by a two-level bootstrap (scenes, then starts; one scene: over the starts), and the
+// share of the scans' variance between scenes.
+struct Pooled {
+  int scenes = 0;
+  Interval mean, success;
+  double scene_share = 0.0;
+};
+Pooled pooled(const RunConfig& config, const std::vector<const TrialRecord*>& rows,
+              const std::string& map, const std::string& variant) {
+  std::map<int, std::vector<const TrialRecord*>> by_scene;
+  for (const TrialRecord* r : rows) by_scene[r->scene].push_back(r);
+  std::vector<std::vector<double>> scans, found;
+  for (const auto& [scene, mine] : by_scene) {
+    scans.push_back(table2_scans(mine));
+    found.push_back(successes(mine));
+  }
+  const std::uint64_t seed = derive_seed(config.seed, {"bootstrap", map, variant});
+  Pooled p;
+  p.scenes = static_cast<int>(by_scene.size());
+  p.success = two_level_bootstrap_mean_interval(found, kIntervalLevel, kBootstrapResamples, seed);
+  p.mean =
+      two_level_bootstrap_mean_interval(scans, kIntervalLevel, kBootstrapResamples, mix64(seed));
+  p.scene_share = between_cluster_share(scans);
+  return p;
+}
+
 }  // namespace
 
 std::string summary_csv(const RunConfig& config, const std::vector<TrialRecord>& records) {
   std::ostringstream csv;
   csv << "map,paper_map,strategy,n,mean,sd,median,q1,q3,iqr,found,success_rate,censored_c_max,"
-         "no_candidate,collisions,false_detections\n";
+         "no_candidate,collisions,false_detections,scenes,mean_lo,mean_hi,success_lo,success_hi,"
+         "scene_share\n";
   for (const std::string& map : map_names(records)) {
     for (const Variant& v : config.variants) {
       const auto rows = select(records, map, v.name);
@@ -76,8 +106,11 @@ std::string summary_csv(const RunConfig& config, const std::vector<TrialRecord>&
           << format_significant(s.q3) << ',' << format_significant(s.q3 - s.q1) << ',' << found
           << ','
           << format_significant(static_cast<double>(found) / static_cast<double>(rows.size()))
-          << ',' << censored << ',' << stuck << ',' << collisions << ',' << false_detections
-          << '\n';
+          << ',' << censored << ',' << stuck << ',' << collisions << ',' << false_detections;
+      const Pooled p = pooled(config, rows, map, v.name);
+      csv << ',' << p.scenes << ',' << format_significant(p.mean.lo) << ','
+          << format_significant(p.mean.hi) << ',' << format_significant(p.success.lo) << ','
+          << format_significant(p.success.hi) << ',' << format_significant(p.scene_share) << '\n';
     }
   }
   return csv.str();
@@ -145,6 +178,61 @@ std::string wilcoxon_cell(const std::vector<TrialRecord>& records, const std::st
   return signed_rank_text(x, y);
 }
 
+int scene_count(const std::vector<TrialRecord>& records, const std::string& map) {
+  std::set<int> scenes;
+  for (const TrialRecord& r : records) {
+    if (r.map == map) scenes.insert(r.scene);
+  }
+  return static_cast<int>(scenes.size());
+}
+
+// For the maps of several scenes (a family's): each strategy's pooled mean and success with their
+// two-level intervals, and the share of the variance between scenes.
+void pooled_table(std::ostringstream& md, const RunConfig& config,
+                  const std::vector<TrialRecord>& records, const std::vector<std::string>& maps,
+                  const std::vector<std::string>& columns) {
+  std::vector<std::string> pooled_maps, pooled_columns;
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    if (scene_count(records, maps[i]) > 1) {
+      pooled_maps.push_back(maps[i]);
+      pooled_columns.push_back(columns[i]);
+    }
+  }
+  if (pooled_maps.empty()) return;
+  md << "\nPooled over the scenes of each map drawn from a family: the mean scans and the "
+        "success rate with their "
+     << static_cast<int>(kIntervalLevel * 100)
+     << " % intervals by a two-level bootstrap (the scenes drawn with replacement, then each "
+        "drawn scene's starts with replacement, "
+     << kBootstrapResamples
+     << " resamples), and the scene share: the share of the scans' variance that lies between "
+        "scenes rather than between the starts of one scene (a random-intercept model, its "
+        "variance components by one-way ANOVA):\n\n";
+  table_head(md, "strategy", pooled_columns);
+  for (const Variant& v : config.variants) {
+    const bool any_run =
+        std::any_of(pooled_maps.begin(), pooled_maps.end(),
+                    [&](const std::string& m) { return !select(records, m, v.name).empty(); });
+    if (!any_run) continue;
+    md << "| " << v.name << " |";
+    for (const std::string& m : pooled_maps) {
+      const auto rows = select(records, m, v.name);
+      if (rows.empty()) {
+        md << " - |";
+        continue;
+      }
+      const Pooled p = pooled(config, rows, m, v.name);
+      const double rate = mean_of(successes(rows));
+      md << ' ' << format_fixed(mean_of(table2_scans(rows)), 1) << " ["
+         << format_fixed(p.mean.lo, 1) << ", " << format_fixed(p.mean.hi, 1) << "], success "
+         << format_fixed(rate, 2) << " [" << format_fixed(p.success.lo, 2) << ", "
+         << format_fixed(p.success.hi, 2) << "], scene share "
+         << (std::isnan(p.scene_share) ? "-" : format_fixed(p.scene_share, 2)) << " |";
+    }
+    md << '\n';
+  }
+}
+
 // One Table II over `maps`: ours beside the paper's, then the paired tests.
 void one_table(std::ostringstream& md, const RunConfig& config,
                const std::vector<TrialRecord>& records, const std::vector<std::string>& maps) {
@@ -152,7 +240,9 @@ void one_table(std::ostringstream& md, const RunConfig& config,
   std::vector<std::string> columns;
   for (const std::string& m : maps) {
     const std::string letter = paper_letter(records, m);
-    columns.push_back((letter.empty() ? "" : letter + ": ") + m);
+    const int scenes = scene_count(records, m);
+    columns.push_back((letter.empty() ? "" : letter + ": ") + m +
+                      (scenes > 1 ? " (" + std::to_string(scenes) + " scenes)" : ""));
   }
   table_head(md, "strategy", columns);
   std::vector<const Variant*> shown;
@@ -192,6 +282,7 @@ void one_table(std::ostringstream& md, const RunConfig& config,
     }
     md << '\n';
   }
+  pooled_table(md, config, records, maps, columns);
 }
 
 // The maps of each table, in the order of the config's tables (the maps of no named table

@@ -25,8 +25,13 @@ TEST(ValidateCli, ShippedConfigsAreValid) {
 TEST(ValidateCli, ShippedExperimentsAndThresholdsAreValid) {
   std::string files;
   for (const char* f : {"table2", "table2_ci", "ablation_dq", "ablation_objective", "thresholds",
-                        "thresholds_full", "fidelity", "calibration"}) {
+                        "thresholds_full", "fidelity", "calibration", "generalisation"}) {
     files += " " + source_path("configs/" + std::string(f) + ".yaml");
+  }
+  for (const char* f :
+       {"families/girder_b_like.yaml", "families/tunnel_a_like.yaml",
+        "configs/scenarios/girder_b_like.yaml", "configs/scenarios/tunnel_a_like.yaml"}) {
+    files += " " + source_path(f);
   }
   const auto r = run_cli("validate" + files);
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -42,6 +47,15 @@ TEST(ValidateCli, ShippedExperimentsAndThresholdsAreValid) {
   // 2 maps x 20 starts x 17 factor levels' variants.
   EXPECT_NE(r.output.find("fidelity.yaml: ok, experiment 'Fidelity study': 12 maps, 22 strategies "
                           "or variants, 1880 trials"),
+            std::string::npos)
+      << r.output;
+  // 2 families x 30 scenes x 3 starts x 5 strategies.
+  EXPECT_NE(r.output.find("generalisation.yaml: ok, experiment 'Generalisation over drawn "
+                          "girders': 2 maps, 5 strategies or variants, 900 trials"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("tunnel_a_like.yaml: ok, scenario 'tunnel_a_like': scene "
+                          "'tunnel_a_like_000', base 'floor_on_centre_line'"),
             std::string::npos)
       << r.output;
 }

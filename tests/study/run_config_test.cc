@@ -52,6 +52,40 @@ TEST_F(RunConfigTest, AMapsSetChangesItsScenarioAndALabelNamesIt) {
   EXPECT_EQ(maps[1].scenario.name, "tunnel_a");  // the scenario is still the same map
 }
 
+// A family map: scenes 0 .. N - 1 of the family, each under the scenario with its scene replaced,
+// `starts` on each, numbered over the scenes; labelled by the family's name.
+TEST_F(RunConfigTest, AFamilyMapRunsEachOfItsScenesUnderTheScenario) {
+  const std::string family = test::source_path("families/girder_b_like.yaml");
+  const RunConfig c =
+      read("  maps:\n" + map("girder_b_like", ", family: " + family + ", scenes: 3, starts: 2") +
+           "  strategies: [sfnn]\n");
+  const std::vector<RunMap> maps = run_maps(c);
+  ASSERT_EQ(maps.size(), 1u);
+  EXPECT_EQ(maps[0].label, "girder_b_like");
+  EXPECT_EQ(maps[0].scenes, 3);
+  EXPECT_EQ(maps[0].starts_per_scene, 2);
+  EXPECT_EQ(maps[0].starts, 6);
+  EXPECT_EQ(maps[0].scene_of(5), 2);
+  EXPECT_EQ(maps[0].start_in_scene(5), 1);
+  const Scenario second = scene_scenario(maps[0].scenario, c.maps[0], 1);
+  EXPECT_EQ(second.scene_file, family + "#1");
+  EXPECT_EQ(second.name, "girder_b_like_001");
+  EXPECT_EQ(second.exploration.objective, "tunnel_then_manhole");  // the rest is the scenario's
+  EXPECT_EQ(scene_scenario(maps[0].scenario, MapEntry{}, 1).scene_file,
+            maps[0].scenario.scene_file);  // a map of one scene keeps it
+  EXPECT_NE(error("  maps:\n" + map("girder_b", ", family: " + family) + "  strategies: [sfnn]\n")
+                .find("a family map gives 'scenes: N'"),
+            std::string::npos);
+  EXPECT_NE(error("  maps:\n" + map("girder_b", ", scenes: 2") + "  strategies: [sfnn]\n")
+                .find("key 'experiment.maps[0].scenes': 'scenes' counts a family's scenes: "
+                      "give the family file in 'family:'"),
+            std::string::npos);
+  EXPECT_NE(error("  maps:\n" + map("girder_b", ", family: nowhere.yaml, scenes: 2") +
+                  "  strategies: [sfnn]\n")
+                .find("key 'experiment.maps[0].family'"),
+            std::string::npos);
+}
+
 TEST_F(RunConfigTest, MapsOfOneScenarioNeedTheirOwnLabels) {
   EXPECT_NE(error("  maps:\n" + map("tunnel_a") + map("tunnel_a", ", set: {starts.count: 3}") +
                   "  strategies: [sfnn]\n")

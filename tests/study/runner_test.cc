@@ -181,9 +181,12 @@ TEST(Runner, TablesFromKnownRecords) {
       record("sfnn", 2, 6, "found"),         record("rand", 2, 7, "found"),
       record("sfnn_dq5", 2, 3, "found")};
   const std::string summary = summary_csv(config, records);
-  EXPECT_NE(summary.find("tunnel_a,a,sfnn,3,4,2,4,3,5,2,3,1,0,0,0,0\n"), std::string::npos)
+  // Then one scene, the intervals of the mean and of the success rate (all found: [1, 1]), and
+  // no scene share (one scene).
+  EXPECT_NE(summary.find("tunnel_a,a,sfnn,3,4,2,4,3,5,2,3,1,0,0,0,0,1,"), std::string::npos)
       << summary;
-  EXPECT_NE(summary.find("tunnel_a,a,rand,3,15.6667,7.50555,20,13.5,20,6.5,1,0.333333,1,1,0,0\n"),
+  EXPECT_NE(summary.find(",1,1,\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("tunnel_a,a,rand,3,15.6667,7.50555,20,13.5,20,6.5,1,0.333333,1,1,0,0,1,"),
             std::string::npos)
       << summary;
   const std::string md = table2_md(config, records);
@@ -195,9 +198,18 @@ TEST(Runner, TablesFromKnownRecords) {
   EXPECT_EQ(md.find("sfnn_dq5 (paper)"), std::string::npos) << md;
   // Differences sfnn - rand: -18, -16, -1: all negative, the most extreme of 8: p = 2/8.
   EXPECT_NE(md.find("| rand | p = 0.25 (n = 3), -11.7 |"), std::string::npos) << md;
-  // A record survives its CSV row.
-  const TrialRecord back = TrialRecord::from_csv_row(records[3].csv_row(), "test");
-  EXPECT_EQ(back.csv_row(), records[3].csv_row());
+  // One Table II of one scene per map has no pooled table.
+  EXPECT_EQ(md.find("Pooled over the scenes"), std::string::npos) << md;
+  // A record survives its CSV row; a row written before maps had scenes (no `scene` column) is
+  // scene 0.
+  TrialRecord on_scene = records[3];
+  on_scene.scene = 4;
+  const TrialRecord back = TrialRecord::from_csv_row(on_scene.csv_row(), "test");
+  EXPECT_EQ(back.csv_row(), on_scene.csv_row());
+  EXPECT_EQ(back.scene, 4);
+  std::string old_row = records[3].csv_row();
+  old_row.erase(old_row.find(",0,"), 2);
+  EXPECT_EQ(TrialRecord::from_csv_row(old_row, "old").csv_row(), records[3].csv_row());
   EXPECT_NE(test::error_of([] { TrialRecord::from_csv_row("a,b", "x.csv:2"); }).find("x.csv:2"),
             std::string::npos);
   std::string row = records[1].csv_row();
@@ -205,6 +217,71 @@ TEST(Runner, TablesFromKnownRecords) {
   EXPECT_EQ(test::error_of([&] { TrialRecord::from_csv_row(row, "x.csv:3"); }),
             "x.csv:3: field 'end': expected one of found, c_max, no_candidate, strategy_failed, "
             "got 'gave_up'");
+}
+
+// A family map's records pooled over its scenes: summary.csv counts the scenes and gives the
+// between-scene share ({2, 4} and {10, 12}: MSB 64, MSW 2, n0 2, so 31 / 33), and table2.md adds
+// the pooled table with the two-level intervals.
+TEST(Runner, AFamilyMapIsPooledOverItsScenes) {
+  RunConfig config;
+  config.name = "family";
+  Variant sfnn;
+  sfnn.name = sfnn.strategy = "sfnn";
+  config.variants = {sfnn};
+  std::vector<TrialRecord> records;
+  const int scans[] = {2, 4, 10, 12};
+  for (int start = 0; start < 4; ++start) {
+    TrialRecord r = record("sfnn", start, scans[start], "found");
+    r.map = "fam";
+    r.scene = start / 2;
+    records.push_back(r);
+  }
+  const std::string summary = summary_csv(config, records);
+  EXPECT_NE(summary.find("fam,a,sfnn,4,7,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find(",2,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find(",1,1,0.939394\n"), std::string::npos) << summary;
+  const std::string md = table2_md(config, records);
+  EXPECT_NE(md.find("| strategy | a: fam (2 scenes) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Pooled over the scenes"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sfnn | 7.0 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("], success 1.00 [1.00, 1.00], scene share 0.94 |"), std::string::npos) << md;
+}
+
+// A run over a family: its starts are numbered over the scenes, each scene's own (so scene 1's
+// first start and its trial are the same with one start a scene or two), and trials.csv says
+// which scene each trial ran on.
+TEST(Runner, AFamilyMapRunsEachSceneFromItsOwnStarts) {
+  const std::string dir = test::fresh_temp_dir();
+  const auto config = [&](int starts) {
+    const std::string path = dir + "/family" + std::to_string(starts) + ".yaml";
+    test::write_file(
+        path, "experiment:\n  name: family\n  seed: 2\n  maps:\n    - {family: " +
+                  test::source_path("families/tunnel_a_like.yaml") +
+                  ", scenes: 2, starts: " + std::to_string(starts) +
+                  ", scenario: " + test::source_path("configs/scenarios/tunnel_a_like.yaml") +
+                  ", set: {c_max: 3, starts.difficulty_depth: 0}}\n  strategies: [rand]\n");
+    return load_run_config(path);
+  };
+  run_experiment(config(1), options(dir + "/one", 2));
+  run_experiment(config(2), options(dir + "/two", 2));
+  const std::vector<TrialRecord> one = read_trials_csv(dir + "/one");
+  const std::vector<TrialRecord> two = read_trials_csv(dir + "/two");
+  ASSERT_EQ(one.size(), 2u);
+  ASSERT_EQ(two.size(), 4u);
+  EXPECT_EQ(one[0].map, "tunnel_a_like");
+  EXPECT_EQ(one[1].scene, 1);
+  EXPECT_EQ(one[1].start, 1);
+  EXPECT_EQ(two[2].scene, 1);
+  EXPECT_EQ(two[2].start, 2);
+  EXPECT_EQ(two[1].scene, 0);
+  TrialRecord same = one[1];
+  same.start = 2;
+  EXPECT_EQ(same.csv_row(), two[2].csv_row());  // scene 1's first start, the same trial
+  EXPECT_EQ(test::read_file(trial_dir(dir + "/one", "tunnel_a_like", "rand", 1) + "/steps.csv"),
+            test::read_file(trial_dir(dir + "/two", "tunnel_a_like", "rand", 2) + "/steps.csv"));
+  EXPECT_NE(one[0].q_start_deg, one[1].q_start_deg);
+  EXPECT_NE(test::read_file(dir + "/two/summary.csv").find("tunnel_a_like,,rand,4,"),
+            std::string::npos);
 }
 
 TEST(Runner, ConfigsAreReadStrictly) {

@@ -74,6 +74,43 @@ TEST(Statistics, BootstrapIntervalOfAMean) {
   EXPECT_TRUE(std::isnan(bootstrap_mean_interval({}, 0.95, 100, 1).lo));
 }
 
+// Two scenes, each the same value at every start: the scene is all the spread. The two-level
+// interval resamples the scenes (means 0, 0.5 or 1 with chances 1/4, 1/2, 1/4), so it spans [0, 1];
+// the one-level interval of the six values pooled treats them as six independent starts and is
+// narrower. One scene is the one-level bootstrap, draw for draw.
+TEST(Statistics, TwoLevelBootstrapResamplesScenesThenStarts) {
+  const std::vector<std::vector<double>> apart = {{0, 0, 0}, {1, 1, 1}};
+  const Interval two = two_level_bootstrap_mean_interval(apart, 0.95, 4000, 3);
+  EXPECT_DOUBLE_EQ(two.lo, 0.0);
+  EXPECT_DOUBLE_EQ(two.hi, 1.0);
+  const Interval pooled = bootstrap_mean_interval({0, 0, 0, 1, 1, 1}, 0.95, 4000, 3);
+  EXPECT_GT(pooled.lo, 0.0);
+  EXPECT_LT(pooled.hi, 1.0);
+  const std::vector<double> one = {2, 4, 6, 9};
+  const Interval alone = two_level_bootstrap_mean_interval({one, {}}, 0.95, 4000, 5);
+  const Interval plain = bootstrap_mean_interval(one, 0.95, 4000, 5);
+  EXPECT_EQ(alone.lo, plain.lo);
+  EXPECT_EQ(alone.hi, plain.hi);
+  const Interval constant = two_level_bootstrap_mean_interval({{4, 4}, {4}}, 0.95, 100, 1);
+  EXPECT_DOUBLE_EQ(constant.lo, 4.0);
+  EXPECT_DOUBLE_EQ(constant.hi, 4.0);
+  EXPECT_TRUE(std::isnan(two_level_bootstrap_mean_interval({}, 0.95, 100, 1).lo));
+}
+
+// The random-intercept model's between-scene share by one-way ANOVA, worked by hand:
+// {1, 3} and {5, 7}: grand mean 4, MSB = 2 (2^2 + 2^2) / 1 = 16, MSW = 4 / 2 = 2, n0 = 2, so the
+// scene variance is (16 - 2) / 2 = 7 and its share 7 / (7 + 2).
+TEST(Statistics, BetweenSceneShareOfTheVariance) {
+  EXPECT_DOUBLE_EQ(between_cluster_share({{1, 3}, {5, 7}}), 7.0 / 9.0);
+  EXPECT_DOUBLE_EQ(between_cluster_share({{0, 0, 0}, {1, 1, 1}}), 1.0);
+  EXPECT_DOUBLE_EQ(between_cluster_share({{0, 1}, {1, 0}}), 0.0);  // the same scenes
+  // Scene means closer than the starts' spread allows: the estimate is clipped at 0.
+  EXPECT_DOUBLE_EQ(between_cluster_share({{0, 10}, {1, 9}, {0, 10}}), 0.0);
+  EXPECT_TRUE(std::isnan(between_cluster_share({{1, 2, 3}})));       // one scene
+  EXPECT_TRUE(std::isnan(between_cluster_share({{1}, {2}})));        // nothing within
+  EXPECT_TRUE(std::isnan(between_cluster_share({{5, 5}, {5, 5}})));  // no variance
+}
+
 // Pool-adjacent-violators: a fall is pooled with what came before into their weighted mean.
 TEST(Statistics, IsotonicFit) {
   EXPECT_EQ(isotonic_fit({1, 3, 2, 4}, {1, 1, 1, 1}), (std::vector<double>{1, 2.5, 2.5, 4}));
