@@ -94,6 +94,8 @@ std::string summarise_experiment(const std::string& path) {
   int trials = 0;
   for (const experiment::RunMap& map : experiment::run_maps(c)) {
     for (const experiment::Variant& v : c.variants) trials += v.runs_on(map.label) ? map.starts : 0;
+    // A family map's scenario is first loaded on a drawn scene here (its base, its grid).
+    if (!map.entry->family_file.empty()) experiment::load_all(map.scenario);
   }
   return "experiment '" + c.name + "': " + std::to_string(c.maps.size()) + " maps, " +
          std::to_string(c.variants.size()) + " strategies or variants, " + std::to_string(trials) +

@@ -122,12 +122,17 @@ void check_loadable(const Scenario& scenario, const world::Scene& scene,
 LoadedScenario assemble(const Scenario& scenario, std::shared_ptr<const world::Scene> scene,
                         robot::RobotModel model, const LoadedScenario* like) {
   check_loadable(scenario, *scene, model);
-  const world::BaseSite& site =
-      scenario.base.empty()
-          ? (scene->bases.empty()
-                 ? throw DataError(scenario.source + ": the scene has no base site")
-                 : scene->bases.front())
-          : scene->base(scenario.base);
+  if (scenario.base.empty() && scene->bases.empty()) {
+    throw DataError(scenario.source + ": the scene has no base site");
+  }
+  const world::BaseSite& site = [&]() -> const world::BaseSite& {
+    if (scenario.base.empty()) return scene->bases.front();
+    try {
+      return scene->base(scenario.base);
+    } catch (const UsageError& e) {  // the scenario's key, not a command line's
+      throw DataError(scenario.source + ": key 'scenario.base': " + e.what());
+    }
+  }();
   const Pose X_WB = robot::attach_base(site);
   const Scenario* was = like ? &like->scenario : nullptr;
   const bool same_grid =
@@ -182,44 +187,54 @@ std::uint64_t strategy_seed(const LoadedScenario& loaded, const std::string& lab
                      StreamKey(loaded.scene.name).trial(loaded.scenario.base, start_index, label));
 }
 
-// The box around the tunnel's cross-section from its open start (the truth's centre less half
-// its length along the axis) to the base's place along the axis; none without a tunnel or with the
-// base before the start. (Its corners from the centre, as it has always been computed: a box
-// built from the floor instead can differ in the last bit, and move a cell on its face.)
-std::optional<Eigen::AlignedBox3d> walked_corridor(const LoadedScenario& loaded) {
+// The truth's tunnel seen from the base: its up axis, and where along its axis (from its centre)
+// the open start and the base lie; none without a tunnel or with the base before the start.
+struct TunnelAtBase {
+  const world::GtTunnel& tunnel;
+  Vec3 up;
+  double start = 0.0, base = 0.0;
+};
+std::optional<TunnelAtBase> tunnel_at_base(const LoadedScenario& loaded) {
   const auto& tunnel = loaded.scene.truth.tunnel;
   if (!tunnel) return std::nullopt;
   const Vec3 up = tunnel->axis.cross(tunnel->width_axis).normalized();
   const double start = -0.5 * tunnel->length;
   const double base = tunnel->axis.dot(loaded.X_WB.translation() - tunnel->centre);
   if (!(base > start)) return std::nullopt;
+  return TunnelAtBase{*tunnel, up, start, base};
+}
+
+// The box around the tunnel's cross-section from its open start to the base's place along the
+// axis. (Its corners from the centre, as it has always been computed: a box built from the floor
+// instead can differ in the last bit, and move a cell on its face.)
+std::optional<Eigen::AlignedBox3d> walked_corridor(const LoadedScenario& loaded) {
+  const auto at = tunnel_at_base(loaded);
+  if (!at) return std::nullopt;
+  const world::GtTunnel& t = at->tunnel;
   Eigen::AlignedBox3d box;
-  for (const double along : {start, base}) {
+  for (const double along : {at->start, at->base}) {
     for (const double across : {-0.5, 0.5}) {
       for (const double high : {-0.5, 0.5}) {
-        box.extend(tunnel->centre + along * tunnel->axis +
-                   across * tunnel->width * tunnel->width_axis + high * tunnel->height * up);
+        box.extend(t.centre + along * t.axis + across * t.width * t.width_axis +
+                   high * t.height * at->up);
       }
     }
   }
   return box;
 }
 
-// The walked path's box (PriorFree::WalkedPath), placed by the truth's tunnel; none as above.
+// The walked path's box (PriorFree::WalkedPath), from the floor.
 std::optional<Eigen::AlignedBox3d> walked_path(const LoadedScenario& loaded,
                                                const PriorFree::WalkedPath& w) {
-  const auto& tunnel = loaded.scene.truth.tunnel;
-  if (!tunnel) return std::nullopt;
-  const Vec3 up = tunnel->axis.cross(tunnel->width_axis).normalized();
-  const double start = -0.5 * tunnel->length;
-  const double base = tunnel->axis.dot(loaded.X_WB.translation() - tunnel->centre);
-  if (!(base > start)) return std::nullopt;
-  const Vec3 floor = tunnel->centre - 0.5 * tunnel->height * up;
+  const auto at = tunnel_at_base(loaded);
+  if (!at) return std::nullopt;
+  const world::GtTunnel& t = at->tunnel;
+  const Vec3 floor = t.centre - 0.5 * t.height * at->up;
   Eigen::AlignedBox3d box;
-  for (const double along : {start, base + w.past_base}) {
+  for (const double along : {at->start, at->base + w.past_base}) {
     for (const double across : {-0.5 * w.width, 0.5 * w.width}) {
       for (const double high : {w.bottom, w.top}) {
-        box.extend(floor + along * tunnel->axis + across * tunnel->width_axis + high * up);
+        box.extend(floor + along * t.axis + across * t.width_axis + high * at->up);
       }
     }
   }

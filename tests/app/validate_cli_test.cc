@@ -60,6 +60,22 @@ TEST(ValidateCli, ShippedExperimentsAndThresholdsAreValid) {
       << r.output;
 }
 
+// A family map's scenario is loaded on the family's scene 0: a base the drawn scenes lack is the
+// scenario's error, at its key, before any trial.
+TEST(ValidateCli, AFamilyMapsScenarioMustFitTheDrawnScenes) {
+  const std::string path = test::fresh_temp_dir() + "/family.yaml";
+  test::write_file(
+      path, "experiment:\n  name: f\n  maps:\n    - {family: " +
+                source_path("families/tunnel_a_like.yaml") + ", scenes: 2, starts: 1, scenario: " +
+                source_path("configs/scenarios/girder_b.yaml") + "}\n  strategies: [sfnn]\n");
+  const auto r = run_cli("validate " + path);
+  EXPECT_EQ(r.exit_code, 65) << r.output;
+  EXPECT_NE(r.output.find("girder_b.yaml: key 'scenario.base': scene 'tunnel_a_like_000' has no "
+                          "base 'floor_before_manhole' (known: floor_on_centre_line)"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(ValidateCli, AWeightedVariantWithoutTermsNamesWhereItWasGiven) {
   const std::string path = test::fresh_temp_dir() + "/weighted.yaml";
   test::write_file(path, "experiment:\n  name: w\n  maps:\n    - {scenario: " +
