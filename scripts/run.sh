@@ -109,7 +109,7 @@ if [[ "$got" != "$want" ]]; then
 fi
 page calibration
 
-announce "generalisation: every strategy on 60 drawn girders (900 trials)" 12
+announce "generalisation: every strategy on 60 drawn girders (900 trials)" 8
 run_config generalisation
 report generalisation
 page generalisation

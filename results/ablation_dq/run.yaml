@@ -7,7 +7,7 @@ run:
   trials_in_shard: 180
   trials_run_now: 180
   threads: 2
-  commit: 7afde41f4889f61e9cabaf1b4639d62f1c972c15
+  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -233,6 +233,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-17T19:16:12Z
-  wall_time_s: 153.418390787
-  peak_memory_mib: 528.9765625
+  started_utc: 2026-12-19T22:39:09Z
+  wall_time_s: 90.338646519
+  peak_memory_mib: 518.55078125

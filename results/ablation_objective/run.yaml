@@ -7,7 +7,7 @@ run:
   trials_in_shard: 90
   trials_run_now: 90
   threads: 2
-  commit: 7afde41f4889f61e9cabaf1b4639d62f1c972c15
+  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -147,6 +147,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-17T19:18:48Z
-  wall_time_s: 102.685636678
-  peak_memory_mib: 386.17578125
+  started_utc: 2026-12-19T22:40:41Z
+  wall_time_s: 65.934086511
+  peak_memory_mib: 398.40234375

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 480
   trials_run_now: 480
   threads: 2
-  commit: 7afde41f4889f61e9cabaf1b4639d62f1c972c15
+  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -99,6 +99,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-17T19:22:14Z
-  wall_time_s: 231.926463826
-  peak_memory_mib: 761.5859375
+  started_utc: 2026-12-19T22:28:29Z
+  wall_time_s: 259.107994727
+  peak_memory_mib: 429.2890625

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 1880
   trials_run_now: 1880
   threads: 2
-  commit: 5f1140a9e05bf9c7c5827663eb17e54d811cbbf1
+  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -220,6 +220,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-17T21:00:19Z
-  wall_time_s: 604.489739108
-  peak_memory_mib: 1214.2734375
+  started_utc: 2026-12-19T22:16:40Z
+  wall_time_s: 707.015773025
+  peak_memory_mib: 578.359375

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 600
   trials_run_now: 600
   threads: 2
-  commit: 5f1140a9e05bf9c7c5827663eb17e54d811cbbf1
+  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -259,6 +259,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-17T20:53:36Z
-  wall_time_s: 269.085739354
-  peak_memory_mib: 816.15234375
+  started_utc: 2026-12-19T22:09:52Z
+  wall_time_s: 392.448992545
+  peak_memory_mib: 559.3515625

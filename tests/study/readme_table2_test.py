@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The README's Table II is results/table2/table2.md: every row of the README's two tables, of its
-difficulty curve and of its ablation figures, appears in (or follows from) the reference runs'
+difficulty curve, of its generalisation table and of its ablation figures, appears in (or follows from) the reference runs'
 files, and the k it states is the calibration's."""
 import csv
 import os
@@ -66,6 +66,27 @@ def main():
             assert cell == want, (strategy, letter, column, cell, want)
         checked += 1
     assert checked == 10, f"README's difficulty table has {checked} of 10 strategy rows"
+    # The generalisation table's cells, from results/generalisation/summary.csv (pooled over each
+    # family's scenes), and the headline's means beside them from results/table2/summary.csv.
+    pooled = {(r["map"], r["strategy"]): r for r in
+              csv.DictReader(open(os.path.join(ROOT, "results", "generalisation", "summary.csv")))}
+    headline = {(r["map"], r["strategy"]): r for r in
+                csv.DictReader(open(os.path.join(ROOT, "results", "table2", "summary.csv")))}
+    checked = 0
+    for row in rows_after(readme, "#### A run over a family"):
+        parts = [p.strip() for p in row.strip("|").split("|")]
+        if len(parts) != 4 or (("tunnel_a_like", parts[0]) not in pooled):
+            continue
+        for family, cell in (("tunnel_a_like", parts[1]), ("girder_b_like", parts[2])):
+            r = pooled[(family, parts[0])]
+            want = (f"{float(r['mean']):.1f} [{float(r['mean_lo']):.1f}, "
+                    f"{float(r['mean_hi']):.1f}], {float(r['success_rate']):.2f}")
+            assert cell == want, (parts[0], family, cell, want)
+        want = " / ".join(f"{float(headline[(m, parts[0])]['mean']):.1f}"
+                          for m in ("tunnel_a", "girder_b"))
+        assert parts[3] == want, (parts[0], parts[3], want)
+        checked += 1
+    assert checked == 5, f"README's generalisation table has {checked} of 5 strategy rows"
     # The k the README states is the calibration's.
     calibration = open(os.path.join(ROOT, "results", "calibration", "calibration.md")).read()
     assert "**k = 2** on map a." in calibration, calibration
