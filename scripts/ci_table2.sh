@@ -7,11 +7,9 @@ out=${1:-build/ci_table2}
 bench=${2:-build/bin/sfnn-bench}
 rm -rf "$out"
 "$bench" -q run configs/table2_ci.yaml --out "$out"
-# Under the sanitizers (scripts/test.sh --sanitize) a step is several times slower: its budget
-# is left out there, every other threshold holds.
-skip=()
-if [[ "${SFNN_SANITIZE:-0}" = 1 ]]; then skip=(--skip-metric step_ms); fi
-"$bench" check "$out" --thresholds configs/thresholds.yaml "${skip[@]}"
+# No threshold is on time (configs/thresholds.yaml says why), so the same bounds hold under the
+# sanitizers (scripts/test.sh --sanitize), where a step is several times slower.
+"$bench" check "$out" --thresholds configs/thresholds.yaml
 # The reduced run's trials are the reference run's (results/table2/) trial for trial on this
 # machine. Elsewhere a trial may differ (Embree picks its ISA at run time, and a depth's last bits
 # can move a plane fit), which the thresholds' margins absorb; so this is a note, not a failure.
