@@ -59,7 +59,11 @@ void Episode::reset(const std::optional<robot::JointVector>& start) {
   }
   world_.place(setup_.start);
   if (map_ && setup_.spare_map && !*setup_.spare_map) *setup_.spare_map = std::move(map_);
-  map_ = initial_map(setup_);
+  // When another trial of this start has kept its start scan's map (the prior and that scan), the
+  // prior waits: the start scan is most likely the kept one, whose map replaces ours whole, and
+  // only if it is not is the prior made, before the scan is mapped. The map is the same either way.
+  prior_pending_ = setup_.shared_start && setup_.shared_start->kept();
+  map_ = prior_pending_ ? blank_map(setup_) : initial_map(setup_);
   plane_set_.clear();
   safety_ = std::make_unique<SafetyCheck>(model_, setup_.X_WB, setup_.exploration.safety,
                                           map_->resolution());
@@ -189,6 +193,8 @@ void Episode::observe(const robot::JointVector& q, StepRecord record) {
   SharedStart* shared = record.scan == 0 ? setup_.shared_start : nullptr;
   const bool reused = shared && shared->take(image_, frame_, record.found, *map_);
   const double reuse_ms = ms_since(clock);
+  if (prior_pending_ && !reused) add_prior(*map_, setup_);
+  prior_pending_ = false;
   clock.restart();
   if (!reused) frame_ = perception_.process(image_);
   plane_set_.add(frame_);

@@ -98,6 +98,7 @@ class Episode {
   const robot::RobotModel& model_;
   RobotWorld& world_;
   std::unique_ptr<mapping::OccupancyMap> map_;
+  bool prior_pending_ = false;  // the map lacks the prior until the start scan is mapped
   std::unique_ptr<perception::Perception> own_perception_;
   perception::Perception& perception_;
   perception::PlaneSet plane_set_;

@@ -32,8 +32,7 @@ void free_body(mapping::OccupancyMap& map, const robot::RobotModel& model, const
 
 }  // namespace
 
-std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
-  const robot::RobotModel& model = *setup.model;
+std::unique_ptr<mapping::OccupancyMap> blank_map(const TrialSetup& setup) {
   std::unique_ptr<mapping::OccupancyMap> map;
   if (setup.spare_map && *setup.spare_map &&
       (*setup.spare_map)->same_grid(setup.map_bounds, setup.map)) {
@@ -43,23 +42,33 @@ std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
     if (setup.spare_map) setup.spare_map->reset();  // not two grids at once
     map = std::make_unique<mapping::OccupancyMap>(setup.map_bounds, setup.map);
   }
+  return map;
+}
+
+void add_prior(mapping::OccupancyMap& map, const TrialSetup& setup) {
+  const robot::RobotModel& model = *setup.model;
   const PriorFilter& keep = setup.prior_is_free;
-  free_body(*map, model, setup.X_WB, setup.start, setup.start_margin, keep);
+  free_body(map, model, setup.X_WB, setup.start, setup.start_margin, keep);
   if (setup.swept_from) {
     // Poses no more than half the margin apart at any robot point (and at least half a cell):
     // their grown bodies overlap, so the union covers the sweep grown by three quarters of it.
     const robot::JointVector& from = *setup.swept_from;
     const double travel = robot::reach_per_joint(model).dot((setup.start - from).cwiseAbs());
-    const double spacing = std::max(0.5 * map->resolution(), 0.5 * setup.start_margin);
+    const double spacing = std::max(0.5 * map.resolution(), 0.5 * setup.start_margin);
     const int n = std::max(1, static_cast<int>(std::ceil(travel / spacing)));
     for (int k = 0; k < n; ++k) {
-      free_body(*map, model, setup.X_WB, from + (static_cast<double>(k) / n) * (setup.start - from),
+      free_body(map, model, setup.X_WB, from + (static_cast<double>(k) / n) * (setup.start - from),
                 setup.start_margin, keep);
     }
   }
   for (const Eigen::AlignedBox3d& box : setup.free_boxes) {
-    map->mark_free(box, [&](const Vec3& p) { return !keep || keep(*map, map->cell_of(p)); });
+    map.mark_free(box, [&](const Vec3& p) { return !keep || keep(map, map.cell_of(p)); });
   }
+}
+
+std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup) {
+  std::unique_ptr<mapping::OccupancyMap> map = blank_map(setup);
+  add_prior(*map, setup);
   return map;
 }
 

@@ -130,8 +130,11 @@ struct TrialResult {
   std::string failure;  // why the strategy could not choose (end strategy_failed), else ""
 };
 
-// The robot's map before its first scan: the setup's bounds and cells, with the prior free space.
+// The robot's map before its first scan: the setup's bounds and cells, with the prior free space;
+// blank_map without it (every cell unknown), add_prior then makes it initial_map's.
 std::unique_ptr<mapping::OccupancyMap> initial_map(const TrialSetup& setup);
+std::unique_ptr<mapping::OccupancyMap> blank_map(const TrialSetup& setup);
+void add_prior(mapping::OccupancyMap& map, const TrialSetup& setup);
 
 // Runs the trial; `map_out`, when given, receives the final map.
 TrialResult run_trial(const TrialSetup& setup, RobotWorld& world,

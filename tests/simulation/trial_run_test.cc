@@ -87,7 +87,8 @@ TEST(Trial, TheSameSeedGivesTheSameBytesForAnyThreadCount) {
 }
 
 // The trials of one start share its start scan: the first renders, perceives and maps it, the
-// others take its products, and every trial's files are the bytes of the trial alone. A trial
+// others take its products (the map with the prior, so they skip making it), and every trial's
+// files are the bytes of the trial alone. A trial
 // from another start finds other bytes and takes nothing.
 TEST(Trial, TrialsOfOneStartShareItsStartScanAndWriteTheSameFiles) {
   const LoadedScenario l = shipped("lab_c", 6);  // noise: scan 0's is keyed by the start alone
@@ -106,9 +107,13 @@ TEST(Trial, TrialsOfOneStartShareItsStartScanAndWriteTheSameFiles) {
   EXPECT_TRUE(share.robot.kept());
   EXPECT_EQ(share.robot.taken(), 2);
   EXPECT_EQ(share.world.taken(), 2);
+  // With the share kept, a trial defers its prior to its start scan; this one's scan is another,
+  // so it makes the prior after all, and ends with the very map of the trial alone.
   const robot::JointVector other = start_pose(l, 1).q;
-  EXPECT_EQ(steps_csv(run_trial(l, "sfnn", 1, other, 3, alone)),
-            steps_csv(run_trial(l, "sfnn", 1, other, 3, shared)));
+  const TrialRun c = run_trial(l, "sfnn", 1, other, 3, alone);
+  const TrialRun d = run_trial(l, "sfnn", 1, other, 3, shared);
+  EXPECT_EQ(steps_csv(c), steps_csv(d));
+  EXPECT_EQ(c.result.map_counts, d.result.map_counts);
   EXPECT_EQ(share.robot.taken(), 2);
   EXPECT_EQ(share.world.taken(), 2);
 }
