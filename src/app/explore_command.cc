@@ -8,17 +8,20 @@
 #include "app/options.h"
 #include "app/robot_options.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "core/log.h"
 #include "exploration/strategy.h"
 #include "simulation/scenario.h"
 #include "simulation/trial_files.h"
 #include "simulation/trial_run.h"
+#include "world/scene_family.h"
 
 namespace sfnn::app {
 namespace {
 
 struct ExploreArgs {
   std::string scenario_file;
+  std::string scene;
   std::string strategy;
   int start = -1;
   std::string q_deg;
@@ -35,7 +38,13 @@ void run_explore(const ExploreArgs& args, const CLI::App& command) {
     throw UsageError("give one of --start K and --q DEG,...");
   }
   exploration::make_strategy(args.strategy, {});  // an unknown name fails before any loading
-  const experiment::Scenario scenario = experiment::load_scenario(args.scenario_file);
+  experiment::Scenario scenario = experiment::load_scenario(args.scenario_file);
+  if (!args.scene.empty()) {
+    const auto drawn = world::family_scene(args.scene);
+    require_readable_file(drawn ? drawn->family_file : args.scene,
+                          drawn ? "--scene: scene family" : "--scene: scene file");
+    scenario = experiment::on_scene(std::move(scenario), args.scene);
+  }
   const experiment::LoadedScenario loaded = experiment::load_all(scenario);
   const robot::JointVector q = args.start >= 0 ? experiment::start_pose(loaded, args.start).q
                                                : parse_q_degrees("--q", args.q_deg, loaded.model);
@@ -72,6 +81,9 @@ void add_explore_command(CLI::App& app) {
   for (const auto& s : exploration::strategies()) {
     names += std::string(names.empty() ? "" : "; ") + s.name + ": " + s.summary;
   }
+  command->add_option("--scene", args->scene,
+                      "Another scene for the scenario: a scene file, or FAMILY.yaml#I (scene I "
+                      "of a family, as a run over the family runs it)");
   command->add_option("--strategy", args->strategy, "Strategy: " + names)->required();
   command->add_option("--start", args->start, "Index of the scenario's start pose")
       ->check(index_validator());

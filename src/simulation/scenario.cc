@@ -17,6 +17,7 @@
 #include "simulation/seeds.h"
 #include "simulation/view_pipeline.h"
 #include "world/free_space.h"
+#include "world/scene_family.h"
 
 namespace sfnn::experiment {
 namespace {
@@ -97,6 +98,14 @@ Scenario read_scenario(const ConfigNode& root) {
 Scenario load_scenario(const std::string& path, const std::vector<ConfigOverride>& overrides) {
   require_readable_file(path, "scenario");
   return read_scenario(ConfigNode::parse_file(path).with_overrides(overrides, "scenario"));
+}
+
+Scenario on_scene(Scenario scenario, const std::string& scene_reference) {
+  scenario.scene_file = scene_reference;
+  if (const auto drawn = world::family_scene(scene_reference)) {
+    scenario.name = world::scene_name(world::load_scene_family(drawn->family_file), drawn->index);
+  }
+  return scenario;
 }
 
 namespace {

@@ -103,6 +103,10 @@ struct Scenario {
 // Throws MissingInputError or DataError naming the file, line and key. `overrides` (a run
 // config's `set:`) give keys below `scenario:` in place of the file's.
 Scenario load_scenario(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
+
+// The scenario on another scene: a scene file, or FAMILY.yaml#I, when it is named for the drawn
+// scene (<family>_<I>) as a family map's runs name it, so that its trials are theirs.
+Scenario on_scene(Scenario scenario, const std::string& scene_reference);
 Scenario read_scenario(const ConfigNode& root);
 
 // What keeps a scenario's prior free space true (the cells of the map's grid that hold steel, and

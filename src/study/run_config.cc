@@ -304,9 +304,7 @@ Scenario variant_scenario(const MapEntry& map, const Variant& variant) {
 
 Scenario scene_scenario(Scenario scenario, const MapEntry& map, int scene) {
   if (map.family_file.empty()) return scenario;
-  scenario.scene_file = map.family_file + "#" + std::to_string(scene);
-  scenario.name = world::scene_name(world::load_scene_family(map.family_file), scene);
-  return scenario;
+  return on_scene(std::move(scenario), map.family_file + "#" + std::to_string(scene));
 }
 
 std::string map_label(const MapEntry& map, const Scenario& scenario) {

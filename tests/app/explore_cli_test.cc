@@ -39,6 +39,35 @@ TEST(ExploreCli, WritesTheTrialsFilesTheSameForAnyThreadCount) {
   }
 }
 
+// A trial of a run over a family, replayed: `--scene FAMILY.yaml#I` puts the family's scenario on
+// scene I, and `--start k` is the scene's start k, so the replay is the run's trial, file for
+// file (the run numbers it start I * M + k over the scenes).
+TEST(ExploreCli, ReplaysARunsTrialOnAFamilysScene) {
+  const std::string dir = test::fresh_temp_dir();
+  const std::string family = source_path("families/tunnel_a_like.yaml");
+  const std::string scenario = source_path("configs/scenarios/tunnel_a_like.yaml");
+  test::write_file(dir + "/run.yaml",
+                   "experiment:\n  name: f\n  seed: 4\n  maps:\n    - {family: " + family +
+                       ", scenes: 2, starts: 2, scenario: " + scenario +
+                       ", set: {starts.difficulty_depth: 0}}\n  strategies: [sfnn]\n");
+  ASSERT_EQ(run_cli("-q run " + dir + "/run.yaml --out " + dir + "/run").exit_code, 0);
+  const auto replay = run_cli("explore --scenario " + scenario + " --scene '" + family +
+                              "#1' --strategy sfnn --start 1 --seed 4 --out " + dir + "/replay");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("tunnel_a_like_001 sfnn from start 1: "), std::string::npos)
+      << replay.output;
+  const std::string trial = dir + "/run/trials/tunnel_a_like/sfnn/start_3/";
+  for (const char* name : {"steps.csv", "candidates.csv", "trial.yaml"}) {
+    EXPECT_EQ(read_file(dir + "/replay/" + name), read_file(trial + name)) << name;
+  }
+  const auto missing = run_cli("explore --scenario " + scenario + " --scene '" + dir +
+                               "/none.yaml#1' --strategy sfnn --start 1 --out " + dir + "/x");
+  EXPECT_EQ(missing.exit_code, 66) << missing.output;
+  EXPECT_NE(missing.output.find("--scene: scene family '" + dir + "/none.yaml' does not exist"),
+            std::string::npos)
+      << missing.output;
+}
+
 // The same start pose given in degrees gives the same trial, on an ideal sensor (a noisy one
 // draws its noise from the start's own stream, which a pose given by hand has not).
 TEST(ExploreCli, AStartGivenInDegreesIsTheSameTrial) {
