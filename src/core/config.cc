@@ -242,7 +242,11 @@ std::string ConfigNode::to_string() const {
 }
 
 std::string ConfigNode::to_existing_file(const std::string& what) const {
-  const std::string path = resolve_relative_to(file(), to_string());
+  return existing_file(to_string(), what);
+}
+
+std::string ConfigNode::existing_file(const std::string& relative, const std::string& what) const {
+  const std::string path = resolve_relative_to(file(), relative);
   try {
     require_readable_file(path, what);
   } catch (const MissingInputError& e) {

@@ -74,6 +74,8 @@ class ConfigNode {
   // A file name, resolved against the folder of file(); throws MissingInputError naming this key
   // when there is no readable regular file there.
   std::string to_existing_file(const std::string& what) const;
+  // The same for `relative`, a path this node's text names (a part of it), not the text itself.
+  std::string existing_file(const std::string& relative, const std::string& what) const;
   // One of `options`, exactly.
   std::string to_choice(const std::vector<std::string>& options) const;
 

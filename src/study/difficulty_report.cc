@@ -25,11 +25,9 @@ std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecor
       if (rows.empty()) continue;
       const std::vector<double> scans = table2_scans(rows);
       const std::vector<double> found = successes(rows);
-      const std::uint64_t seed = derive_seed(config.seed, {"bootstrap", m.label, v.name});
-      const Interval success =
-          bootstrap_mean_interval(found, kIntervalLevel, kBootstrapResamples, seed);
-      const Interval mean =
-          bootstrap_mean_interval(scans, kIntervalLevel, kBootstrapResamples, mix64(seed));
+      const Pooled intervals = pooled(config, rows, m.label, v.name);
+      const Interval& success = intervals.success;
+      const Interval& mean = intervals.mean;
       int d1 = 0, d2 = 0, beyond = 0, unmeasured = 0;
       for (const TrialRecord* r : rows) {
         if (r->difficulty.empty()) {

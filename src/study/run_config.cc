@@ -49,7 +49,7 @@ MapEntry read_map_entry(const ConfigNode& node) {
   if (e.family_file.empty() && e.scenes > 0) {
     m.get("scenes").fail("'scenes' counts a family's scenes: give the family file in 'family:'");
   }
-  if (!e.family_file.empty()) world::load_scene_family(e.family_file);  // its errors now
+  if (!e.family_file.empty()) e.family_name = world::load_scene_family(e.family_file).name;
   e.label = m.string_or("label", "");
   e.paper_map = m.string_or("paper", "");
   e.starts = m.int_value_or("starts", NumberRule::non_negative_integer("starts"), 0);
@@ -309,7 +309,7 @@ Scenario scene_scenario(Scenario scenario, const MapEntry& map, int scene) {
 
 std::string map_label(const MapEntry& map, const Scenario& scenario) {
   if (!map.label.empty()) return map.label;
-  return map.family_file.empty() ? scenario.name : world::load_scene_family(map.family_file).name;
+  return map.family_file.empty() ? scenario.name : map.family_name;
 }
 
 }  // namespace sfnn::experiment

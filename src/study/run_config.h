@@ -26,6 +26,7 @@ struct MapEntry {
   // (FAMILY.yaml#I), each run under the scenario with its scene replaced, `starts` starts on each;
   // "" and 0 for a map of the scenario's own scene.
   std::string family_file;
+  std::string family_name;  // the family file's `name`, read with it
   int scenes = 0;
   // The map's name in the run (its folders, starts file and table columns); "" for the
   // scenario's own name. Two entries of one scenario (two start protocols) need labels.

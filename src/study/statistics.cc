@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "core/random.h"
 
@@ -94,6 +95,17 @@ SignedRankTest wilcoxon_signed_rank(const std::vector<double>& x, const std::vec
   return t;
 }
 
+namespace {
+
+// The (1 - level) / 2 and (1 + level) / 2 quantiles of the resampled means.
+Interval percentile_interval(std::vector<double> means, double level) {
+  std::sort(means.begin(), means.end());
+  return {quantile_of_sorted(means, (1.0 - level) / 2.0),
+          quantile_of_sorted(means, (1.0 + level) / 2.0)};
+}
+
+}  // namespace
+
 Interval bootstrap_mean_interval(const std::vector<double>& values, double level, int resamples,
                                  std::uint64_t seed) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -106,9 +118,7 @@ Interval bootstrap_mean_interval(const std::vector<double>& values, double level
     for (std::size_t i = 0; i < n; ++i) sum += values[rng.uniform_index(n)];
     mean = sum / static_cast<double>(n);
   }
-  std::sort(means.begin(), means.end());
-  return {quantile_of_sorted(means, (1.0 - level) / 2.0),
-          quantile_of_sorted(means, (1.0 + level) / 2.0)};
+  return percentile_interval(std::move(means), level);
 }
 
 Interval two_level_bootstrap_mean_interval(const std::vector<std::vector<double>>& clusters,
@@ -134,9 +144,7 @@ Interval two_level_bootstrap_mean_interval(const std::vector<std::vector<double>
     }
     mean = sum / static_cast<double>(count);
   }
-  std::sort(means.begin(), means.end());
-  return {quantile_of_sorted(means, (1.0 - level) / 2.0),
-          quantile_of_sorted(means, (1.0 + level) / 2.0)};
+  return percentile_interval(std::move(means), level);
 }
 
 double between_cluster_share(const std::vector<std::vector<double>>& clusters) {

@@ -51,14 +51,8 @@ std::string mean_sd(double mean, double sd) {
   return text;
 }
 
-// A map's trials of one variant, grouped by scene: the intervals of the mean scans and of the
-// success rate by a two-level bootstrap (scenes, then starts; one scene: over the starts), and the
-// share of the scans' variance between scenes.
-struct Pooled {
-  int scenes = 0;
-  Interval mean, success;
-  double scene_share = 0.0;
-};
+}  // namespace
+
 Pooled pooled(const RunConfig& config, const std::vector<const TrialRecord*>& rows,
               const std::string& map, const std::string& variant) {
   std::map<int, std::vector<const TrialRecord*>> by_scene;
@@ -77,8 +71,6 @@ Pooled pooled(const RunConfig& config, const std::vector<const TrialRecord*>& ro
   p.scene_share = between_cluster_share(scans);
   return p;
 }
-
-}  // namespace
 
 std::string summary_csv(const RunConfig& config, const std::vector<TrialRecord>& records) {
   std::ostringstream csv;

@@ -11,6 +11,7 @@
 
 #include "study/records.h"
 #include "study/run_config.h"
+#include "study/statistics.h"
 
 namespace sfnn::experiment {
 
@@ -21,6 +22,18 @@ struct PaperValue {
 };
 // Keyed by (strategy, map letter); none for an empty file name. Throws DataError naming the line.
 std::map<std::pair<std::string, std::string>, PaperValue> read_paper_table(const std::string& file);
+
+// One map's trials of one variant, grouped by scene: the 95 % intervals of the mean Table II
+// scans and of the success rate by a two-level bootstrap (scenes, then starts; over the starts
+// for one scene), seeded by the run's seed, the map and the variant; and the share of the scans'
+// variance between scenes (NaN for one scene).
+struct Pooled {
+  int scenes = 0;
+  Interval mean, success;
+  double scene_share = 0.0;
+};
+Pooled pooled(const RunConfig& config, const std::vector<const TrialRecord*>& rows,
+              const std::string& map, const std::string& variant);
 
 std::string summary_csv(const RunConfig& config, const std::vector<TrialRecord>& records);
 std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& records);

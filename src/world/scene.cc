@@ -183,13 +183,8 @@ std::optional<FamilyScene> family_scene(const std::string& reference) {
 std::string scene_reference(const ConfigNode& node) {
   const auto drawn = family_scene(node.to_string());
   if (!drawn) return node.to_existing_file("scene file");
-  const std::string family = resolve_relative_to(node.file(), drawn->family_file);
-  try {
-    require_readable_file(family, "scene family");
-  } catch (const MissingInputError& e) {
-    throw MissingInputError(node.location() + ": key '" + node.key_path() + "': " + e.what());
-  }
-  return family + "#" + std::to_string(drawn->index);
+  return node.existing_file(drawn->family_file, "scene family") + "#" +
+         std::to_string(drawn->index);
 }
 
 Scene load_scene(const std::string& path) {
