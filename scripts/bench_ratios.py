@@ -30,7 +30,9 @@ TARGETS = {
 # Ratios against the anchor in the same run: (what, anchor, ours, at least).
 RATIOS = [
     ("OctoMap insertPointCloud / the project's map, ray stride 2, 1 thread",
-     "BM_OctoMapInsertPointCloud/2/iterations:3", "BM_IntegrateScan/1/2", 25.0),
+     "BM_OctoMapInsertPointCloud/2/0/iterations:3", "BM_IntegrateScan/1/2", 25.0),
+    ("OctoMap insertPointCloud discretized (as the project's map) / the project's map, stride 2",
+     "BM_OctoMapInsertPointCloud/2/1/iterations:3", "BM_IntegrateScan/1/2", None),
     ("sampled draws, the whole verdict / the first blocking cell",
      "BM_SampledDraws/0", "BM_SampledDraws/1", None),
     ("a step on the 10 m tunnel / on the 200 m tunnel (the map block-sparse)",

@@ -111,14 +111,22 @@ void BM_OctoMapInsertPointCloud(benchmark::State& state) {
   const Vec3 eye = image.X_WC.translation();
   const octomap::point3d origin(static_cast<float>(eye.x()), static_cast<float>(eye.y()),
                                 static_cast<float>(eye.z()));
+  const bool discretize = state.range(1) != 0;
   for (auto _ : state) {
     octomap::OcTree tree(f.loaded.scenario.map.resolution);
-    tree.insertPointCloud(cloud, origin, k.max_range);
+    tree.insertPointCloud(cloud, origin, k.max_range, /*lazy_eval=*/false, discretize);
     benchmark::DoNotOptimize(tree.size());
   }
-  state.SetLabel(std::to_string(cloud.size()) + " points, ray stride " + std::to_string(stride));
+  state.SetLabel(std::to_string(cloud.size()) + " points, ray stride " + std::to_string(stride) +
+                 (discretize ? ", discretize (one ray per end cell, as the project's map)" : ""));
 }
-BENCHMARK(BM_OctoMapInsertPointCloud)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_OctoMapInsertPointCloud)
+    ->Args({2, 0})
+    ->Args({1, 0})
+    ->Args({2, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void step_with(benchmark::State& state, const char* strategy_name) {
   Fixture& f = Fixture::get();

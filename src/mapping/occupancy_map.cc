@@ -222,20 +222,53 @@ void OccupancyMap::integrate(const sensor::DepthImage& image, int threads) {
     window_capacity_ = cells;
   }
   const int team = thread_team(threads);
-#pragma omp parallel for num_threads(team) schedule(dynamic, 4)
+  // OctoMap's discretized update: one ray per distinct end cell, cast to the cell's centre. The
+  // map cannot hold an end point finer than its cell, and near the camera tens of pixels end in
+  // one cell; rays to the centre cross the cells the pixels' own rays cross except near the end.
+  // A ray leaving the grid has no end cell and is cast as it is.
+  if (static_cast<int>(ends_.size()) < team) ends_.resize(static_cast<std::size_t>(team));
+  for (auto& ends : ends_) ends.clear();
+#pragma omp parallel for num_threads(team) schedule(dynamic, 8)
   for (int row = 0; row < rows; ++row) {
+    auto& ends = ends_[static_cast<std::size_t>(omp_get_thread_num())];
     const int v = row * stride;
     for (int u = 0; u < k.width; u += stride) {
       const float depth = image.depth[static_cast<std::size_t>(v) * k.width + u];
       if (!(depth > 0.0f) || depth > k.max_range) continue;  // no reading: no evidence
-      const Vec3 hit = eye + R * (k.ray(u, v) * static_cast<double>(depth));
-      // The last cell holds the hit when it lies inside the grid; else the ray left the grid.
-      walk_window(eye_grid, (hit - origin_) / r, [this](std::size_t i, bool last) {
+      const Vec3 hit_point = eye + R * (k.ray(u, v) * static_cast<double>(depth));
+      const CellIndex c = cell_of(hit_point);
+      if (!in_grid(c)) {
+        ends.push_back((hit_point - origin_) / r);
+        continue;
+      }
+      // Another thread may claim the same cell at once: its ray is then cast twice, which marks
+      // the same cells.
+      std::atomic<std::uint8_t>& hit = hit_mark_[window_index(c.x(), c.y(), c.z())];
+      if (hit.load(std::memory_order_relaxed) != 0) continue;
+      hit.store(1, std::memory_order_relaxed);
+      ends.push_back(c.cast<double>() + Vec3::Constant(0.5));
+    }
+  }
+  for (const auto& ends : ends_) {
+    const int n = static_cast<int>(ends.size());
+#pragma omp parallel for num_threads(team) schedule(dynamic, 64)
+    for (int e = 0; e < n; ++e) {
+      // The last cell holds the end when it lies inside the grid; else the ray left the grid.
+      walk_window(eye_grid, ends[static_cast<std::size_t>(e)], [this](std::size_t i, bool last) {
         (last ? hit_mark_ : free_mark_)[i].store(1, std::memory_order_relaxed);
       });
     }
   }
   apply_marks(team);
+}
+
+bool OccupancyMap::any_mark8(std::size_t i) const {
+  // Read after the marking threads have joined: no store is in flight.
+  static_assert(sizeof(std::atomic<std::uint8_t>) == 1);
+  std::uint64_t crossed = 0, hit = 0;
+  std::memcpy(&crossed, reinterpret_cast<const unsigned char*>(free_mark_.get() + i), 8);
+  std::memcpy(&hit, reinterpret_cast<const unsigned char*>(hit_mark_.get() + i), 8);
+  return (crossed | hit) != 0;
 }
 
 void OccupancyMap::apply_marks(int threads) {
@@ -250,8 +283,14 @@ void OccupancyMap::apply_marks(int threads) {
       for (int y = lo.y(); y <= hi.y(); ++y) {
         std::size_t last_id = std::numeric_limits<std::size_t>::max();
         Block* b = nullptr;
+        const std::size_t row = window_index(lo.x(), y, z);
         for (int x = lo.x(); x <= hi.x(); ++x) {
-          const std::size_t i = window_index(x, y, z);
+          const std::size_t i = row + static_cast<std::size_t>(x - lo.x());
+          // Most of the window is untouched: eight cells of both marks are tested at once.
+          if ((i & 7) == 0 && x + 7 <= hi.x() && !any_mark8(i)) {
+            x += 7;
+            continue;
+          }
           const bool hit = hit_mark_[i].load(std::memory_order_relaxed) != 0;
           const bool crossed = free_mark_[i].load(std::memory_order_relaxed) != 0;
           if (!hit && !crossed) continue;

@@ -4,10 +4,11 @@
 // its own depth images only. The grid spans the scene's bounds but is stored block-sparse: a block
 // of 8^3 cells exists once a scan or the prior has touched it, and a cell of a missing block is
 // unknown, so memory and set-up follow what the robot has seen, not the length of the girder. A
-// scan is integrated by 3D DDA (Amanatides and Woo 1987) along the ray of every (ray_stride-th)
-// pixel, with OctoMap's sensor model (Hornung et al. 2013): log-odds updates, clamped, each cell
-// updated once per scan (a hit wins over a miss in the same scan), so that one noisy scan can
-// neither erase a wall nor punch a hole in it.
+// scan is integrated by 3D DDA (Amanatides and Woo 1987) with OctoMap's sensor model and its
+// discretized update (Hornung et al. 2013): the (ray_stride-th) pixels' readings give the cells
+// they end in, and one ray per distinct end cell, cast from the camera to the cell's centre, frees
+// the cells it crosses; log-odds updates, clamped, each cell updated once per scan (a hit wins over
+// a miss in the same scan), so that one noisy scan can neither erase a wall nor punch a hole in it.
 //
 // What a pixel says:
 // - a valid reading at depth d: the cells from the camera centre to the hit are free (the space
@@ -57,10 +58,11 @@ struct MapParams {
   double p_max = 0.97;
   double p_occupied = 0.5;
   // Every ray_stride-th pixel of every ray_stride-th row is integrated. A 0.02 m cell facing the
-  // camera spans at least 3.3 pixels anywhere within 3.5 m, so a stride of 2 still sends a ray
-  // into every such cell, for a quarter of the work. (On a wall seen at grazing incidence, below
-  // about 15 degrees, even neighbouring pixels land more than a cell apart; the cells between
-  // stay unknown or are freed by the rays that pass them, and what lies behind stays unknown.)
+  // camera spans at least 3.3 pixels anywhere within 3.5 m, so a stride of 2 still finds every
+  // such cell a reading ends in, from a quarter of the readings. (On a wall seen at grazing
+  // incidence, below about 15 degrees, even neighbouring pixels land more than a cell apart; the
+  // cells between stay unknown or are freed by the rays that pass them, and what lies behind stays
+  // unknown.)
   int ray_stride = 2;
 
   // "" when usable, else the field at fault and what was expected.
@@ -234,6 +236,7 @@ class OccupancyMap {
   template <typename Inside>
   void mark(const Eigen::AlignedBox3d& box, Inside&& inside, CellState state);
   void apply_marks(int threads);
+  bool any_mark8(std::size_t i) const;
   std::size_t window_index(int x, int y, int z) const {
     return (static_cast<std::size_t>(z - window_lo_.z()) * window_dims_.y() +
             (y - window_lo_.y())) *
@@ -263,6 +266,9 @@ class OccupancyMap {
   std::size_t window_capacity_ = 0;
   std::unique_ptr<std::atomic<std::uint8_t>[]> free_mark_;
   std::unique_ptr<std::atomic<std::uint8_t>[]> hit_mark_;
+  // Each thread's rays of the scan, one per distinct end cell (grid coordinates), kept between
+  // scans so that a frame allocates nothing.
+  std::vector<std::vector<Vec3>> ends_;
 };
 
 // ---------------------------------------------------------------------------------------------

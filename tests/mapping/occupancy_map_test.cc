@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
 
 #include "core/random.h"
 #include "sensor/noise.h"
@@ -53,6 +54,97 @@ TEST(OccupancyMap, AReadingFreesTheCellsBeforeItAndOccupiesItsOwn) {
   // Outside the grid everything is unknown.
   EXPECT_EQ(map.state_at(Vec3(-1, 0, 0)), CellState::kUnknown);
   EXPECT_EQ(map.state_at(Vec3(std::nan(""), 0, 0)), CellState::kUnknown);
+}
+
+// The cells a segment passes through, by sampling it finely (an independent reference for the
+// walk; the segments below pass no cell corner).
+std::set<std::array<int, 3>> cells_along(const Vec3& a, const Vec3& b, double cell) {
+  std::set<std::array<int, 3>> cells;
+  constexpr int kSamples = 200000;
+  for (int i = 0; i <= kSamples; ++i) {
+    const Vec3 p = a + (b - a) * (static_cast<double>(i) / kSamples);
+    cells.insert({static_cast<int>(std::floor(p.x() / cell)),
+                  static_cast<int>(std::floor(p.y() / cell)),
+                  static_cast<int>(std::floor(p.z() / cell))});
+  }
+  return cells;
+}
+
+TEST(OccupancyMap, AReadingIsCastToTheCentreOfTheCellItEndsIn) {
+  MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  params.ray_stride = 1;
+  OccupancyMap map(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(1, 1, 1)), params);
+  const Vec3 eye(0.05, 0.05, 0.55), aim(0.59, 0.31, 0.57);
+  sensor::DepthImage image = one_ray(eye, 0.0f);
+  image.X_WC = look_at(eye, aim);
+  image.depth = {static_cast<float>((aim - eye).norm())};
+  const Vec3 hit = image.X_WC * (image.intrinsics.ray(0, 0) * static_cast<double>(image.depth[0]));
+  const CellIndex end = (hit / 0.1).array().floor().cast<int>();
+  ASSERT_EQ(end, CellIndex(5, 3, 5));
+  const Vec3 centre = (end.cast<double>() + Vec3::Constant(0.5)) * 0.1;
+  // The pixel's own ray and the ray to the centre cross different cells: the test can tell them.
+  std::set<std::array<int, 3>> expected = cells_along(eye, centre, 0.1);
+  ASSERT_NE(cells_along(eye, hit, 0.1), expected);
+  map.integrate(image, 1);
+  expected.erase({end.x(), end.y(), end.z()});
+  std::set<std::array<int, 3>> free;
+  for (int z = 0; z < 10; ++z) {
+    for (int y = 0; y < 10; ++y) {
+      for (int x = 0; x < 10; ++x) {
+        const CellState s = map.state(CellIndex(x, y, z));
+        if (s == CellState::kFree) free.insert({x, y, z});
+        if (s == CellState::kOccupied) EXPECT_EQ(CellIndex(x, y, z), end);
+      }
+    }
+  }
+  EXPECT_EQ(free, expected);
+  EXPECT_EQ(map.state(end), CellState::kOccupied);
+}
+
+TEST(OccupancyMap, ReadingsEndingInOneCellAreOneRay) {
+  // A 40 x 30 camera whose 1200 readings are all at 0.35 m, in 0.1 m cells: they end in a
+  // handful of cells, and the map is the one of a ray to each of those cells' centres.
+  MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  params.ray_stride = 1;
+  const Eigen::AlignedBox3d box(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  OccupancyMap map(box, params), reference(box, params);
+  sensor::DepthImage image;
+  image.intrinsics = sensor::Intrinsics::from_horizontal_fov(40, 30, deg_to_rad(20), 0.0, 3.5);
+  const Vec3 eye(0.12, 0.47, 0.53);
+  image.X_WC = look_at(eye, eye + Vec3::UnitX());
+  image.depth.assign(image.intrinsics.pixel_count(), 0.35f);
+  map.integrate(image, 1);
+  std::set<std::array<int, 3>> ends;
+  for (int v = 0; v < 30; ++v) {
+    for (int u = 0; u < 40; ++u) {
+      const Vec3 hit = image.X_WC * (image.intrinsics.ray(u, v) * 0.35);
+      const CellIndex c = (hit / 0.1).array().floor().cast<int>();
+      ends.insert({c.x(), c.y(), c.z()});
+    }
+  }
+  ASSERT_LT(ends.size(), 10u);
+  for (const auto& e : ends) {
+    const Vec3 centre = (Vec3(e[0], e[1], e[2]) + Vec3::Constant(0.5)) * 0.1;
+    sensor::DepthImage ray = one_ray(eye, 0.0f);
+    ray.X_WC = look_at(eye, centre);
+    // One reading along the pixel's axis to the centre: its end is the centre's cell.
+    const double along = (centre - eye).norm() / ray.intrinsics.ray(0, 0).norm();
+    ray.depth = {static_cast<float>(along)};
+    reference.integrate(ray, 1);
+  }
+  for (int z = 0; z < 10; ++z) {
+    for (int y = 0; y < 10; ++y) {
+      for (int x = 0; x < 10; ++x) {
+        const CellIndex c(x, y, z);
+        EXPECT_EQ(map.state(c), reference.state(c)) << c.transpose();
+      }
+    }
+  }
+  EXPECT_EQ(map.counts()[static_cast<int>(CellState::kOccupied)], ends.size());
 }
 
 TEST(OccupancyMap, NoReadingCarvesNothing) {
