@@ -7,7 +7,7 @@ run:
   trials_in_shard: 180
   trials_run_now: 180
   threads: 2
-  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
+  commit: 55b5849a9e964d044b44440f5f798c0ccd3dc8ef
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -233,6 +233,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-19T22:39:09Z
-  wall_time_s: 90.338646519
-  peak_memory_mib: 518.55078125
+  started_utc: 2026-12-20T01:28:03Z
+  wall_time_s: 110.801222976
+  peak_memory_mib: 520.94140625

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 90
   trials_run_now: 90
   threads: 2
-  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
+  commit: 55b5849a9e964d044b44440f5f798c0ccd3dc8ef
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -147,6 +147,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-19T22:40:41Z
-  wall_time_s: 65.934086511
-  peak_memory_mib: 398.40234375
+  started_utc: 2026-12-20T01:29:56Z
+  wall_time_s: 76.437079625
+  peak_memory_mib: 400.77734375

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 480
   trials_run_now: 480
   threads: 2
-  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
+  commit: 55b5849a9e964d044b44440f5f798c0ccd3dc8ef
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -99,6 +99,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-19T22:28:29Z
-  wall_time_s: 259.107994727
-  peak_memory_mib: 429.2890625
+  started_utc: 2026-12-20T01:16:07Z
+  wall_time_s: 244.375396193
+  peak_memory_mib: 466.234375

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 1880
   trials_run_now: 1880
   threads: 2
-  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
+  commit: 55b5849a9e964d044b44440f5f798c0ccd3dc8ef
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -220,6 +220,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-19T22:16:40Z
-  wall_time_s: 707.015773025
-  peak_memory_mib: 578.359375
+  started_utc: 2026-12-20T01:02:34Z
+  wall_time_s: 809.37139976
+  peak_memory_mib: 597.70703125

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 900
   trials_run_now: 900
   threads: 2
-  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
+  commit: 55b5849a9e964d044b44440f5f798c0ccd3dc8ef
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -113,6 +113,6 @@ run:
           near_feature: {steps: 2}
           difficulty_depth: 2
 
-  started_utc: 2026-12-19T22:32:49Z
-  wall_time_s: 377.417882903
-  peak_memory_mib: 805.98828125
+  started_utc: 2026-12-20T01:20:13Z
+  wall_time_s: 465.688144081
+  peak_memory_mib: 815.88671875

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 300
   trials_run_now: 300
   threads: 2
-  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
+  commit: 55b5849a9e964d044b44440f5f798c0ccd3dc8ef
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -231,6 +231,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-19T22:41:49Z
-  wall_time_s: 122.119922281
-  peak_memory_mib: 563.19921875
+  started_utc: 2026-12-20T01:31:16Z
+  wall_time_s: 149.766237812
+  peak_memory_mib: 549.66015625

@@ -7,7 +7,7 @@ run:
   trials_in_shard: 600
   trials_run_now: 600
   threads: 2
-  commit: 5800c05574b4e2f4b4c53a2c6ab1cc1ff2802f3d
+  commit: 55b5849a9e964d044b44440f5f798c0ccd3dc8ef
   host: vm
   cpu: AMD EPYC
   cores: 2
@@ -259,6 +259,6 @@ run:
           # pose whose ideal scan shows the feature, searched breadth first up to 2 moves (">2" past).
           difficulty_depth: 2
 
-  started_utc: 2026-12-19T22:09:52Z
-  wall_time_s: 392.448992545
-  peak_memory_mib: 559.3515625
+  started_utc: 2026-12-20T00:54:32Z
+  wall_time_s: 455.567339615
+  peak_memory_mib: 548.8828125
