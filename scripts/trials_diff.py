@@ -12,6 +12,7 @@ no trial changed.
 """
 import csv
 import os
+import signal
 import sys
 from collections import defaultdict
 
@@ -22,8 +23,13 @@ OUTCOME = ("scans", "scans_table2", "found", "end", "false_detections", "collisi
 def read(path):
     if os.path.isdir(path):
         path = os.path.join(path, "trials.csv")
+    if not os.path.isfile(path):
+        sys.exit(f"trials_diff.py: {path}: no such file (expected a trials.csv or a run folder)")
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
+    missing = [c for c in ("map", "strategy", "start") + OUTCOME if rows and c not in rows[0]]
+    if missing:
+        sys.exit(f"trials_diff.py: {path}: no column {', '.join(missing)} (not a trials.csv?)")
     return {tuple(r.get(k, "0") for k in KEY): r for r in rows}
 
 
@@ -40,6 +46,7 @@ def means(rows):
 
 
 def main():
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # piped into head: stop quietly
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     before, after = read(sys.argv[1]), read(sys.argv[2])

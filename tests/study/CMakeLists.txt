@@ -24,6 +24,10 @@ set_tests_properties(study.slurm_shards_merge_to_the_one_process_run PROPERTIES 
 add_test(NAME study.trial_evidence_figures_by_hand
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trial_evidence_test.py)
 
+# scripts/trials_diff.py on hand-made trials.csv files.
+add_test(NAME study.trials_diff_by_hand
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trials_diff_test.py)
+
 # scripts/plot_results.py: survival curve and paper table by hand, plots of a hand-made run.
 add_test(NAME study.plot_results_by_hand
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_results_test.py)
