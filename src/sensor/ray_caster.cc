@@ -151,8 +151,9 @@ void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int th
       packet.ray.dir_x[i] = R(0, 0) * x + R(0, 1) * y + R(0, 2);
       packet.ray.dir_y[i] = R(1, 0) * x + R(1, 1) * y + R(1, 2);
       packet.ray.dir_z[i] = R(2, 0) * x + R(2, 1) * y + R(2, 2);
+      // Nothing beyond the camera's range is measured, so Embree need not look there.
       packet.ray.tnear[i] = 0.0f;
-      packet.ray.tfar[i] = std::numeric_limits<float>::infinity();
+      packet.ray.tfar[i] = max_range;
       packet.ray.time[i] = 0.0f;
       packet.ray.mask[i] = 0xFFFFFFFFu;
       packet.ray.id[i] = static_cast<unsigned>(i);
@@ -172,11 +173,11 @@ void RayCaster::render(const Intrinsics& k, const Pose& X_WC, Scan& scan, int th
     std::uint8_t material16[16];
 #pragma omp simd
     for (int i = 0; i < 16; ++i) {
-      // Selects by arithmetic, not branches, so the loop vectorises. A missed ray keeps
-      // tfar = inf, so its depth is 0.
-      const float in_range = static_cast<float>(packet.ray.tfar[i] >= min_range) *
-                             static_cast<float>(packet.ray.tfar[i] <= max_range);
-      depth16[i] = std::min(packet.ray.tfar[i], max_range) * in_range;
+      // Selects by arithmetic, not branches, so the loop vectorises. A missed ray (nothing
+      // within the range) has depth 0.
+      const float in_range = static_cast<float>(packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID) *
+                             static_cast<float>(packet.ray.tfar[i] >= min_range);
+      depth16[i] = packet.ray.tfar[i] * in_range;
       const float nx = packet.hit.Ng_x[i], ny = packet.hit.Ng_y[i], nz = packet.hit.Ng_z[i];
       const float dx = packet.ray.dir_x[i], dy = packet.ray.dir_y[i], dz = packet.ray.dir_z[i];
       const float dot = std::abs(nx * dx + ny * dy + nz * dz);

@@ -29,7 +29,9 @@ class RayCaster {
   RayCaster& operator=(RayCaster&&) noexcept;
 
   // Depth, labels, incidence and material of every pixel for a camera at X_WC. Depth outside
-  // [min_range, max_range] is 0 (no reading); labels and incidence still say what was hit.
+  // [min_range, max_range] is 0 (no reading). Labels and incidence say what was hit up to
+  // max_range (nearer than min_range too); a ray is not followed past the camera's range, so
+  // beyond it they say nothing was hit.
   // threads <= 0 uses OpenMP's default (every core, or OMP_NUM_THREADS).
   Scan render(const Intrinsics& intrinsics, const Pose& X_WC, int threads = 0) const;
   // The same into `scan`, reusing its buffers: a camera loop allocates (and page-faults) once.

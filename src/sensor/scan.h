@@ -33,10 +33,10 @@ struct DepthImage {
 // each pixel hit), which only noise models, rendering and scoring may use.
 struct Scan {
   DepthImage image;
-  std::vector<std::uint16_t> labels;  // part id hit; 0 where the ray hit nothing
+  std::vector<std::uint16_t> labels;  // part id hit; 0 where nothing was hit within max_range
   // Cosine of the angle of incidence (between the ray and the surface normal), NaN where nothing
-  // was hit. Kept as a cosine because an acos per pixel costs an eighth of a frame; use
-  // incidence_angle() where the angle itself is wanted.
+  // was hit within max_range. Kept as a cosine because an acos per pixel costs an eighth of a
+  // frame; use incidence_angle() where the angle itself is wanted.
   std::vector<float> incidence_cos;
   std::vector<std::uint8_t> material;  // world::Material of the surface hit
 

@@ -112,8 +112,7 @@ class SetupChecks {
   View view(const std::vector<double>& degrees) {
     const robot::JointVector q = robot::q_from_degrees(degrees);
     ++views_;
-    const ViewResult& r =
-        view_.run(robot::camera_pose(loaded_.model, loaded_.X_WB, q), /*noise_seed=*/0);
+    const ViewResult& r = view_.detect_ideal(robot::camera_pose(loaded_.model, loaded_.X_WB, q));
     const exploration::StopOn& stop = loaded_.scenario.stop_on;
     View v;
     v.found = (stop.tunnel && r.found.tunnel.found()) || (stop.manhole && r.found.manhole.found());

@@ -10,11 +10,11 @@ detection::WallMinimum wall_minimum(const perception::PerceptionParams& percepti
   return minimum;
 }
 
-ViewScore score_view(const sensor::Scan& ideal, const world::Scene& scene,
-                     const detection::FrameDetection& found,
-                     const detection::WallMinimum& minimum) {
+namespace {
+
+// The detections' score against the truth, without the visibility.
+ViewScore score_detections(const world::Scene& scene, const detection::FrameDetection& found) {
   ViewScore s;
-  s.visibility = detection::visible_features(ideal, scene.truth, minimum);
   if (scene.truth.tunnel) {
     s.has_tunnel = true;
     s.tunnel = detection::score_tunnel(found.tunnel, *scene.truth.tunnel);
@@ -23,6 +23,16 @@ ViewScore score_view(const sensor::Scan& ideal, const world::Scene& scene,
     s.manhole_scored = true;
     s.manhole = detection::score_manhole(found.manhole, scene.truth.manholes);
   }
+  return s;
+}
+
+}  // namespace
+
+ViewScore score_view(const sensor::Scan& ideal, const world::Scene& scene,
+                     const detection::FrameDetection& found,
+                     const detection::WallMinimum& minimum) {
+  ViewScore s = score_detections(scene, found);
+  s.visibility = detection::visible_features(ideal, scene.truth, minimum);
   return s;
 }
 
@@ -49,6 +59,15 @@ const ViewResult& ViewPipeline::run(const Pose& X_WC, std::uint64_t noise_seed) 
   r.frame = perception_.process(r.measured.image);
   r.found = detection::detect(r.frame, detection_);
   r.score = score_view(r.ideal, scene_, r.found, minimum_);
+  return r;
+}
+
+const ViewResult& ViewPipeline::detect_ideal(const Pose& X_WC) {
+  ViewResult& r = result_;
+  caster_.render(intrinsics_, X_WC, r.ideal, threads_);
+  r.frame = perception_.process(r.ideal.image);
+  r.found = detection::detect(r.frame, detection_);
+  r.score = score_detections(scene_, r.found);
   return r;
 }
 

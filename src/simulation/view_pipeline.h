@@ -62,6 +62,12 @@ class ViewPipeline {
   // The view from X_WC, the noise drawn from `noise_seed` (see experiment/seeds.h). The result
   // is the same bytes for any thread count; it is overwritten by the next call.
   const ViewResult& run(const Pose& X_WC, std::uint64_t noise_seed);
+  // The view from X_WC without noise, as far as the detections and their score: what the
+  // simulator's set-up checks ask of a pose (does its ideal scan detect the feature, correctly by
+  // the truth?). The same detections and score as run() with an ideal sensor, without the copy of
+  // the render into `measured` (left as the last run() made it) and without score.visibility
+  // (left empty), which those checks never read.
+  const ViewResult& detect_ideal(const Pose& X_WC);
 
   const sensor::RayCaster& caster() const { return caster_; }
 

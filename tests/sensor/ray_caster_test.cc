@@ -62,6 +62,43 @@ TEST(RayCaster, DepthOfAnalyticBoxTunnelWithinOneMillimetre) {
   }
 }
 
+// Down a 40 m girder, the walls beyond the camera's range are not measured, and the render does
+// not follow a ray that far: its label and incidence say nothing was hit. Nearer than min_range
+// they still say what was hit, though the depth is 0.
+TEST(RayCaster, NothingBeyondTheCamerasRangeIsHit) {
+  world::BoxGirderParams p;
+  p.length = 40.0;
+  const auto girder = world::generate_box_girder(p);
+  const RayCaster caster(girder.mesh);
+  Intrinsics k = Intrinsics::structure_sensor();
+  const Scan scan = caster.render(k, look_at(Vec3(5, 0, 0.75), Vec3(10, 0, 0.75)));
+  // 40 pixels off the centre a ray meets a side wall some 13 m away.
+  const std::size_t centre = static_cast<std::size_t>(240) * k.width + 320;
+  const std::size_t pixel = centre + 40;
+  EXPECT_EQ(scan.image.depth[pixel], 0.0f);
+  EXPECT_EQ(scan.labels[pixel], 0);
+  EXPECT_TRUE(std::isnan(scan.incidence_cos[pixel]));
+  std::size_t near = 0, far = 0;
+  for (std::size_t i = 0; i < scan.labels.size(); ++i) {
+    far += scan.labels[i] == 0;
+    near += scan.labels[i] != 0 && scan.image.depth[i] > 0;
+  }
+  EXPECT_GT(far, scan.labels.size() / 100);
+  EXPECT_GT(near, scan.labels.size() / 2);
+  // With the range out to the girder's end the same ray measures the wall.
+  k.max_range = 50.0;
+  const Scan deep = caster.render(k, look_at(Vec3(5, 0, 0.75), Vec3(10, 0, 0.75)));
+  EXPECT_NE(deep.labels[pixel], 0);
+  EXPECT_GT(deep.image.depth[pixel], 10.0f);
+  EXPECT_LT(deep.image.depth[pixel], 30.0f);
+  EXPECT_GT(deep.incidence_cos[pixel], 0.0f);
+  // A wall 0.2 m away, nearer than min_range: no reading, but the label says what is there.
+  const Scan close = caster.render(k, look_at(Vec3(5, p.width / 2 - 0.2, 0.75), Vec3(5, 1, 0.75)));
+  EXPECT_EQ(close.image.depth[centre], 0.0f);
+  EXPECT_NE(close.labels[centre], 0);
+  EXPECT_NEAR(close.incidence_cos[centre], 1.0, 1e-3);
+}
+
 TEST(RayCaster, SingleRayHitsTheFloor) {
   world::BoxGirderParams p;
   const auto girder = world::generate_box_girder(p);

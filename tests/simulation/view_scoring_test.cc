@@ -49,6 +49,37 @@ TEST(ViewScoring, TheWallMinimumIsThePipelinesOwn) {
   EXPECT_EQ(d.area, detection::WallMinimum{}.area);
 }
 
+// The set-up checks' view is run()'s with an ideal sensor: the same planes, detections and
+// score, on views that find the tunnel, the manhole, both or neither.
+TEST(ViewScoring, TheSetUpChecksViewDetectsAndScoresAsTheFullOne) {
+  const world::Scene scene = world::load_scene(test::source_path("scenes/girder_b.yaml"));
+  Harness full(scene), setup(scene);
+  const Pose views[] = {
+      look_at(scene.default_view.eye, scene.default_view.target),
+      look_at(Vec3(1, 0, 0.75), Vec3(4, 0.1, 0.8)),
+      look_at(Vec3(2, 0.3, 0.4), Vec3(2.5, 1, 0.4)),
+      look_at(Vec3(2, 0, 0.75), Vec3(2, 0, 0)),
+  };
+  int tunnels = 0, manholes = 0;
+  for (const Pose& X_WC : views) {
+    const ViewResult& a = full.pipeline.run(X_WC, 7);
+    const ViewResult& b = setup.pipeline.detect_ideal(X_WC);
+    ASSERT_EQ(a.frame.planes.size(), b.frame.planes.size());
+    EXPECT_EQ(a.frame.labels, b.frame.labels);
+    EXPECT_EQ(a.found.tunnel.found(), b.found.tunnel.found());
+    EXPECT_EQ(a.found.manhole.found(), b.found.manhole.found());
+    EXPECT_EQ(a.score.tunnel_correct(a.found), b.score.tunnel_correct(b.found));
+    EXPECT_EQ(a.score.manhole_correct(a.found), b.score.manhole_correct(b.found));
+    EXPECT_EQ(a.score.tunnel.size_error, b.score.tunnel.size_error);
+    EXPECT_EQ(a.score.manhole_scored, b.score.manhole_scored);
+    tunnels += a.score.tunnel_correct(a.found);
+    manholes += a.score.manhole_correct(a.found);
+  }
+  EXPECT_GE(tunnels, 1);
+  EXPECT_GE(manholes, 1);
+  EXPECT_LT(tunnels + manholes, 2 * 4);
+}
+
 // Two diaphragms on the centre line: a 0.4 x 0.5 m hole at x = 3 m and a 0.5 x 0.7 m hole at
 // x = 3.6 m. From x = 1 m the far one's ring lies just outside the near hole's outline: its rays
 // hit the near plate, so the far manhole is hidden, and only the near one is in view.
