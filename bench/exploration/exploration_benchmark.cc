@@ -167,8 +167,9 @@ void BM_SampledNbvStep(benchmark::State& state) { step_with(state, "sampled_nbv"
 BENCHMARK(BM_SampledNbvStep)->Unit(benchmark::kMillisecond);
 
 // 1000 uniform draws over the joint limits through eq. 13 against the step's map: the whole
-// verdict (SafetyCheck::pose, which looks on past an unknown cell for an occupied one: the
-// landed sampler) or the first blocking cell (pose_safe, the sampler now). The same safe count.
+// verdict (SafetyCheck::pose: the links against each other, then each link's cells, looking on
+// past an unknown cell for an occupied one) or the first block (pose_safe, the sampler's: the
+// cells from the camera's link inwards, then the links against each other). The same safe count.
 void BM_SampledDraws(benchmark::State& state) {
   Fixture& f = Fixture::get();
   const auto& e = f.loaded.scenario.exploration;

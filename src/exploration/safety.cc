@@ -58,14 +58,21 @@ Verdict SafetyCheck::pose(const mapping::OccupancyMap& map, const robot::JointVe
 
 bool SafetyCheck::pose_safe(const mapping::OccupancyMap& map, const robot::JointVector& q) {
   robot::link_poses(model_, X_WB_, q, X_WL_);
-  if (self_collision_ && self_.first_overlap(X_WL_)) return false;
-  return cells(map, /*first_block=*/true) == Verdict::kSafe;
+  // Only whether anything blocks is asked, so the checks go cheapest rejection first: the map
+  // from the camera's link inwards (the links that swing furthest leave the space seen first),
+  // then the links against each other (a pair whose bounding spheres meet costs 400 points).
+  if (cells(map, /*first_block=*/true) != Verdict::kSafe) return false;
+  return !(self_collision_ && self_.first_overlap(X_WL_));
 }
 
 Verdict SafetyCheck::cells(const mapping::OccupancyMap& map, bool first_block) {
   bool unknown = false;
   const auto& ellipsoids = model_.ellipsoids();
-  for (std::size_t l = 0; l < ellipsoids.size(); ++l) {
+  // With first_block the loop stops at the first link that blocks, so whether it says obstacle
+  // or unknown depends on the order of the links; pose_safe, its only user, asks only whether
+  // any link blocks. The whole verdict is the same in any order and keeps the links' own.
+  for (std::size_t n = 0; n < ellipsoids.size(); ++n) {
+    const std::size_t l = first_block ? ellipsoids.size() - 1 - n : n;
     if (skip_[l]) continue;
     const robot::Ellipsoid& e = ellipsoids[l];
     const Mat3 R = X_WL_[l].linear();

@@ -160,24 +160,29 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
   impl_->estimate(sampled, threads, &impl_->sampled_normals);
   // Each pixel takes its own sample's normal or, where that has none (next to a depth edge or
   // the end of the data), the first of the next samples right, below and diagonally that has.
-  const float nan = std::numeric_limits<float>::quiet_NaN();
+  // The step x step pixels of one sample share that choice, so it is made once per sample.
+  const Vec3f none = Vec3f::Constant(std::numeric_limits<float>::quiet_NaN());
   const auto& sampled_normals = impl_->sampled_normals;
+  const int sw = sampled.width;
   normals->resize(cloud.points.size());
   for (int v = 0; v < cloud.height; ++v) {
     const int sv = v / step, sv1 = std::min(sv + 1, sampled.height - 1);
-    for (int u = 0; u < cloud.width; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * cloud.width + u;
-      Vec3f& out = (*normals)[i];
-      out = Vec3f(nan, nan, nan);
-      if (!OrganizedCloud::is_valid(cloud.points[i])) continue;
-      const int su = u / step, su1 = std::min(su + 1, sampled.width - 1);
-      for (const auto& [a, b] :
-           {std::pair{su, sv}, std::pair{su1, sv}, std::pair{su, sv1}, std::pair{su1, sv1}}) {
-        const Vec3f& n = sampled_normals[static_cast<std::size_t>(b) * sampled.width + a];
-        if (std::isfinite(n.x())) {
-          out = n;
+    const Vec3f* here = &sampled_normals[static_cast<std::size_t>(sv) * sw];
+    const Vec3f* below = &sampled_normals[static_cast<std::size_t>(sv1) * sw];
+    const std::size_t row = static_cast<std::size_t>(v) * cloud.width;
+    for (int su = 0; su < sw; ++su) {
+      const int su1 = std::min(su + 1, sw - 1);
+      const Vec3f* n = &none;
+      for (const Vec3f* candidate : {&here[su], &here[su1], &below[su], &below[su1]}) {
+        if (std::isfinite(candidate->x())) {
+          n = candidate;
           break;
         }
+      }
+      const int u_end = std::min((su + 1) * step, cloud.width);
+      for (int u = su * step; u < u_end; ++u) {
+        const bool valid = OrganizedCloud::is_valid(cloud.points[row + u]);
+        (*normals)[row + u] = valid ? *n : none;
       }
     }
   }

@@ -17,6 +17,8 @@ std::vector<double> footprint_areas(const std::vector<std::int32_t>& labels,
   const std::size_t n = planes.size();
   std::vector<double> partial(kBlocks * n, 0.0);
   const double pixel = 1.0 / (k.fx * k.fy);
+  std::vector<double> ray_x(static_cast<std::size_t>(k.width));
+  for (int u = 0; u < k.width; ++u) ray_x[static_cast<std::size_t>(u)] = (u - k.cx) / k.fx;
   const int team = thread_team(threads);
 #pragma omp parallel for num_threads(team) schedule(static, 1)
   for (int block = 0; block < kBlocks; ++block) {
@@ -27,7 +29,7 @@ std::vector<double> footprint_areas(const std::vector<std::int32_t>& labels,
         const std::int32_t id = labels[static_cast<std::size_t>(v) * k.width + u];
         if (id == kNoPlane) continue;
         const RegionFit& plane = planes[id];
-        const double rx = (u - k.cx) / k.fx;
+        const double rx = ray_x[static_cast<std::size_t>(u)];
         const double cosine = plane.normal.x() * rx + plane.normal.y() * ry + plane.normal.z();
         if (std::abs(cosine) < 1e-9) continue;
         const double z = plane.offset / cosine;

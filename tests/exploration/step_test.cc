@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "core/random.h"
 #include "exploration/step.h"
 #include "hand_built.h"
@@ -208,6 +210,38 @@ TEST(Step, TheRobotsOwnLinksRejectAFoldedPose) {
   Step step = h.step();
   const Candidate& c = step.candidate(step.neighbours(0)[0]);  // j1 +10: back to `folded`
   EXPECT_EQ(c.verdict, Verdict::kSelfCollision);
+}
+
+// The sampler's and the swept check's pose_safe (the map's links tip first, then the links against
+// each other, stopping at the first block) says safe exactly where the whole verdict does, on a
+// map of free space, walls and unknown space, over draws of every verdict.
+TEST(Safety, PoseSafeIsTheWholeVerdictSafe) {
+  const robot::RobotModel model = climber();
+  mapping::OccupancyMap map(kStepBounds, coarse());
+  // Known free within 1.1 m of the base but for a post, a slab of steel at x = 0.6 m, unknown
+  // beyond.
+  map.mark_free(kStepBounds, [](const Vec3& p) { return p.norm() < 1.1; });
+  map.mark_occupied(Eigen::AlignedBox3d(Vec3(0.6, -0.4, 0.0), Vec3(0.65, 0.4, 0.8)),
+                    [](const Vec3&) { return true; });
+  map.mark_occupied(Eigen::AlignedBox3d(Vec3(-0.45, 0.3, 0.2), Vec3(-0.35, 0.4, 0.6)),
+                    [](const Vec3&) { return true; });
+  SafetyCheck safety(model, Pose::Identity(), SafetyParams{}, map.resolution());
+  Rng rng(4);
+  std::map<Verdict, int> verdicts;
+  for (int draw = 0; draw < 3000; ++draw) {
+    robot::JointVector q(7);
+    for (int j = 0; j < 7; ++j) {
+      q[j] = rng.uniform(model.lower_limits()[j], model.upper_limits()[j]);
+    }
+    const Verdict whole = safety.pose(map, q);
+    ++verdicts[whole];
+    ASSERT_EQ(safety.pose_safe(map, q), whole == Verdict::kSafe)
+        << "draw " << draw << ": " << to_string(whole);
+  }
+  for (const Verdict v :
+       {Verdict::kSafe, Verdict::kSelfCollision, Verdict::kObstacle, Verdict::kUnknown}) {
+    EXPECT_GT(verdicts[v], 30) << to_string(v);
+  }
 }
 
 // The hand sweeps past a post by a 60 degree turn of j1 (a candidate of delta_q = 60): the post
