@@ -10,11 +10,12 @@ strategy's mean scans and successes before and after. For a change of code that 
 Either argument may be a run folder (its trials.csv is read). Exits 0; prints "identical" when
 no trial changed.
 """
-import csv
 import os
 import signal
 import sys
 from collections import defaultdict
+
+from run_files import read_csv
 
 KEY = ("map", "scene", "strategy", "start")
 OUTCOME = ("scans", "scans_table2", "found", "end", "false_detections", "collisions")
@@ -25,8 +26,7 @@ def read(path):
         path = os.path.join(path, "trials.csv")
     if not os.path.isfile(path):
         sys.exit(f"trials_diff.py: {path}: no such file (expected a trials.csv or a run folder)")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_csv(path)
     missing = [c for c in ("map", "strategy", "start") + OUTCOME if rows and c not in rows[0]]
     if missing:
         sys.exit(f"trials_diff.py: {path}: no column {', '.join(missing)} (not a trials.csv?)")
