@@ -27,6 +27,16 @@ double InformationGain::gain(const mapping::OccupancyMap& map, const Pose& X_WC)
   return total;
 }
 
+double InformationGain::upper_bound(const mapping::OccupancyMap& map, const Pose& X_WC) const {
+  const Vec3 eye = X_WC.translation();
+  const Mat3 R = X_WC.linear();
+  double total = 0.0;
+  for (std::size_t i = 0; i < directions_.size(); ++i) {
+    total += map.cells_crossed(eye, R * directions_[i], lengths_[i]);
+  }
+  return total;
+}
+
 double InformationGain::full_gain(double cell) const {
   double total = 0.0;
   for (const double length : lengths_) total += length / cell;

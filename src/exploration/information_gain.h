@@ -17,6 +17,9 @@ class InformationGain {
   InformationGain(const sensor::Intrinsics& intrinsics, int ray_stride);
 
   double gain(const mapping::OccupancyMap& map, const Pose& X_WC) const;
+  // At least gain(): the cells the rays cross to the grid's edge or the depth limit, as if every
+  // one were unknown and none occupied. A few per cent of gain()'s cost.
+  double upper_bound(const mapping::OccupancyMap& map, const Pose& X_WC) const;
   // The gain of a camera looking into wholly unknown space (every ray crossing unknown cells to
   // the far range), against which thresholds are set.
   double full_gain(double cell) const;

@@ -28,11 +28,15 @@ class SampledNbv final : public Strategy {
         ++safe;
       }
     }
-    const auto utility = [&step](int i) {
+    // The gain, 1200 rays through the map, is the step's cost: a sample is weighed only while
+    // the cells its rays cross (the gain were they all unknown) could still make it the best.
+    const auto per_distance = [&step](int i, double cells) {
       const double distance = (step.candidate(i).q - step.q()).norm();
-      return distance > 0.0 ? step.gain(i) / distance : 0.0;
+      return distance > 0.0 ? cells / distance : 0.0;
     };
-    return best_reachable(step, drawn, utility, 0.0);
+    return best_reachable(
+        step, drawn, [&](int i) { return per_distance(i, step.gain(i)); },
+        [&](int i) { return per_distance(i, step.gain_bound(i)); }, 0.0);
   }
 
  private:

@@ -105,6 +105,11 @@ double Step::view_change(int i) const {
   return (to.centre - from.centre).norm() + turn * 1.0;
 }
 
+double Step::gain_bound(int i) const {
+  const Candidate& c = candidates_[static_cast<std::size_t>(i)];
+  return k_.gain.upper_bound(k_.map, robot::camera_pose(k_.model, k_.X_WB, c.q));
+}
+
 double Step::min_useful_gain() const {
   return k_.params.gain.min_gain_fraction * k_.gain.full_gain(k_.map.resolution());
 }

@@ -81,8 +81,9 @@ class Step {
   bool motion_safe(int i);
   // The motion between two path poses (a backtrack).
   bool path_motion_safe(int from, int to);
-  double objective(int i);  // cached
-  double gain(int i);       // cached
+  double objective(int i);         // cached
+  double gain(int i);              // cached
+  double gain_bound(int i) const;  // at least gain(i), for a fraction of its cost
   // How far candidate i moves and turns the camera from the pose it neighbours: the camera
   // centre's travel (m) plus the turn of its viewing direction (rad) times 1 m.
   double view_change(int i) const;

@@ -78,5 +78,11 @@ std::unique_ptr<Strategy> make_strategy(const std::string& name, const Explorati
 // best first. Nothing when none qualifies.
 std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indices,
                                        const std::function<double(int)>& score, double floor);
+// The same decision, for a score that costs much more than an upper bound of it
+// (upper_bound(i) >= score(i)): a candidate is scored only once its bound tops every score and
+// bound left, so the candidates that could not have won are never scored.
+std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indices,
+                                       const std::function<double(int)>& score,
+                                       const std::function<double(int)>& upper_bound, double floor);
 
 }  // namespace sfnn::exploration

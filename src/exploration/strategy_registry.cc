@@ -117,4 +117,51 @@ std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indic
   return std::nullopt;
 }
 
+std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indices,
+                                       const std::function<double(int)>& score,
+                                       const std::function<double(int)>& upper_bound,
+                                       double floor) {
+  // The view-change rule ranks every score near the best by another measure: all are needed.
+  if (step.knowledge().params.ties.rule != TieRule::kFirst) {
+    return best_reachable(step, indices, score, floor);
+  }
+  // A heap of every candidate's bound or, once scored, its score. At equal values a bound comes
+  // first and then the earlier candidate, so that a score at the top is the highest of all the
+  // scores left, ties to the earlier index: best_reachable's order, without scoring the rest.
+  struct Entry {
+    double value;
+    bool scored;
+    int order;                                  // place in `indices`
+    bool operator<(const Entry& other) const {  // std::priority_queue's top is the greatest
+      if (value != other.value) return value < other.value;
+      if (scored != other.scored) return scored;
+      return order > other.order;
+    }
+  };
+  const std::vector<int> safe = step.safe(indices);
+  std::vector<Entry> heap;
+  heap.reserve(safe.size());
+  for (std::size_t k = 0; k < safe.size(); ++k) {
+    const double bound = upper_bound(safe[k]);
+    if (bound > floor) heap.push_back({bound, false, static_cast<int>(k)});
+  }
+  std::make_heap(heap.begin(), heap.end());
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end());
+    Entry top = heap.back();
+    heap.pop_back();
+    const int i = safe[static_cast<std::size_t>(top.order)];
+    if (!top.scored) {
+      top.value = score(i);
+      top.scored = true;
+      if (!(top.value > floor)) continue;
+      heap.push_back(top);
+      std::push_heap(heap.begin(), heap.end());
+    } else if (step.motion_safe(i)) {
+      return Decision{i, top.value, -1};
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace sfnn::exploration

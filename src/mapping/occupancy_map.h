@@ -173,6 +173,9 @@ class OccupancyMap {
   // Unknown cells a ray from `origin` along unit `direction` crosses before the first occupied
   // cell or `max_range` (NN's information gain). Cells outside the grid end the ray.
   int unknown_crossings(const Vec3& origin, const Vec3& direction, double max_range) const;
+  // The cells the same ray crosses before it leaves the grid or reaches `max_range`, whatever
+  // their state: unknown_crossings() when every one is unknown, and never less than it.
+  int cells_crossed(const Vec3& origin, const Vec3& direction, double max_range) const;
 
   std::array<std::size_t, 3> counts() const;  // unknown, free, occupied
 
@@ -223,6 +226,13 @@ class OccupancyMap {
   // The traversal of the cells from `a` (grid coordinates, cell units from the origin; inside the
   // grid) towards `b`, clipped to the grid.
   Traversal traversal(const Vec3& a, const Vec3& b) const;
+  // Where the same segment leaves the grid, as a fraction of it (1 when `b` lies inside): it
+  // starts inside, so only its end may be cut.
+  double exit_fraction(const Vec3& a, const Vec3& b) const;
+  // The cell holding grid point p along axis k, clamped to the grid.
+  int clamped_cell(double p, int k) const {
+    return std::clamp(static_cast<int>(std::floor(p)), 0, dims_[k] - 1);
+  }
   // Walks a traversal: visit(block id, offset in the block, last) for each cell in order, `last`
   // for the final one; a visit returning false stops the walk. Returns true when `b` lies inside
   // the grid, so that the last cell holds it.
@@ -306,21 +316,27 @@ void OccupancyMap::mark_occupied(const Eigen::AlignedBox3d& box, Inside&& inside
   mark(box, inside, CellState::kOccupied);
 }
 
-inline OccupancyMap::Traversal OccupancyMap::traversal(const Vec3& a, const Vec3& b) const {
+inline double OccupancyMap::exit_fraction(const Vec3& a, const Vec3& b) const {
   const Vec3 d = b - a;
   const Vec3 size = dims_.cast<double>();
-  // The part of the segment inside the grid: it starts inside, so only its end may be cut.
   double t_end = 1.0;
   for (int k = 0; k < 3; ++k) {
     if (d[k] > 0 && b[k] >= size[k]) t_end = std::min(t_end, (size[k] - a[k]) / d[k]);
     if (d[k] < 0 && b[k] < 0) t_end = std::min(t_end, -a[k] / d[k]);
   }
+  return t_end;
+}
+
+inline OccupancyMap::Traversal OccupancyMap::traversal(const Vec3& a, const Vec3& b) const {
+  const Vec3 d = b - a;
+  // The part of the segment inside the grid.
+  const double t_end = exit_fraction(a, b);
   Traversal t;
   t.inside = t_end >= 1.0;
   constexpr double kNever = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 3; ++k) {
-    const int c = std::clamp(static_cast<int>(std::floor(a[k])), 0, dims_[k] - 1);
-    const int end = std::clamp(static_cast<int>(std::floor(a[k] + t_end * d[k])), 0, dims_[k] - 1);
+    const int c = clamped_cell(a[k], k);
+    const int end = clamped_cell(a[k] + t_end * d[k], k);
     t.first[k] = c;
     t.left[k] = std::abs(end - c);
     t.step[k] = end > c ? 1 : -1;

@@ -115,7 +115,7 @@ py::list candidate_list(const std::vector<exploration::Candidate>& candidates,
     d["objective"] = c.objective;  // the scenario's objective
     d["scores"] = safe ? scores.of(robot::camera_ray(robot::camera_pose(model, X_WB, c.q)), input)
                        : py::dict();
-    d["gain"] = c.gain;  // NN's information gain
+    d["gain"] = c.gain;  // NN's information gain, NaN where no choice needed it
     out.append(d);
   }
   return out;

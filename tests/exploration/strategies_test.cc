@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <set>
@@ -180,6 +181,85 @@ TEST(Strategies, NnbBacktracksOutOfADeadEnd) {
   again.walk({yawed(0), yawed(10), yawed(20)});
   Step nn_step = again.step();
   EXPECT_FALSE(make_strategy("nn", again.params)->choose(nn_step).has_value());
+}
+
+// The sampled NBV's choice: a candidate is scored only while its bound could still make it the
+// best. Over many steps, with tied scores, bounds equal to their scores and blocked motions, the
+// decision is the one that scores every candidate, from fewer scores.
+TEST(Strategies, ABoundedChoiceIsTheChoiceFromEveryScoreFromFewerOfThem) {
+  int scored_all = 0, scored_bounded = 0, chose_past_a_blocked_motion = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    // Known free but for posts of steel around the pose scanned from, clear of it.
+    World w({}, seed);
+    Rng draws(seed);
+    for (int post = 0; post < 12; ++post) {
+      const Vec3 at(draws.uniform(-1, 1), draws.uniform(-1, 1), draws.uniform(0, 1.2));
+      const Eigen::AlignedBox3d box(at - Vec3(0.05, 0.05, 0.3), at + Vec3(0.05, 0.05, 0.3));
+      const auto all = [](const Vec3&) { return true; };
+      w.map.mark_occupied(box, all);
+      if (w.safety.pose(w.map, yawed(0)) != Verdict::kSafe) w.map.mark_free(box, all);
+    }
+    w.walk({yawed(0)});
+    std::vector<robot::JointVector> poses;
+    for (int k = 0; k < 30; ++k) {
+      // Within 60 degrees a joint of the pose scanned from.
+      robot::JointVector q = yawed(0);
+      for (int j = 0; j < 7; ++j) q[j] += deg_to_rad(draws.uniform(-60, 60));
+      poses.push_back(q);
+    }
+    std::vector<double> scores, extra;
+    for (int k = 0; k < 30; ++k) {
+      scores.push_back(static_cast<double>(draws.uniform_index(5)));  // many ties, some 0
+      extra.push_back(std::array<double, 4>{0, 0, 1, 3}[draws.uniform_index(4)]);
+    }
+    std::vector<std::optional<Decision>> decisions;
+    std::vector<int> counts;
+    for (const bool bounded : {false, true}) {
+      Step step = w.step();
+      std::vector<int> drawn;
+      for (const auto& q : poses) drawn.push_back(step.consider(q, 0));
+      int count = 0;
+      const auto score = [&](int i) {
+        ++count;
+        return scores[static_cast<std::size_t>(i)];
+      };
+      const auto bound = [&](int i) {
+        return scores[static_cast<std::size_t>(i)] + extra[static_cast<std::size_t>(i)];
+      };
+      int first_best = -1;  // the highest score, before any motion is checked
+      for (const int i : step.safe(drawn)) {
+        if (first_best < 0 ||
+            scores[static_cast<std::size_t>(i)] > scores[static_cast<std::size_t>(first_best)]) {
+          first_best = i;
+        }
+      }
+      decisions.push_back(bounded ? best_reachable(step, drawn, score, bound, 0.0)
+                                  : best_reachable(step, drawn, score, 0.0));
+      counts.push_back(count);
+      if (!bounded && decisions.back()) {
+        chose_past_a_blocked_motion += decisions.back()->candidate != first_best;
+      }
+    }
+    ASSERT_EQ(decisions[0].has_value(), decisions[1].has_value()) << seed;
+    if (decisions[0]) {
+      EXPECT_EQ(decisions[1]->candidate, decisions[0]->candidate) << seed;
+      EXPECT_EQ(decisions[1]->score, decisions[0]->score) << seed;
+    }
+    scored_all += counts[0];
+    scored_bounded += counts[1];
+  }
+  EXPECT_GT(chose_past_a_blocked_motion, 3);
+  EXPECT_LT(scored_bounded, scored_all / 2);
+  // No bound above the floor: nothing to choose, and nothing scored.
+  World w;
+  w.walk({yawed(0)});
+  Step step = w.step();
+  const std::vector<int> drawn{step.consider(yawed(20), 0), step.consider(yawed(-20), 0)};
+  int count = 0;
+  EXPECT_FALSE(best_reachable(
+                   step, drawn, [&](int) { return ++count; }, [](int) { return 0.0; }, 0.0)
+                   .has_value());
+  EXPECT_EQ(count, 0);
 }
 
 // Every registered strategy: it builds by its name, and what it returns is a candidate that is

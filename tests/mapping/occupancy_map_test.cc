@@ -185,6 +185,53 @@ TEST(OccupancyMap, UnknownCrossingsStopAtTheFirstOccupiedCell) {
   EXPECT_EQ(map.unknown_crossings(eye, -Vec3::UnitX(), 5.0), 0);  // cell 0 free, then outside
 }
 
+// The gain's bound counts the cells a ray crosses whatever their state: the unknown crossings of
+// an unknown map, and never fewer than them on any map.
+TEST(OccupancyMap, CellsCrossedAreTheUnknownCrossingsOfAnUnknownMapAndBoundThemOnAnyMap) {
+  OccupancyMap row = row_map();
+  const Vec3 eye(0.05, 0.05, 0.05);
+  EXPECT_EQ(row.cells_crossed(eye, Vec3::UnitX(), 1.5), 16);  // to x = 1.55: cells 0 to 15
+  EXPECT_EQ(row.cells_crossed(eye, Vec3::UnitX(), 5.0), 20);  // to the grid's end
+  EXPECT_EQ(row.cells_crossed(eye, -Vec3::UnitX(), 5.0), 1);  // out through cell 0's face
+  EXPECT_EQ(row.cells_crossed(Vec3(-0.5, 0.05, 0.05), Vec3::UnitX(), 5.0), 0);  // from outside
+  row.mark_free(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(0.49, 0.1, 0.1)),
+                [](const Vec3&) { return true; });
+  EXPECT_EQ(row.cells_crossed(eye, Vec3::UnitX(), 1.5), 16);  // free cells are crossed too
+
+  MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0), Vec3(1.6, 1.2, 0.8));
+  OccupancyMap unknown(bounds, params);
+  OccupancyMap mixed(bounds, params);
+  Rng rng(3);
+  for (int x = 0; x < mixed.dims().x(); ++x) {
+    for (int y = 0; y < mixed.dims().y(); ++y) {
+      for (int z = 0; z < mixed.dims().z(); ++z) {
+        const Vec3 c = mixed.centre_of(CellIndex(x, y, z));
+        const double u = rng.uniform(0, 1);
+        const auto all = [](const Vec3&) { return true; };
+        if (u < 0.5) mixed.mark_free(Eigen::AlignedBox3d(c, c), all);
+        if (u > 0.97) mixed.mark_occupied(Eigen::AlignedBox3d(c, c), all);
+      }
+    }
+  }
+  int stopped_early = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 from(rng.uniform(0, 1.6), rng.uniform(0, 1.2), rng.uniform(0, 0.8));
+    const Vec3 direction =
+        Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+    const double range = rng.uniform(0.05, 2.5);
+    const int crossed = mixed.cells_crossed(from, direction, range);
+    ASSERT_EQ(crossed, unknown.unknown_crossings(from, direction, range)) << i;
+    ASSERT_EQ(crossed, unknown.cells_crossed(from, direction, range)) << i;
+    const int mixed_unknown = mixed.unknown_crossings(from, direction, range);
+    ASSERT_LE(mixed_unknown, crossed) << i;
+    stopped_early += mixed_unknown < crossed / 2;
+  }
+  EXPECT_GT(stopped_early, 1000);  // the bound is not the count itself
+}
+
 // Along a row of free, unknown and mixed stretches the gain counts exactly the unknown cells up to
 // the first occupied one.
 TEST(OccupancyMap, UnknownCrossingsCountTheUnknownCellsOfEveryStretch) {
