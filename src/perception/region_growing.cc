@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numeric>
 
 #include "core/threads.h"
@@ -123,6 +124,7 @@ struct Growing {
 struct Piece {
   Moments moments;
   std::size_t pixels = 0;
+  std::size_t queued = 0;  // while it grows: its pixels in the grower's queue
 };
 
 struct Half {
@@ -143,21 +145,28 @@ void mark_pixels(Growing& g, int team) {
 }
 
 // Grow: one piece from `seed` over pixels in [first, last) whose normal and point agree with the
-// piece's plane (refitted as it doubles). Returns its pixels in `queue`; `frontier` gets those
-// with a neighbour they did not take.
+// piece's plane (refitted as it doubles). Its pixels go to queue[0, piece.queued) (room for every
+// pixel of the half); `frontier` gets those with a neighbour they did not take.
 Piece grow_piece(const Growing& g, std::size_t seed, std::int32_t id, std::size_t first,
-                 std::size_t last, std::vector<std::int32_t>& labels,
-                 std::vector<std::uint32_t>& queue, std::vector<std::uint32_t>& frontier) {
+                 std::size_t last, std::int32_t* labels, std::uint32_t* queue,
+                 std::vector<std::uint32_t>& frontier) {
+  // The arrays as plain pointers: through the vectors, every store to a label or the queue would
+  // make the compiler load each array's address again, in the loop every pixel of the image takes.
+  const std::uint8_t* const state = g.state.data();
+  const Vec3f* const normals = g.normals.data();
+  const Vec3f* const points = g.cloud.points.data();
+  const std::uint8_t* const filled = g.filled ? g.filled->data() : nullptr;
+  const float cos_angle = g.cos_angle;
   Moments m;
   std::size_t pixels = 1;
-  Vec3f normal = g.normals[seed];
-  float offset = normal.dot(g.cloud.points[seed]);
+  Vec3f normal = normals[seed];
+  float offset = normal.dot(points[seed]);
   std::size_t next_fit = kFirstRefitPoints;
-  queue.clear();
-  queue.push_back(static_cast<std::uint32_t>(seed));
+  std::size_t tail = 0;
+  queue[tail++] = static_cast<std::uint32_t>(seed);
   labels[seed] = id;
-  m.add(g.cloud.points[seed]);
-  for (std::size_t head = 0; head < queue.size(); ++head) {
+  m.add(points[seed]);
+  for (std::size_t head = 0; head < tail; ++head) {
     const std::uint32_t i = queue[head];
     bool rejected = false;
     for (const std::ptrdiff_t d : g.step) {
@@ -167,16 +176,16 @@ Piece grow_piece(const Growing& g, std::size_t seed, std::int32_t id, std::size_
         continue;
       }
       if (labels[j] != kNoPlane) continue;
-      const Vec3f& p = g.cloud.points[j];
-      if (g.state[j] != 2 || normal.dot(g.normals[j]) < g.cos_angle ||
+      const Vec3f& p = points[j];
+      if (state[j] != 2 || normal.dot(normals[j]) < cos_angle ||
           std::abs(normal.dot(p) - offset) > g.tolerance(p.z())) {
         rejected = true;
         continue;
       }
       labels[j] = id;
-      queue.push_back(static_cast<std::uint32_t>(j));
+      queue[tail++] = static_cast<std::uint32_t>(j);
       ++pixels;
-      if (!g.measured(j)) continue;
+      if (filled && filled[j]) continue;  // joins, but stays out of the fit
       m.add(p);
       if (m.n >= next_fit) {
         const RegionFit f = m.fit();
@@ -187,7 +196,7 @@ Piece grow_piece(const Growing& g, std::size_t seed, std::int32_t id, std::size_
     }
     if (rejected) frontier.push_back(i);
   }
-  return Piece{m, pixels};
+  return Piece{m, pixels, tail};
 }
 
 // Grow every piece of one half from the seed grid, in raster order. Pieces are numbered in the
@@ -202,8 +211,8 @@ Half grow_half(const Growing& g, int half, int cut, std::size_t min_piece,
   const std::size_t first = static_cast<std::size_t>(v_begin) * w,
                     last = static_cast<std::size_t>(v_end) * w;
   const std::int32_t base = half == 0 ? 0 : static_cast<std::int32_t>(g.n / 2);
-  std::vector<std::uint32_t> queue;
-  queue.reserve(last - first);
+  // A pixel enters a piece's queue once, so the half's pixel count is room enough.
+  const std::unique_ptr<std::uint32_t[]> queue(new std::uint32_t[last - first]);
   // The same seed grid as one pass over the whole image would use.
   int v0 = kSeedStep + 1;
   if (v_begin > v0) v0 += (v_begin - v0 + kSeedStep - 1) / kSeedStep * kSeedStep;
@@ -213,11 +222,12 @@ Half grow_half(const Growing& g, int half, int cut, std::size_t min_piece,
       if (labels[seed] != kNoPlane || released[seed] || !g.good_seed(seed)) continue;
       const auto id = base + static_cast<std::int32_t>(out.pieces.size());
       const std::size_t frontier_start = out.frontier.size();
-      const Piece piece = grow_piece(g, seed, id, first, last, labels, queue, out.frontier);
+      const Piece piece =
+          grow_piece(g, seed, id, first, last, labels.data(), queue.get(), out.frontier);
       if (piece.pixels < min_piece || piece.moments.n < 3) {
-        for (const std::uint32_t i : queue) {
-          labels[i] = kNoPlane;
-          released[i] = 1;
+        for (std::size_t k = 0; k < piece.queued; ++k) {
+          labels[queue[k]] = kNoPlane;
+          released[queue[k]] = 1;
         }
         out.frontier.resize(frontier_start);
         continue;
