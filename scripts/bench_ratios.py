@@ -25,7 +25,8 @@ TARGETS = {
     "BM_IntegrateScan/1/2": 5.0,
     "BM_SfnnStep": 2.0,
     "BM_NnStep": 20.0,
-    "BM_SampledNbvStep": 15.0,
+    "BM_SampledNbvStep/0": 15.0,  # a map of a few scans: every motion blocked
+    "BM_SampledNbvStep/1": 15.0,  # an explored map
 }
 # Ratios against the anchor in the same run: (what, anchor, ours, at least).
 RATIOS = [

@@ -2,8 +2,9 @@
 // 0.02 m map (beside OctoMap's insertPointCloud of the same points at the same resolution), one
 // SFNN step (the 14 neighbours: kinematics, eq. 13 and the objective, the swept check of the one
 // taken), one NN step (the same with the information gain instead of the objective) and one step
-// of the sampled NBV baseline (100 safe poses drawn over the joint space, the gain of each), with
-// its draws through eq. 13 both ways: the whole verdict (the landed code) and the first blocking
+// of the sampled NBV baseline (100 safe poses drawn over the joint space, the gain of those whose
+// bound could still win, on a map of a few scans and on an explored one), with its draws through
+// eq. 13 both ways: the whole verdict (the landed code) and the first blocking
 // cell (what a sampler needs); and a trial's step on tunnels 10, 50 and 200 m long. Targets on
 // the 2-core machine (the speed issue): integration at most 5 ms on one thread and at least 25x
 // faster than OctoMap, an SFNN step at most 2 ms (the paper: 400-600 ms), an NN step at most
@@ -16,6 +17,7 @@
 #include <octomap/OcTree.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -42,6 +44,11 @@ struct Fixture {
   experiment::LoadedScenario loaded;
   sensor::Scan scan;                           // from the robot's camera at the step's pose
   std::unique_ptr<mapping::OccupancyMap> map;  // after the prior and a few scans
+  // A trial's start (girder_b's first at the paper's protocol, results/table2/starts) after its
+  // prior and scans from every yaw and three pitches of the arm: a map like a trial's later steps,
+  // where straight joint-space motions from the pose are mostly clear.
+  robot::JointVector explored_q;
+  std::unique_ptr<mapping::OccupancyMap> explored;
   std::vector<perception::Plane> planes;
   robot::JointVector q;
 
@@ -67,6 +74,19 @@ struct Fixture {
       map->integrate(
           caster.render(loaded.intrinsics, robot::camera_pose(loaded.model, loaded.X_WB, turned))
               .image);
+    }
+    explored_q = robot::q_from_degrees({-13, -23, 42, 27, -62, -79, 141});
+    explored =
+        exploration::initial_map(experiment::trial_setup(loaded, "sfnn", 0, explored_q, 1, 0));
+    for (double yaw = -180.0; yaw < 180.0; yaw += 20.0) {
+      for (const double pitch : {-20.0, 0.0, 20.0}) {
+        robot::JointVector turned = explored_q;
+        turned[0] += deg_to_rad(yaw);
+        turned[1] += deg_to_rad(pitch);
+        explored->integrate(
+            caster.render(loaded.intrinsics, robot::camera_pose(loaded.model, loaded.X_WB, turned))
+                .image);
+      }
     }
     perception::Perception perception(loaded.perception);
     planes = perception.process(scan.image).planes;
@@ -128,25 +148,31 @@ BENCHMARK(BM_OctoMapInsertPointCloud)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
-void step_with(benchmark::State& state, const char* strategy_name) {
+void step_with(benchmark::State& state, const char* strategy_name, bool explored = false) {
   Fixture& f = Fixture::get();
+  const mapping::OccupancyMap& map = explored ? *f.explored : *f.map;
+  const robot::JointVector& q = explored ? f.explored_q : f.q;
   const auto& e = f.loaded.scenario.exploration;
-  const std::vector<robot::JointVector> path{f.q};
+  const std::vector<robot::JointVector> path{q};
   exploration::VisitedSet visited;
-  visited.add("base", f.q);
-  exploration::SafetyCheck safety(f.loaded.model, f.loaded.X_WB, e.safety, f.map->resolution());
+  visited.add("base", q);
+  exploration::SafetyCheck safety(f.loaded.model, f.loaded.X_WB, e.safety, map.resolution());
   const auto objective = exploration::make_objective(e.objective, e.objectives);
   const exploration::InformationGain gain(f.loaded.intrinsics, e.gain.ray_stride);
   const auto strategy = exploration::make_strategy(strategy_name, e);
   Rng rng(1);
-  int safe = 0;
+  int safe = 0, gains = 0, motions = 0;
   std::size_t candidates = 0;
   for (auto _ : state) {
     exploration::Step step(exploration::Knowledge{f.loaded.model, f.loaded.X_WB, "base", path,
-                                                  f.planes, std::nullopt, *f.map, visited, e,
-                                                  safety, *objective, gain, rng});
+                                                  f.planes, std::nullopt, map, visited, e, safety,
+                                                  *objective, gain, rng});
     const auto decision = strategy->choose(step);
     benchmark::DoNotOptimize(decision);
+    for (const exploration::Candidate& c : step.candidates()) {
+      gains += !std::isnan(c.gain);
+      motions += c.motion_checked;
+    }
     safe = static_cast<int>(step.safe([&] {
                                   std::vector<int> all(step.candidates().size());
                                   for (std::size_t i = 0; i < all.size(); ++i)
@@ -156,15 +182,24 @@ void step_with(benchmark::State& state, const char* strategy_name) {
                                 .size());
     candidates = step.candidates().size();
   }
-  state.SetLabel(std::to_string(safe) + " of " + std::to_string(candidates) + " candidates safe");
+  // Per step, over the steps run (each draws anew from the one stream).
+  state.counters["gains"] = benchmark::Counter(gains, benchmark::Counter::kAvgIterations);
+  state.counters["motions"] = benchmark::Counter(motions, benchmark::Counter::kAvgIterations);
+  state.SetLabel(std::to_string(safe) + " of " + std::to_string(candidates) +
+                 " candidates safe after the last choice" + (explored ? ", explored map" : ""));
 }
 
 void BM_SfnnStep(benchmark::State& state) { step_with(state, "sfnn"); }
 BENCHMARK(BM_SfnnStep)->Unit(benchmark::kMillisecond);
 void BM_NnStep(benchmark::State& state) { step_with(state, "nn"); }
 BENCHMARK(BM_NnStep)->Unit(benchmark::kMillisecond);
-void BM_SampledNbvStep(benchmark::State& state) { step_with(state, "sampled_nbv"); }
-BENCHMARK(BM_SampledNbvStep)->Unit(benchmark::kMillisecond);
+// Arg 0: the few scans' map, where every drawn pose's straight motion is blocked, so the step
+// checks all of them and weighs every gain; 1: the explored map, where one of the first few is
+// clear, as in most of a trial's steps.
+void BM_SampledNbvStep(benchmark::State& state) {
+  step_with(state, "sampled_nbv", state.range(0) == 1);
+}
+BENCHMARK(BM_SampledNbvStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // 1000 uniform draws over the joint limits through eq. 13 against the step's map: the whole
 // verdict (SafetyCheck::pose: the links against each other, then each link's cells, looking on
