@@ -65,9 +65,35 @@ bool SafetyCheck::pose_safe(const mapping::OccupancyMap& map, const robot::Joint
   return !(self_collision_ && self_.first_overlap(X_WL_));
 }
 
+Verdict SafetyCheck::centre_cell(const mapping::OccupancyMap& map, std::size_t link) const {
+  const robot::Ellipsoid& e = model_.ellipsoids()[link];
+  const Vec3 centre = X_WL_[link] * e.centre;
+  const mapping::CellIndex c = map.cell_of(centre);
+  const Vec3 p = map.centre_of(c);
+  const Vec3 grown = e.semi_axes + Vec3::Constant(margin_);
+  const Mat3 A = grown.cwiseInverse().asDiagonal() * X_WL_[link].linear().transpose();
+  if ((A * (p - centre)).squaredNorm() >= 1.0) return Verdict::kSafe;  // cells coarse for it
+  const mapping::CellState state = map.state(c);  // outside the grid: unknown, as cells() has it
+  if (state == mapping::CellState::kOccupied) return Verdict::kObstacle;
+  if (state == mapping::CellState::kUnknown && unknown_blocks(p)) return Verdict::kUnknown;
+  return Verdict::kSafe;
+}
+
 Verdict SafetyCheck::cells(const mapping::OccupancyMap& map, bool first_block) {
   bool unknown = false;
   const auto& ellipsoids = model_.ellipsoids();
+  if (first_block) {
+    // A link that has swung out of the space seen has an unknown cell at its centre, and its box
+    // is walked from a corner, outside the ellipsoid: each centre is asked first, and any one
+    // that blocks answers for the pose. (Which verdict it gives, obstacle or unknown, may then
+    // differ from the walk's: first_block's caller asks only whether anything blocks.)
+    for (std::size_t n = 0; n < ellipsoids.size(); ++n) {
+      const std::size_t l = ellipsoids.size() - 1 - n;
+      if (skip_[l]) continue;
+      const Verdict v = centre_cell(map, l);
+      if (v != Verdict::kSafe) return v;
+    }
+  }
   // With first_block the loop stops at the first link that blocks, so whether it says obstacle
   // or unknown depends on the order of the links; pose_safe, its only user, asks only whether
   // any link blocks. The whole verdict is the same in any order and keeps the links' own.

@@ -69,6 +69,9 @@ class SafetyCheck {
   // Eq. 13 for every moving link at q: kSafe, kObstacle or kUnknown; with `first_block`, the
   // first blocking cell decides and an unknown one gives kUnknown.
   Verdict cells(const mapping::OccupancyMap& map, bool first_block);
+  // Whether the cell holding a moving link's ellipsoid centre, one of those cells() looks at,
+  // blocks: kObstacle or kUnknown, else kSafe. For first_block's answer before any whole box.
+  Verdict centre_cell(const mapping::OccupancyMap& map, std::size_t link) const;
 
   const robot::RobotModel& model_;
   Pose X_WB_;

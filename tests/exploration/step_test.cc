@@ -225,22 +225,32 @@ TEST(Safety, PoseSafeIsTheWholeVerdictSafe) {
                     [](const Vec3&) { return true; });
   map.mark_occupied(Eigen::AlignedBox3d(Vec3(-0.45, 0.3, 0.2), Vec3(-0.35, 0.4, 0.6)),
                     [](const Vec3&) { return true; });
-  SafetyCheck safety(model, Pose::Identity(), SafetyParams{}, map.resolution());
-  Rng rng(4);
-  std::map<Verdict, int> verdicts;
-  for (int draw = 0; draw < 3000; ++draw) {
-    robot::JointVector q(7);
-    for (int j = 0; j < 7; ++j) {
-      q[j] = rng.uniform(model.lower_limits()[j], model.upper_limits()[j]);
+  // Both readings of eq. 13's unknown cells; under the observed region's, one view from above the
+  // base looking along -y, so that some unknown cells block and others do not.
+  for (const UnknownCells reading : {UnknownCells::kAll, UnknownCells::kObservedRegion}) {
+    SafetyParams params;
+    params.unknown_cells = reading;
+    SafetyCheck safety(model, Pose::Identity(), params, map.resolution());
+    Pose X_WC = Pose::Identity();
+    X_WC.linear() << -1, 0, 0, 0, 0, -1, 0, -1, 0;  // optical axis along -y, image down -z
+    X_WC.translation() = Vec3(0, 0, 0.6);
+    safety.add_view(X_WC, sensor::Intrinsics::structure_sensor());
+    Rng rng(4);
+    std::map<Verdict, int> verdicts;
+    for (int draw = 0; draw < 3000; ++draw) {
+      robot::JointVector q(7);
+      for (int j = 0; j < 7; ++j) {
+        q[j] = rng.uniform(model.lower_limits()[j], model.upper_limits()[j]);
+      }
+      const Verdict whole = safety.pose(map, q);
+      ++verdicts[whole];
+      ASSERT_EQ(safety.pose_safe(map, q), whole == Verdict::kSafe)
+          << "draw " << draw << ": " << to_string(whole);
     }
-    const Verdict whole = safety.pose(map, q);
-    ++verdicts[whole];
-    ASSERT_EQ(safety.pose_safe(map, q), whole == Verdict::kSafe)
-        << "draw " << draw << ": " << to_string(whole);
-  }
-  for (const Verdict v :
-       {Verdict::kSafe, Verdict::kSelfCollision, Verdict::kObstacle, Verdict::kUnknown}) {
-    EXPECT_GT(verdicts[v], 30) << to_string(v);
+    for (const Verdict v :
+         {Verdict::kSafe, Verdict::kSelfCollision, Verdict::kObstacle, Verdict::kUnknown}) {
+      EXPECT_GT(verdicts[v], 30) << to_string(v) << " " << static_cast<int>(reading);
+    }
   }
 }
 
