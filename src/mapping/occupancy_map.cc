@@ -327,21 +327,6 @@ int OccupancyMap::unknown_crossings(const Vec3& origin, const Vec3& direction,
   return unknown;
 }
 
-int OccupancyMap::cells_crossed(const Vec3& origin, const Vec3& direction, double max_range) const {
-  if (!in_grid(cell_of(origin))) return 0;
-  const double r = params_.resolution;
-  const Vec3 a = (origin - origin_) / r;
-  const Vec3 b = (origin + direction * max_range - origin_) / r;
-  // The walk visits traversal()'s first cell and one more at each crossing: the cells between
-  // its first and last along each axis.
-  const double t_end = exit_fraction(a, b);
-  int cells = 1;
-  for (int k = 0; k < 3; ++k) {
-    cells += std::abs(clamped_cell(a[k] + t_end * (b[k] - a[k]), k) - clamped_cell(a[k], k));
-  }
-  return cells;
-}
-
 std::array<std::size_t, 3> OccupancyMap::counts() const {
   std::size_t free = 0, occupied = 0;
   for (std::size_t i = 0; i < in_use_; ++i) {
