@@ -17,24 +17,35 @@ InformationGain::InformationGain(const sensor::Intrinsics& k, int ray_stride) {
   }
 }
 
-double InformationGain::gain(const mapping::OccupancyMap& map, const Pose& X_WC) const {
+namespace {
+
+// The sum over a camera's rays at X_WC of count(eye, world direction, length).
+template <typename Count>
+double sum_over_rays(const std::vector<Vec3>& directions, const std::vector<double>& lengths,
+                     const Pose& X_WC, Count&& count) {
   const Vec3 eye = X_WC.translation();
   const Mat3 R = X_WC.linear();
   double total = 0.0;
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
-    total += map.unknown_crossings(eye, R * directions_[i], lengths_[i]);
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    total += count(eye, R * directions[i], lengths[i]);
   }
   return total;
 }
 
+}  // namespace
+
+double InformationGain::gain(const mapping::OccupancyMap& map, const Pose& X_WC) const {
+  return sum_over_rays(directions_, lengths_, X_WC,
+                       [&map](const Vec3& eye, const Vec3& direction, double length) {
+                         return map.unknown_crossings(eye, direction, length);
+                       });
+}
+
 double InformationGain::upper_bound(const mapping::OccupancyMap& map, const Pose& X_WC) const {
-  const Vec3 eye = X_WC.translation();
-  const Mat3 R = X_WC.linear();
-  double total = 0.0;
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
-    total += map.cells_crossed(eye, R * directions_[i], lengths_[i]);
-  }
-  return total;
+  return sum_over_rays(directions_, lengths_, X_WC,
+                       [&map](const Vec3& eye, const Vec3& direction, double length) {
+                         return map.cells_crossed(eye, direction, length);
+                       });
 }
 
 double InformationGain::full_gain(double cell) const {
