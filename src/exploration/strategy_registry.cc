@@ -132,7 +132,7 @@ std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indic
     double value;
     bool scored;
     int order;                                  // place in `indices`
-    bool operator<(const Entry& other) const {  // std::priority_queue's top is the greatest
+    bool operator<(const Entry& other) const {  // the heap's top is the greatest
       if (value != other.value) return value < other.value;
       if (scored != other.scored) return scored;
       return order > other.order;
