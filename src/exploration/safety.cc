@@ -65,15 +65,18 @@ bool SafetyCheck::pose_safe(const mapping::OccupancyMap& map, const robot::Joint
   return !(self_collision_ && self_.first_overlap(X_WL_));
 }
 
-Verdict SafetyCheck::centre_cell(const mapping::OccupancyMap& map, std::size_t link) const {
+SafetyCheck::Body SafetyCheck::body(std::size_t link) const {
   const robot::Ellipsoid& e = model_.ellipsoids()[link];
-  const Vec3 centre = X_WL_[link] * e.centre;
-  const mapping::CellIndex c = map.cell_of(centre);
-  const Vec3 p = map.centre_of(c);
-  const Vec3 grown = e.semi_axes + Vec3::Constant(margin_);
-  const Mat3 A = grown.cwiseInverse().asDiagonal() * X_WL_[link].linear().transpose();
-  if ((A * (p - centre)).squaredNorm() >= 1.0) return Verdict::kSafe;  // cells coarse for it
-  const mapping::CellState state = map.state(c);  // outside the grid: unknown, as cells() has it
+  Body b;
+  b.centre = X_WL_[link] * e.centre;
+  b.R = X_WL_[link].linear();
+  b.grown = e.semi_axes + Vec3::Constant(margin_);
+  b.A = b.grown.cwiseInverse().asDiagonal() * b.R.transpose();
+  return b;
+}
+
+Verdict SafetyCheck::cell_verdict(const Body& body, const Vec3& p, mapping::CellState state) const {
+  if ((body.A * (p - body.centre)).squaredNorm() >= 1.0) return Verdict::kSafe;
   if (state == mapping::CellState::kOccupied) return Verdict::kObstacle;
   if (state == mapping::CellState::kUnknown && unknown_blocks(p)) return Verdict::kUnknown;
   return Verdict::kSafe;
@@ -90,7 +93,10 @@ Verdict SafetyCheck::cells(const mapping::OccupancyMap& map, bool first_block) {
     for (std::size_t n = 0; n < ellipsoids.size(); ++n) {
       const std::size_t l = ellipsoids.size() - 1 - n;
       if (skip_[l]) continue;
-      const Verdict v = centre_cell(map, l);
+      const Body b = body(l);
+      const mapping::CellIndex c = map.cell_of(b.centre);
+      // state(): a cell outside the grid is unknown, as the walk has it.
+      const Verdict v = cell_verdict(b, map.centre_of(c), map.state(c));
       if (v != Verdict::kSafe) return v;
     }
   }
@@ -100,24 +106,19 @@ Verdict SafetyCheck::cells(const mapping::OccupancyMap& map, bool first_block) {
   for (std::size_t n = 0; n < ellipsoids.size(); ++n) {
     const std::size_t l = first_block ? ellipsoids.size() - 1 - n : n;
     if (skip_[l]) continue;
-    const robot::Ellipsoid& e = ellipsoids[l];
-    const Mat3 R = X_WL_[l].linear();
-    const Vec3 centre = X_WL_[l] * e.centre;
-    const Vec3 grown = e.semi_axes + Vec3::Constant(margin_);
-    // Eq. 13 in the link's frame: d = R^T (p - c), inside when sum (d_i / a_i)^2 < 1.
-    const Mat3 A = grown.cwiseInverse().asDiagonal() * R.transpose();
-    const Vec3 half = (R * grown.asDiagonal()).rowwise().norm();
+    const Body b = body(l);
+    const Vec3 half = (b.R * b.grown.asDiagonal()).rowwise().norm();
     bool occupied = false;
-    map.for_each_non_free(Eigen::AlignedBox3d(centre - half, centre + half),
+    map.for_each_non_free(Eigen::AlignedBox3d(b.centre - half, b.centre + half),
                           [&](const Vec3& p, mapping::CellState state) {
+                            // One unknown cell that counts is enough; an occupied one is looked
+                            // for on.
                             if (state == mapping::CellState::kUnknown && unknown) return true;
-                            if ((A * (p - centre)).squaredNorm() >= 1.0) return true;
-                            if (state == mapping::CellState::kOccupied) {
-                              occupied = true;
-                              return false;
+                            switch (cell_verdict(b, p, state)) {
+                              case Verdict::kObstacle: occupied = true; return false;
+                              case Verdict::kUnknown: unknown = true; return !first_block;
+                              default: return true;
                             }
-                            unknown = unknown_blocks(p);
-                            return !(unknown && first_block);
                           });
     if (occupied) return Verdict::kObstacle;
     if (unknown && first_block) return Verdict::kUnknown;

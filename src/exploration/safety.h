@@ -69,9 +69,17 @@ class SafetyCheck {
   // Eq. 13 for every moving link at q: kSafe, kObstacle or kUnknown; with `first_block`, the
   // first blocking cell decides and an unknown one gives kUnknown.
   Verdict cells(const mapping::OccupancyMap& map, bool first_block);
-  // Whether the cell holding a moving link's ellipsoid centre, one of those cells() looks at,
-  // blocks: kObstacle or kUnknown, else kSafe. For first_block's answer before any whole box.
-  Verdict centre_cell(const mapping::OccupancyMap& map, std::size_t link) const;
+  // A link's ellipsoid at the pose in X_WL_, grown by the cell margin.
+  struct Body {
+    Vec3 centre;
+    Mat3 R;
+    Vec3 grown;  // semi-axes
+    Mat3 A;      // eq. 13 in the link's frame: inside when |A (p - centre)| < 1
+  };
+  Body body(std::size_t link) const;
+  // What one map cell (centre p, state) says of the body: kObstacle or kUnknown when it blocks,
+  // kSafe when it lies outside, is free or is an unknown cell that does not count.
+  Verdict cell_verdict(const Body& body, const Vec3& p, mapping::CellState state) const;
 
   const robot::RobotModel& model_;
   Pose X_WB_;

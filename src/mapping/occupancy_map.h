@@ -318,13 +318,9 @@ void OccupancyMap::mark_occupied(const Eigen::AlignedBox3d& box, Inside&& inside
 
 inline int OccupancyMap::cells_crossed(const Vec3& origin, const Vec3& direction,
                                        double max_range) const {
+  if (!in_grid(cell_of(origin))) return 0;  // as unknown_crossings() has it
   const double r = params_.resolution;
   const Vec3 a = (origin - origin_) / r;
-  // in_grid(cell_of(origin)), as unknown_crossings() asks it (a NaN fails both tests), inline
-  // so that the gain's bound can take it out of its loop over the rays.
-  for (int k = 0; k < 3; ++k) {
-    if (!(a[k] >= 0.0 && a[k] < dims_[k])) return 0;
-  }
   const Vec3 b = (origin + direction * max_range - origin_) / r;
   // The walk visits traversal()'s first cell and one more at each crossing: the cells between
   // its first and last along each axis.
