@@ -52,6 +52,7 @@ struct NormalEstimator::Impl {
   float smoothing = 0.0f;  // window side in (decimated) pixels
   OrganizedCloud sampled;  // every decimation-th pixel, when decimating
   std::vector<Vec3f> sampled_normals;
+  std::vector<Vec3f> chosen_normals;  // each sample's normal for its pixels, one sample row
   int width = 0;
   int height = 0;
   std::vector<std::unique_ptr<Band>> bands;
@@ -160,16 +161,20 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
   impl_->estimate(sampled, threads, &impl_->sampled_normals);
   // Each pixel takes its own sample's normal or, where that has none (next to a depth edge or
   // the end of the data), the first of the next samples right, below and diagonally that has.
-  // The step x step pixels of one sample share that choice, so it is made once per sample.
+  // The step x step pixels of one sample share that choice, so it is made once per sample, for
+  // the step rows of its sample row together.
   const Vec3f none = Vec3f::Constant(std::numeric_limits<float>::quiet_NaN());
   const auto& sampled_normals = impl_->sampled_normals;
   const int sw = sampled.width;
   normals->resize(cloud.points.size());
-  for (int v = 0; v < cloud.height; ++v) {
-    const int sv = v / step, sv1 = std::min(sv + 1, sampled.height - 1);
+  std::vector<Vec3f>& chosen = impl_->chosen_normals;
+  chosen.resize(static_cast<std::size_t>(sw));
+  const Vec3f* const points = cloud.points.data();
+  Vec3f* const out = normals->data();
+  for (int sv = 0; sv < sampled.height; ++sv) {
+    const int sv1 = std::min(sv + 1, sampled.height - 1);
     const Vec3f* here = &sampled_normals[static_cast<std::size_t>(sv) * sw];
     const Vec3f* below = &sampled_normals[static_cast<std::size_t>(sv1) * sw];
-    const std::size_t row = static_cast<std::size_t>(v) * cloud.width;
     for (int su = 0; su < sw; ++su) {
       const int su1 = std::min(su + 1, sw - 1);
       const Vec3f* n = &none;
@@ -179,10 +184,14 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
           break;
         }
       }
-      const int u_end = std::min((su + 1) * step, cloud.width);
-      for (int u = su * step; u < u_end; ++u) {
-        const bool valid = OrganizedCloud::is_valid(cloud.points[row + u]);
-        (*normals)[row + u] = valid ? *n : none;
+      chosen[static_cast<std::size_t>(su)] = *n;
+    }
+    const int v_end = std::min((sv + 1) * step, cloud.height);
+    for (int v = sv * step; v < v_end; ++v) {
+      const std::size_t row = static_cast<std::size_t>(v) * cloud.width;
+      for (int u = 0; u < cloud.width; ++u) {
+        const bool valid = OrganizedCloud::is_valid(points[row + u]);
+        out[row + u] = valid ? chosen[static_cast<std::size_t>(u / step)] : none;
       }
     }
   }

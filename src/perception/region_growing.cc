@@ -137,9 +137,14 @@ void mark_pixels(Growing& g, int team) {
   g.state.assign(g.n, 0);
 #pragma omp parallel for num_threads(team) schedule(static)
   for (int v = 1; v < g.h - 1; ++v) {
+    const std::size_t row = static_cast<std::size_t>(v) * g.w;
+    const Vec3f* const points = g.cloud.points.data() + row;
+    const Vec3f* const normals = g.normals.data() + row;
+    std::uint8_t* const state = g.state.data() + row;
+    // Arithmetic, not branches: where points and normals end comes too irregularly to predict.
     for (int u = 1; u + 1 < g.w; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * g.w + u;
-      if (OrganizedCloud::is_valid(g.cloud.points[i])) g.state[i] = finite(g.normals[i]) ? 2 : 1;
+      const int point = OrganizedCloud::is_valid(points[u]);
+      state[u] = static_cast<std::uint8_t>(point * (1 + static_cast<int>(finite(normals[u]))));
     }
   }
 }

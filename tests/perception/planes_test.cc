@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/label_image.h"
 #include "core/random.h"
 #include "perception/perception.h"
 #include "sensor/noise.h"
@@ -205,6 +206,46 @@ TEST(Planes, MeshAndFootprintAreasAgreeOnTheScenesLargePlanes) {
       EXPECT_LT(p.area_mesh, p.area_footprint);  // never more: the mesh spans pixel centres
     }
     EXPECT_GE(large, 4) << name;
+  }
+}
+
+// Each plane's boundary is every one of its pixels with a 4-neighbour of another label or outside
+// the image (core/label_image.h), in raster order, and its box is its pixels' bounds: checked
+// pixel by pixel against perception's run-by-run outlines, on views with many planes.
+TEST(Planes, BoundariesAndBoxesArePixelByPixelTheLabelImages) {
+  for (const auto& [name, noise] : {std::pair{"girder_b", "none"}, std::pair{"replica_d", "none"},
+                                    std::pair{"girder_b", "structured_light"}}) {
+    const world::Scene scene =
+        world::load_scene(test::source_path(std::string("scenes/") + name + ".yaml"));
+    const sensor::RayCaster caster(scene.mesh);
+    sensor::Scan scan =
+        caster.render(sensor::Intrinsics::structure_sensor(),
+                      look_at(scene.default_view.eye, scene.default_view.target), 1);
+    sensor::make_noise_model(noise)->apply(scan, 5);
+    Perception perception({}, 2);
+    const PlaneFrame frame = perception.process(scan.image);
+    const int w = frame.intrinsics.width, h = frame.intrinsics.height;
+    std::vector<std::vector<std::uint32_t>> boundaries(frame.planes.size());
+    std::vector<PixelBox> boxes(frame.planes.size(), PixelBox::none(w, h));
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * w + u;
+        const std::int32_t id = frame.labels[i];
+        if (id == kNoPlane) continue;
+        boxes[id].add(u, v);
+        if (on_region_boundary(frame.labels.data(), w, h, u, v)) {
+          boundaries[id].push_back(static_cast<std::uint32_t>(i));
+        }
+      }
+    }
+    ASSERT_GE(frame.planes.size(), 4u) << name;
+    for (const Plane& p : frame.planes) {
+      EXPECT_EQ(p.boundary, boundaries[p.id]) << name << " " << noise << " plane " << p.id;
+      EXPECT_EQ(p.box.u_min, boxes[p.id].u_min) << name << " plane " << p.id;
+      EXPECT_EQ(p.box.v_min, boxes[p.id].v_min) << name << " plane " << p.id;
+      EXPECT_EQ(p.box.u_max, boxes[p.id].u_max) << name << " plane " << p.id;
+      EXPECT_EQ(p.box.v_max, boxes[p.id].v_max) << name << " plane " << p.id;
+    }
   }
 }
 
