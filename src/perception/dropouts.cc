@@ -33,8 +33,9 @@ std::size_t fill_dropouts(const sensor::DepthImage& image, int radius,
   const int team = thread_team(threads);
 #pragma omp parallel for num_threads(team) schedule(static) reduction(+ : count)
   for (int v = radius; v < h - radius; ++v) {
+    const float* const row = in.data() + static_cast<std::size_t>(v) * w;
     for (int u = radius; u + radius < w; ++u) {
-      if (valid(u, v)) continue;
+      if (row[u] > 0.0f) continue;  // valid(u, v), the common case, read through the row
       if (!any(u - radius, u - 1, v - 1, v + 1) || !any(u + 1, u + radius, v - 1, v + 1) ||
           !any(u - 1, u + 1, v - radius, v - 1) || !any(u - 1, u + 1, v + 1, v + radius)) {
         continue;
