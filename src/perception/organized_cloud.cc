@@ -1,5 +1,6 @@
 #include "perception/organized_cloud.h"
 
+#include <omp.h>
 #include <pcl/console/print.h>
 #include <pcl/exceptions.h>
 #include <pcl/io/pcd_io.h>
@@ -14,26 +15,41 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/threads.h"
 
 namespace sfnn::perception {
 
 OrganizedCloud depth_to_cloud(const sensor::DepthImage& image) {
   OrganizedCloud cloud;
-  cloud.width = image.width();
-  cloud.height = image.height();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  cloud.points.assign(image.depth.size(), Vec3f(nan, nan, nan));
+  std::vector<double> column_rays;
+  depth_to_cloud(image, 1, &cloud, &column_rays);
+  return cloud;
+}
+
+void depth_to_cloud(const sensor::DepthImage& image, int threads, OrganizedCloud* cloud,
+                    std::vector<double>* column_rays) {
   const auto& k = image.intrinsics;
-  for (int v = 0; v < cloud.height; ++v) {
-    for (int u = 0; u < cloud.width; ++u) {
-      const float d = image.at(u, v);
-      if (d > 0.0f) {
-        cloud.points[static_cast<std::size_t>(v) * cloud.width + u] =
-            (d * k.ray(u, v)).cast<float>();
-      }
+  cloud->width = k.width;
+  cloud->height = k.height;
+  cloud->points.resize(image.depth.size());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  // k.ray(u, v)'s x for every column, divided once per image instead of once per pixel: the
+  // same doubles, so the same points.
+  std::vector<double>& ray_x = *column_rays;
+  ray_x.resize(static_cast<std::size_t>(k.width));
+  for (int u = 0; u < k.width; ++u) ray_x[static_cast<std::size_t>(u)] = k.ray(u, 0).x();
+  const int team = thread_team(threads);
+#pragma omp parallel for num_threads(team) schedule(static)
+  for (int v = 0; v < k.height; ++v) {
+    const double ray_y = k.ray(0, v).y();
+    const float* const depth = image.depth.data() + static_cast<std::size_t>(v) * k.width;
+    Vec3f* const points = cloud->points.data() + static_cast<std::size_t>(v) * k.width;
+    for (int u = 0; u < k.width; ++u) {
+      const double d = depth[u];
+      points[u] = d > 0.0 ? Vec3(d * ray_x[static_cast<std::size_t>(u)], d * ray_y, d).cast<float>()
+                          : Vec3f(nan, nan, nan);
     }
   }
-  return cloud;
 }
 
 void write_pcd(const OrganizedCloud& cloud, const std::string& path) {

@@ -22,6 +22,10 @@ struct OrganizedCloud {
 
 // Back-projects each pixel: p = depth * K^-1 [u, v, 1].
 OrganizedCloud depth_to_cloud(const sensor::DepthImage& image);
+// The same into a reused cloud, rows on `threads` threads (<= 0: OpenMP's default), with
+// `column_rays` a reused table of each column's ray; the same points for any thread count.
+void depth_to_cloud(const sensor::DepthImage& image, int threads, OrganizedCloud* cloud,
+                    std::vector<double>* column_rays);
 
 // Writes an organised PCD v0.7 (binary, HEIGHT > 1, NaN for invalid points); throws IoError.
 void write_pcd(const OrganizedCloud& cloud, const std::string& path);

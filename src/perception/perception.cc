@@ -19,33 +19,6 @@
 namespace sfnn::perception {
 namespace {
 
-// depth_to_cloud, rows on `threads` threads, into a reused cloud (and a reused column table).
-void back_project(const sensor::DepthImage& image, int threads, OrganizedCloud* cloud,
-                  std::vector<double>* column_rays) {
-  const auto& k = image.intrinsics;
-  cloud->width = k.width;
-  cloud->height = k.height;
-  cloud->points.resize(image.depth.size());
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  // k.ray(u, v)'s x for every column, divided once per image instead of once per pixel: the
-  // same doubles, so the same points.
-  std::vector<double>& ray_x = *column_rays;
-  ray_x.resize(static_cast<std::size_t>(k.width));
-  for (int u = 0; u < k.width; ++u) ray_x[static_cast<std::size_t>(u)] = k.ray(u, 0).x();
-  const int team = thread_team(threads);
-#pragma omp parallel for num_threads(team) schedule(static)
-  for (int v = 0; v < k.height; ++v) {
-    const double ray_y = k.ray(0, v).y();
-    const float* const depth = image.depth.data() + static_cast<std::size_t>(v) * k.width;
-    Vec3f* const points = cloud->points.data() + static_cast<std::size_t>(v) * k.width;
-    for (int u = 0; u < k.width; ++u) {
-      const double d = depth[u];
-      points[u] = d > 0.0 ? Vec3(d * ray_x[static_cast<std::size_t>(u)], d * ray_y, d).cast<float>()
-                          : Vec3f(nan, nan, nan);
-    }
-  }
-}
-
 // The regions largest first, and each old index's new one.
 struct Ordered {
   std::vector<RegionFit> regions;
@@ -174,8 +147,8 @@ const OrganizedCloud& Perception::cloud_of(const sensor::DepthImage& image) {
     fill_dropouts(image, impl_->params.dropouts.radius, &impl_->filled_image.depth, &impl_->filled,
                   impl_->threads);
   }
-  back_project(fill ? impl_->filled_image : image, impl_->threads, &impl_->cloud,
-               &impl_->column_rays);
+  depth_to_cloud(fill ? impl_->filled_image : image, impl_->threads, &impl_->cloud,
+                 &impl_->column_rays);
   return impl_->cloud;
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "perception/organized_cloud.h"
 #include "synthetic.h"
 
@@ -38,6 +40,42 @@ NormalStats check(const sensor::DepthImage& image, const Vec3& normal_W, int ban
     s.worst_deg = std::max(s.worst_deg, angle_deg(normals[i].cast<double>(), expected));
   }
   return s;
+}
+
+// Back-projection: each pixel's point is its depth along its ray, p = d K^-1 [u, v, 1], NaN where
+// there is no reading; the reused, threaded form gives the same bytes as the one-off.
+TEST(OrganizedCloud, EachPointIsItsDepthAlongItsPixelsRayOnAnyThreadCount) {
+  world::TriangleMesh mesh;
+  test::add_rectangle(mesh, Vec3(1.5, 0, 1), Vec3(-1, 0, 0), Vec3(0, 1, 0), 1.0, 0.8);
+  const auto image = test::render(mesh, Vec3(0, 0, 1), Vec3(1, 0, 1));
+  const auto& k = image.intrinsics;
+  const OrganizedCloud one = depth_to_cloud(image);
+  OrganizedCloud two;
+  std::vector<double> column_rays;
+  depth_to_cloud(image, 2, &two, &column_rays);
+  depth_to_cloud(image, 2, &two, &column_rays);  // reused buffers give the same again
+  ASSERT_EQ(one.width, k.width);
+  ASSERT_EQ(one.height, k.height);
+  std::size_t with_depth = 0;
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * k.width + u;
+      const float d = image.depth[i];
+      if (d > 0.0f) {
+        ++with_depth;
+        const Vec3 expected =
+            static_cast<double>(d) * Vec3((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1);
+        ASSERT_NEAR((one.points[i].cast<double>() - expected).norm(), 0.0, 1e-6) << u << "," << v;
+      } else {
+        ASSERT_FALSE(OrganizedCloud::is_valid(one.points[i])) << u << "," << v;
+      }
+    }
+  }
+  EXPECT_GT(with_depth, image.depth.size() / 10);
+  EXPECT_LT(with_depth, image.depth.size());  // the rectangle leaves pixels without a reading
+  ASSERT_EQ(two.points.size(), one.points.size());
+  EXPECT_EQ(std::memcmp(two.points.data(), one.points.data(), one.points.size() * sizeof(Vec3f)),
+            0);
 }
 
 TEST(Normals, FrontoParallelPlaneWithinOneDegreeUpToTheImageBorder) {
