@@ -133,12 +133,18 @@ Surfaces surfaces_seen(const world::Scene& scene, const sensor::Scan& scan) {
   return s;
 }
 
-void expect_planes_match_the_scene(const std::string& scene_name, const std::string& noise) {
-  const world::Scene scene = world::load_scene(test::source_path("scenes/" + scene_name + ".yaml"));
+// The scene's default view through the Structure Sensor, with `noise` drawn from `seed`.
+sensor::Scan default_view(const world::Scene& scene, const std::string& noise, std::uint64_t seed) {
   const sensor::RayCaster caster(scene.mesh);
   sensor::Scan scan = caster.render(sensor::Intrinsics::structure_sensor(),
                                     look_at(scene.default_view.eye, scene.default_view.target), 1);
-  sensor::make_noise_model(noise)->apply(scan, 7);
+  sensor::make_noise_model(noise)->apply(scan, seed);
+  return scan;
+}
+
+void expect_planes_match_the_scene(const std::string& scene_name, const std::string& noise) {
+  const world::Scene scene = world::load_scene(test::source_path("scenes/" + scene_name + ".yaml"));
+  const sensor::Scan scan = default_view(scene, noise, 7);
   Perception perception({}, 1);
   const PlaneFrame frame = perception.process(scan.image);
   const Surfaces surfaces = surfaces_seen(scene, scan);
@@ -190,11 +196,7 @@ TEST(Planes, MeshAndFootprintAreasAgreeOnTheScenesLargePlanes) {
         std::pair{"replica_d", "none"}, std::pair{"girder_b", "structured_light"}}) {
     const world::Scene scene =
         world::load_scene(test::source_path(std::string("scenes/") + name + ".yaml"));
-    const sensor::RayCaster caster(scene.mesh);
-    sensor::Scan scan =
-        caster.render(sensor::Intrinsics::structure_sensor(),
-                      look_at(scene.default_view.eye, scene.default_view.target), 1);
-    sensor::make_noise_model(noise)->apply(scan, 7);
+    const sensor::Scan scan = default_view(scene, noise, 7);
     Perception perception(both_areas(), 1);
     const PlaneFrame frame = perception.process(scan.image);
     int large = 0;
@@ -217,11 +219,7 @@ TEST(Planes, BoundariesAndBoxesArePixelByPixelTheLabelImages) {
                                     std::pair{"girder_b", "structured_light"}}) {
     const world::Scene scene =
         world::load_scene(test::source_path(std::string("scenes/") + name + ".yaml"));
-    const sensor::RayCaster caster(scene.mesh);
-    sensor::Scan scan =
-        caster.render(sensor::Intrinsics::structure_sensor(),
-                      look_at(scene.default_view.eye, scene.default_view.target), 1);
-    sensor::make_noise_model(noise)->apply(scan, 5);
+    const sensor::Scan scan = default_view(scene, noise, 5);
     Perception perception({}, 2);
     const PlaneFrame frame = perception.process(scan.image);
     const int w = frame.intrinsics.width, h = frame.intrinsics.height;
