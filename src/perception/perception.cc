@@ -63,28 +63,25 @@ Outlines relabel(const std::vector<std::int32_t>& labels, const std::vector<std:
     // Block-local, so that threads do not share cache lines.
     std::vector<PixelBox> box(count, PixelBox::none(w, h));
     std::vector<std::vector<std::uint32_t>> edge(count);
-    // A row goes by runs of one label: a run's ends are on its region's boundary (the pixel
-    // beyond either end is another label or outside), and so is every pixel of the image's
-    // first and last rows; a pixel inside a run is on it when the pixel above or below differs.
+    // A row goes by runs of one label. The boundary is core/label_image.h's
+    // on_region_boundary, pixel for pixel: a run's ends are on it (the pixel beyond either end
+    // is another label or outside), and so is every pixel of the image's first and last rows;
+    // a pixel inside a run is on it when the pixel above or below differs.
     for (int v = h * block / kBlocks; v < h * (block + 1) / kBlocks; ++v) {
-      const std::int32_t* const row = labels.data() + static_cast<std::size_t>(v) * w;
-      std::int32_t* const row_out = out.data() + static_cast<std::size_t>(v) * w;
+      const std::size_t first = static_cast<std::size_t>(v) * w;
+      const std::int32_t* const row = labels.data() + first;
+      std::int32_t* const row_out = out.data() + first;
       const bool edge_row = v == 0 || v + 1 == h;
-      for (int u = 0; u < w;) {
+      for (int u = 0, end = 0; u < w; u = end) {
         const std::int32_t old = row[u];
-        int end = u + 1;
+        end = u + 1;
         while (end < w && row[end] == old) ++end;
-        if (old == kNoPlane) {
-          std::fill(row_out + u, row_out + end, kNoPlane);
-          u = end;
-          continue;
-        }
-        const std::int32_t id = new_id[old];
+        const std::int32_t id = old == kNoPlane ? kNoPlane : new_id[old];
         std::fill(row_out + u, row_out + end, id);
+        if (id == kNoPlane) continue;
         box[id].add(u, v);
         box[id].add(end - 1, v);
         std::vector<std::uint32_t>& boundary = edge[id];
-        const std::size_t first = static_cast<std::size_t>(v) * w;
         boundary.push_back(static_cast<std::uint32_t>(first + u));
         for (int x = u + 1; x + 1 < end; ++x) {
           if (edge_row || row[x - w] != old || row[x + w] != old) {
@@ -92,7 +89,6 @@ Outlines relabel(const std::vector<std::int32_t>& labels, const std::vector<std:
           }
         }
         if (end - 1 > u) boundary.push_back(static_cast<std::uint32_t>(first + end - 1));
-        u = end;
       }
     }
     for (std::size_t id = 0; id < count; ++id) {
