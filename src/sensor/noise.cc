@@ -126,8 +126,13 @@ double StructuredLightNoise::dropout_probability(double incidence, bool rust) co
 }
 
 double StructuredLightNoise::dropout_probability_cos(double incidence_cos, bool rust) const {
+  return dropout_probability_cos(incidence_cos, rust,
+                                 std::cos(deg_to_rad(params_.grazing_start_deg)));
+}
+
+double StructuredLightNoise::dropout_probability_cos(double incidence_cos, bool rust,
+                                                     double start_cos) const {
   // Only the grazing ramp needs the angle; skip the acos for the many pixels below it.
-  const double start_cos = std::cos(deg_to_rad(params_.grazing_start_deg));
   if (incidence_cos >= start_cos) return dropout_probability(0.0, rust);
   return dropout_probability(std::acos(std::clamp(incidence_cos, -1.0, 1.0)), rust);
 }
@@ -145,13 +150,14 @@ void StructuredLightNoise::apply(Scan& scan, std::uint64_t seed) const {
   const auto& k = scan.image.intrinsics;
   const auto n = static_cast<std::int64_t>(depth.size());
   const auto rust = static_cast<std::uint8_t>(world::Material::kRust);
+  const double start_cos = std::cos(deg_to_rad(params_.grazing_start_deg));
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const double z = depth[i];
     if (z <= 0.0) continue;
     Rng rng(derive_seed(seed, static_cast<std::uint64_t>(i)));
     const double cos_theta = scan.incidence_cos[i];
-    if (rng.uniform() < dropout_probability_cos(cos_theta, scan.material[i] == rust)) {
+    if (rng.uniform() < dropout_probability_cos(cos_theta, scan.material[i] == rust, start_cos)) {
       depth[i] = 0.0f;
       continue;
     }

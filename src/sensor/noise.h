@@ -89,6 +89,9 @@ class StructuredLightNoise final : public NoiseModel {
   double quantise(double depth) const;
 
  private:
+  // dropout_probability_cos() given the cosine of grazing_start_deg, which apply() takes once.
+  double dropout_probability_cos(double incidence_cos, bool rust, double start_cos) const;
+
   Params params_;
 };
 
