@@ -1,6 +1,7 @@
 #include "exploration/information_gain.h"
 
 #include <algorithm>
+#include <numeric>
 
 namespace sfnn::exploration {
 
@@ -15,6 +16,12 @@ InformationGain::InformationGain(const sensor::Intrinsics& k, int ray_stride) {
       lengths_.push_back(k.max_range * ray.norm());  // depth is along the optical axis
     }
   }
+  // Ray i * step mod n in turn, step coprime to n and near n / golden ratio: each piece of
+  // consecutive rays then samples every part of the image, not a few rows at its top.
+  const std::size_t n = directions_.size();
+  std::size_t step = std::max<std::size_t>(1, static_cast<std::size_t>(0.618 * n));
+  while (std::gcd(step, n) != 1) ++step;
+  for (std::size_t i = 0; i < n; ++i) piece_order_.push_back(i * step % n);
 }
 
 namespace {
@@ -46,6 +53,22 @@ double InformationGain::upper_bound(const mapping::OccupancyMap& map, const Pose
                        [&map](const Vec3& eye, const Vec3& direction, double length) {
                          return map.cells_crossed(eye, direction, length);
                        });
+}
+
+double InformationGain::count_piece(const mapping::OccupancyMap& map, const Pose& X_WC,
+                                    double bound, Partial& partial) const {
+  const Vec3 eye = X_WC.translation();
+  const Mat3 R = X_WC.linear();
+  const std::size_t end = std::min(partial.rays + kPieceRays, piece_order_.size());
+  for (; partial.rays < end; ++partial.rays) {
+    const std::size_t i = piece_order_[partial.rays];
+    const mapping::OccupancyMap::RayCells cells =
+        map.ray_cells(eye, R * directions_[i], lengths_[i]);
+    partial.unknown += cells.unknown;
+    partial.crossed += cells.crossed;
+  }
+  // Whole numbers far below 2^53: exact in any order.
+  return bound - partial.crossed + partial.unknown;
 }
 
 double InformationGain::full_gain(double cell) const {

@@ -25,9 +25,25 @@ class InformationGain {
   double full_gain(double cell) const;
   std::size_t rays() const { return directions_.size(); }
 
+  // The gain counted a piece of rays at a time, so that a candidate that cannot win is given up
+  // before all its rays are walked: after each piece, the unknown cells of the rays counted plus
+  // the cells the rest cross (upper_bound()'s count of them) bound the gain from above, and
+  // equal it once every ray is counted. Each piece spreads over the whole image.
+  struct Partial {
+    std::size_t rays = 0;  // counted so far
+    double unknown = 0.0;  // their unknown cells
+    double crossed = 0.0;  // the cells they cross (their share of upper_bound())
+  };
+  static constexpr std::size_t kPieceRays = 60;
+  // Counts the next piece into `partial`; returns the gain's bound so far, `bound` (the
+  // camera's upper_bound()) less what the counted rays fell short of it.
+  double count_piece(const mapping::OccupancyMap& map, const Pose& X_WC, double bound,
+                     Partial& partial) const;
+
  private:
-  std::vector<Vec3> directions_;  // unit, camera frame
-  std::vector<double> lengths_;   // to the depth limit along each, m
+  std::vector<Vec3> directions_;          // unit, camera frame
+  std::vector<double> lengths_;           // to the depth limit along each, m
+  std::vector<std::size_t> piece_order_;  // the rays in the order the pieces count them
 };
 
 }  // namespace sfnn::exploration

@@ -28,14 +28,19 @@ class SampledNbv final : public Strategy {
         ++safe;
       }
     }
-    // The gain, 1200 rays through the map, is the step's cost: a sample is weighed only while
-    // the cells its rays cross (the gain were they all unknown) could still make it the best.
+    // The gain, 1200 rays through the map, is the step's cost: a sample is weighed, a piece of
+    // its rays at a time, only while the cells its rays could still cross unknown (those of the
+    // rays counted, and every cell of the rest) could make it the best.
     const auto per_distance = [&step](int i, double cells) {
       const double distance = (step.candidate(i).q - step.q()).norm();
       return distance > 0.0 ? cells / distance : 0.0;
     };
     return best_reachable(
-        step, drawn, [&](int i) { return per_distance(i, step.gain(i)); },
+        step, drawn,
+        [&](int i) {
+          const ScoreSoFar gain = step.refine_gain(i);
+          return ScoreSoFar{per_distance(i, gain.value), gain.exact};
+        },
         [&](int i) { return per_distance(i, step.gain_bound(i)); }, 0.0);
   }
 

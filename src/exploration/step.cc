@@ -90,10 +90,43 @@ double Step::objective(int i) {
   return c.objective;
 }
 
+Step::GainCount& Step::gain_count(int i) {
+  if (gain_counts_.size() < candidates_.size()) gain_counts_.resize(candidates_.size());
+  std::optional<GainCount>& count = gain_counts_[static_cast<std::size_t>(i)];
+  if (!count) {
+    count.emplace();
+    count->X_WC = robot::camera_pose(k_.model, k_.X_WB, candidate(i).q);
+  }
+  return *count;
+}
+
 double Step::gain(int i) {
   Candidate& c = candidate(i);
-  if (std::isnan(c.gain)) c.gain = k_.gain.gain(k_.map, robot::camera_pose(k_.model, k_.X_WB, c.q));
+  if (std::isnan(c.gain)) {
+    // Counted whole, or the rest of a count begun by refine_gain().
+    const std::size_t at = static_cast<std::size_t>(i);
+    const GainCount* count =
+        at < gain_counts_.size() && gain_counts_[at] ? &*gain_counts_[at] : nullptr;
+    if (!count || count->partial.rays == 0) {
+      c.gain =
+          k_.gain.gain(k_.map, count ? count->X_WC : robot::camera_pose(k_.model, k_.X_WB, c.q));
+    } else {
+      while (!refine_gain(i).exact) {
+      }
+    }
+  }
   return c.gain;
+}
+
+ScoreSoFar Step::refine_gain(int i) {
+  Candidate& c = candidate(i);
+  if (!std::isnan(c.gain)) return {c.gain, true};
+  const double bound = gain_bound(i);
+  GainCount& count = gain_count(i);
+  const double value = k_.gain.count_piece(k_.map, count.X_WC, bound, count.partial);
+  if (count.partial.rays < k_.gain.rays()) return {value, false};
+  c.gain = count.partial.unknown;
+  return {c.gain, true};
 }
 
 double Step::view_change(int i) const {
@@ -105,9 +138,10 @@ double Step::view_change(int i) const {
   return (to.centre - from.centre).norm() + turn * 1.0;
 }
 
-double Step::gain_bound(int i) const {
-  const Candidate& c = candidates_[static_cast<std::size_t>(i)];
-  return k_.gain.upper_bound(k_.map, robot::camera_pose(k_.model, k_.X_WB, c.q));
+double Step::gain_bound(int i) {
+  GainCount& count = gain_count(i);
+  if (std::isnan(count.bound)) count.bound = k_.gain.upper_bound(k_.map, count.X_WC);
+  return count.bound;
 }
 
 double Step::min_useful_gain() const {

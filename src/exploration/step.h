@@ -34,6 +34,13 @@ struct Candidate {
   bool motion_checked = false;
 };
 
+// What a score refined in pieces knows so far: an upper bound of the score or, once exact, the
+// score.
+struct ScoreSoFar {
+  double value;
+  bool exact;
+};
+
 // What the robot knows at a step, and the tools that check against it. The trial owns all of it.
 struct Knowledge {
   const robot::RobotModel& model;
@@ -81,9 +88,13 @@ class Step {
   bool motion_safe(int i);
   // The motion between two path poses (a backtrack).
   bool path_motion_safe(int from, int to);
-  double objective(int i);         // cached
-  double gain(int i);              // cached
-  double gain_bound(int i) const;  // at least gain(i), for a fraction of its cost
+  double objective(int i);   // cached
+  double gain(int i);        // cached
+  double gain_bound(int i);  // at least gain(i), for a fraction of its cost; cached
+  // Candidate i's gain counted one more piece of its rays at a time: a bound that falls to the
+  // gain, from gain_bound(i) down, and is the gain (then cached as gain(i)) once every ray is
+  // counted (InformationGain::count_piece).
+  ScoreSoFar refine_gain(int i);
   // How far candidate i moves and turns the camera from the pose it neighbours: the camera
   // centre's travel (m) plus the turn of its viewing direction (rad) times 1 m.
   double view_change(int i) const;
@@ -98,8 +109,16 @@ class Step {
  private:
   Verdict end_pose_verdict(const robot::JointVector& q);
 
+  struct GainCount {
+    Pose X_WC;
+    double bound = std::numeric_limits<double>::quiet_NaN();  // gain_bound()
+    InformationGain::Partial partial;
+  };
+  GainCount& gain_count(int i);
+
   Knowledge k_;
   std::vector<Candidate> candidates_;
+  std::vector<std::optional<GainCount>> gain_counts_;  // by candidate, once its gain is asked
 };
 
 }  // namespace sfnn::exploration

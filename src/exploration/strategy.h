@@ -84,5 +84,13 @@ std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indic
 std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indices,
                                        const std::function<double(int)>& score,
                                        const std::function<double(int)>& upper_bound, double floor);
+// The same decision for a score refined in pieces: refine(i) does one more piece of candidate
+// i's work and returns what it then knows, a bound that never rises and never falls below the
+// score (at most upper_bound(i)) or the score itself. A candidate is refined only while its
+// bound tops every score and bound left, and set aside as soon as it does not, so that most of
+// the candidates that could not have won are never scored whole.
+std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indices,
+                                       const std::function<ScoreSoFar(int)>& refine,
+                                       const std::function<double(int)>& upper_bound, double floor);
 
 }  // namespace sfnn::exploration

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -125,6 +126,26 @@ std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indic
   if (step.knowledge().params.ties.rule != TieRule::kFirst) {
     return best_reachable(step, indices, score, floor);
   }
+  return best_reachable(
+      step, indices,
+      [&score](int i) {
+        return ScoreSoFar{score(i), true};
+      },
+      upper_bound, floor);
+}
+
+std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indices,
+                                       const std::function<ScoreSoFar(int)>& refine,
+                                       const std::function<double(int)>& upper_bound,
+                                       double floor) {
+  if (step.knowledge().params.ties.rule != TieRule::kFirst) {
+    const auto score = [&refine](int i) {
+      ScoreSoFar s = refine(i);
+      while (!s.exact) s = refine(i);
+      return s.value;
+    };
+    return best_reachable(step, indices, score, floor);
+  }
   // A heap of every candidate's bound or, once scored, its score. At equal values a bound comes
   // first and then the earlier candidate, so that a score at the top is the highest of all the
   // scores left, ties to the earlier index: best_reachable's order, without scoring the rest.
@@ -152,8 +173,15 @@ std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indic
     heap.pop_back();
     const int i = safe[static_cast<std::size_t>(top.order)];
     if (!top.scored) {
-      top.value = score(i);
-      top.scored = true;
+      // Refined while it could still be the top: at least the next entry, above the floor. A
+      // bound below the next entry goes back as a bound; one at or below the floor, and so the
+      // score, is out.
+      const double next =
+          heap.empty() ? -std::numeric_limits<double>::infinity() : heap.front().value;
+      ScoreSoFar s = refine(i);
+      while (!s.exact && s.value >= next && s.value > floor) s = refine(i);
+      top.value = s.value;
+      top.scored = s.exact;
       if (!(top.value > floor)) continue;
       heap.push_back(top);
       std::push_heap(heap.begin(), heap.end());

@@ -313,18 +313,28 @@ void OccupancyMap::apply_marks(int threads) {
 
 int OccupancyMap::unknown_crossings(const Vec3& origin, const Vec3& direction,
                                     double max_range) const {
+  return ray_cells(origin, direction, max_range).unknown;
+}
+
+OccupancyMap::RayCells OccupancyMap::ray_cells(const Vec3& origin, const Vec3& direction,
+                                               double max_range) const {
+  RayCells cells;
+  if (!in_grid(cell_of(origin))) return cells;
   const double r = params_.resolution;
   const Vec3 a = (origin - origin_) / r;
   const Vec3 b = (origin + direction * max_range - origin_) / r;
+  const Traversal t = traversal(a, b);
+  // The walk visits the first cell and one more at each crossing (cells_crossed()'s count).
+  cells.crossed = 1 + t.left[0] + t.left[1] + t.left[2];
   int unknown = 0;
-  if (!in_grid(cell_of(origin))) return 0;
-  walk(a, b, [&](std::size_t id, int o, bool /*last*/) {
+  walk(t, [&](std::size_t id, int o, bool /*last*/) {
     const CellState s = block(id)->state[o];
     if (s == CellState::kOccupied) return false;
     unknown += s == CellState::kUnknown;
     return true;
   });
-  return unknown;
+  cells.unknown = unknown;
+  return cells;
 }
 
 std::array<std::size_t, 3> OccupancyMap::counts() const {

@@ -176,6 +176,12 @@ class OccupancyMap {
   // The cells the same ray crosses before it leaves the grid or reaches `max_range`, whatever
   // their state: unknown_crossings() when every one is unknown, and never less than it.
   int cells_crossed(const Vec3& origin, const Vec3& direction, double max_range) const;
+  // Both counts of one ray from one walk.
+  struct RayCells {
+    int unknown = 0;  // unknown_crossings()
+    int crossed = 0;  // cells_crossed()
+  };
+  RayCells ray_cells(const Vec3& origin, const Vec3& direction, double max_range) const;
 
   std::array<std::size_t, 3> counts() const;  // unknown, free, occupied
 
@@ -234,10 +240,10 @@ class OccupancyMap {
     return std::clamp(static_cast<int>(std::floor(p)), 0, dims_[k] - 1);
   }
   // Walks a traversal: visit(block id, offset in the block, last) for each cell in order, `last`
-  // for the final one; a visit returning false stops the walk. Returns true when `b` lies inside
-  // the grid, so that the last cell holds it.
+  // for the final one; a visit returning false stops the walk. Returns true when the segment's
+  // end lies inside the grid, so that the last cell holds it.
   template <typename Visit>
-  bool walk(const Vec3& a, const Vec3& b, Visit&& visit) const;
+  bool walk(const Traversal& t, Visit&& visit) const;
   // The same cells for the scan's marks: visit(index in the window, last).
   template <typename Visit>
   void walk_window(const Vec3& a, const Vec3& b, Visit&& visit) const;
@@ -392,8 +398,7 @@ bool OccupancyMap::each_cell(const Traversal& t, Cell& cell, Visit&& visit) {
 }
 
 template <typename Visit>
-bool OccupancyMap::walk(const Vec3& a, const Vec3& b, Visit&& visit) const {
-  const Traversal t = traversal(a, b);
+bool OccupancyMap::walk(const Traversal& t, Visit&& visit) const {
   // The cell is tracked as its block's id and its offset in the block, the offset mirrored along
   // each axis the ray goes down, so that every step goes up: it adds the axis' stride to the
   // offset, or, at the block's far face, moves the id to the next block and the offset back

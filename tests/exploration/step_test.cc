@@ -304,5 +304,61 @@ TEST(Step, NnGainCountsUnknownCellsToTheFirstOccupiedOne) {
   EXPECT_DOUBLE_EQ(gain.full_gain(0.1), 30.0);
 }
 
+// A gain counted a piece of rays at a time starts at the bound, never rises, never falls below
+// the gain, and is the gain, the same as counted whole, once its last piece is counted.
+TEST(Step, AGainCountedInPiecesFallsFromItsBoundToTheGain) {
+  Harness h(deg({0, 0, 0, 45, 50, 0, 0}));
+  // Known free near the robot; farther out, cells unknown, free or occupied at random.
+  h.map = std::make_unique<mapping::OccupancyMap>(kStepBounds, coarse());
+  Rng cells(5);
+  const mapping::CellIndex dims = h.map->dims();
+  for (int x = 0; x < dims.x(); ++x) {
+    for (int y = 0; y < dims.y(); ++y) {
+      for (int z = 0; z < dims.z(); ++z) {
+        const Vec3 c = h.map->centre_of(mapping::CellIndex(x, y, z));
+        const double u = cells.uniform(0, 1);
+        const auto all = [](const Vec3&) { return true; };
+        if (c.norm() < 1.0 || u < 0.4) h.map->mark_free(Eigen::AlignedBox3d(c, c), all);
+        if (c.norm() >= 1.0 && u > 0.93) h.map->mark_occupied(Eigen::AlignedBox3d(c, c), all);
+      }
+    }
+  }
+  const std::size_t pieces =
+      (h.gain.rays() + InformationGain::kPieceRays - 1) / InformationGain::kPieceRays;
+  ASSERT_GT(pieces, 3u);
+  int fell_short = 0;
+  for (const double yaw : {0.0, 60.0, 150.0, -100.0}) {
+    Step step = h.step();
+    const int i = step.consider(deg({yaw, 0, 0, 45, 50, 0, 0}), 0);
+    const Pose X_WC = robot::camera_pose(h.model, Pose::Identity(), step.candidate(i).q);
+    const double whole = h.gain.gain(*h.map, X_WC);
+    const double bound = step.gain_bound(i);
+    EXPECT_EQ(bound, h.gain.upper_bound(*h.map, X_WC));
+    double last = bound;
+    std::size_t calls = 0;
+    ScoreSoFar s{0.0, false};
+    while (!s.exact) {
+      s = step.refine_gain(i);
+      ++calls;
+      ASSERT_LE(s.value, last) << yaw;
+      ASSERT_GE(s.value, whole) << yaw;
+      last = s.value;
+      ASSERT_LE(calls, pieces);
+    }
+    EXPECT_EQ(calls, pieces) << yaw;
+    EXPECT_EQ(s.value, whole) << yaw;
+    EXPECT_EQ(step.candidate(i).gain, whole) << yaw;
+    EXPECT_EQ(step.gain(i), whole) << yaw;
+    fell_short += whole < 0.8 * bound;
+    // Begun in pieces and finished whole: the same gain.
+    Step again = h.step();
+    const int j = again.consider(step.candidate(i).q, 0);
+    again.refine_gain(j);
+    EXPECT_TRUE(std::isnan(again.candidate(j).gain));
+    EXPECT_EQ(again.gain(j), whole) << yaw;
+  }
+  EXPECT_GE(fell_short, 2);  // the occupied cells stop rays, so the bound is not the gain
+}
+
 }  // namespace
 }  // namespace sfnn::exploration

@@ -184,10 +184,12 @@ TEST(Strategies, NnbBacktracksOutOfADeadEnd) {
 }
 
 // The sampled NBV's choice: a candidate is scored only while its bound could still make it the
-// best. Over many steps, with tied scores, bounds equal to their scores and blocked motions, the
-// decision is the one that scores every candidate, from fewer scores.
+// best, and a score refined in pieces only while what it knows so far could. Over many steps,
+// with tied scores, bounds equal to their scores and blocked motions, the decision is the one
+// that scores every candidate, from fewer scores, and fewer whole ones when refined.
 TEST(Strategies, ABoundedChoiceIsTheChoiceFromEveryScoreFromFewerOfThem) {
   int scored_all = 0, scored_bounded = 0, chose_past_a_blocked_motion = 0;
+  int refined_whole = 0, refined_pieces = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     // Known free but for posts of steel around the pose scanned from, clear of it.
     World w({}, seed);
@@ -212,9 +214,10 @@ TEST(Strategies, ABoundedChoiceIsTheChoiceFromEveryScoreFromFewerOfThem) {
       scores.push_back(static_cast<double>(draws.uniform_index(5)));  // many ties, some 0
       extra.push_back(std::array<double, 4>{0, 0, 1, 3}[draws.uniform_index(4)]);
     }
+    enum Mode { kEvery, kBounded, kRefined };
     std::vector<std::optional<Decision>> decisions;
     std::vector<int> counts;
-    for (const bool bounded : {false, true}) {
+    for (const Mode mode : {kEvery, kBounded, kRefined}) {
       Step step = w.step();
       std::vector<int> drawn;
       for (const auto& q : poses) drawn.push_back(step.consider(q, 0));
@@ -226,6 +229,17 @@ TEST(Strategies, ABoundedChoiceIsTheChoiceFromEveryScoreFromFewerOfThem) {
       const auto bound = [&](int i) {
         return scores[static_cast<std::size_t>(i)] + extra[static_cast<std::size_t>(i)];
       };
+      // In 4 pieces, the bound falling evenly to the score.
+      constexpr int kPieces = 4;
+      std::vector<int> done(poses.size(), 0);
+      const auto refine = [&](int i) {
+        const std::size_t k = static_cast<std::size_t>(i);
+        EXPECT_LT(done[k], kPieces) << "refined past its score";
+        const int left = kPieces - ++done[k];
+        ++refined_pieces;
+        if (left == 0) ++count;
+        return ScoreSoFar{scores[k] + extra[k] * left / kPieces, left == 0};
+      };
       int first_best = -1;  // the highest score, before any motion is checked
       for (const int i : step.safe(drawn)) {
         if (first_best < 0 ||
@@ -233,23 +247,29 @@ TEST(Strategies, ABoundedChoiceIsTheChoiceFromEveryScoreFromFewerOfThem) {
           first_best = i;
         }
       }
-      decisions.push_back(bounded ? best_reachable(step, drawn, score, bound, 0.0)
-                                  : best_reachable(step, drawn, score, 0.0));
+      decisions.push_back(mode == kEvery     ? best_reachable(step, drawn, score, 0.0)
+                          : mode == kBounded ? best_reachable(step, drawn, score, bound, 0.0)
+                                             : best_reachable(step, drawn, refine, bound, 0.0));
       counts.push_back(count);
-      if (!bounded && decisions.back()) {
+      if (mode == kEvery && decisions.back()) {
         chose_past_a_blocked_motion += decisions.back()->candidate != first_best;
       }
     }
-    ASSERT_EQ(decisions[0].has_value(), decisions[1].has_value()) << seed;
-    if (decisions[0]) {
-      EXPECT_EQ(decisions[1]->candidate, decisions[0]->candidate) << seed;
-      EXPECT_EQ(decisions[1]->score, decisions[0]->score) << seed;
+    for (const int mode : {kBounded, kRefined}) {
+      ASSERT_EQ(decisions[0].has_value(), decisions[mode].has_value()) << seed;
+      if (decisions[0]) {
+        EXPECT_EQ(decisions[mode]->candidate, decisions[0]->candidate) << seed << ' ' << mode;
+        EXPECT_EQ(decisions[mode]->score, decisions[0]->score) << seed << ' ' << mode;
+      }
     }
-    scored_all += counts[0];
-    scored_bounded += counts[1];
+    scored_all += counts[kEvery];
+    scored_bounded += counts[kBounded];
+    refined_whole += counts[kRefined];
   }
   EXPECT_GT(chose_past_a_blocked_motion, 3);
   EXPECT_LT(scored_bounded, scored_all / 2);
+  EXPECT_LT(refined_whole, scored_bounded);
+  EXPECT_LT(refined_pieces, 4 * scored_bounded);
   // No bound above the floor: nothing to choose, and nothing scored.
   World w;
   w.walk({yawed(0)});

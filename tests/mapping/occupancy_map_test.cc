@@ -227,6 +227,10 @@ TEST(OccupancyMap, CellsCrossedAreTheUnknownCrossingsOfAnUnknownMapAndBoundThemO
     ASSERT_EQ(crossed, unknown.cells_crossed(from, direction, range)) << i;
     const int mixed_unknown = mixed.unknown_crossings(from, direction, range);
     ASSERT_LE(mixed_unknown, crossed) << i;
+    // Both counts from one walk.
+    const OccupancyMap::RayCells both = mixed.ray_cells(from, direction, range);
+    ASSERT_EQ(both.unknown, mixed_unknown) << i;
+    ASSERT_EQ(both.crossed, crossed) << i;
     stopped_early += mixed_unknown < crossed / 2;
   }
   EXPECT_GT(stopped_early, 1000);  // the bound is not the count itself
