@@ -69,8 +69,10 @@ class SetupChecks {
     }
     const robot::JointVector q = robot::q_from_degrees(degrees);
     if (!model.within_limits(q)) return std::nullopt;
-    if (!clear(q)) return std::nullopt;
+    // The camera's place is one pose and a lookup; the audit is Bullet's distances from every
+    // link to the steel. A third of the draws have the camera outside, so it is asked first.
     if (!camera_inside(q)) return std::nullopt;
+    if (!clear(q)) return std::nullopt;
     return degrees;
   }
 
@@ -144,7 +146,8 @@ class SetupChecks {
   int bounded_views() const { return bounded_; }  // of them, answered by the bounds alone
   // A new start: the refusals counted are its own.
   void new_start() { refused_audit_ = refused_outside_ = 0; }
-  // Why draws or moves were refused, for the message when none is kept.
+  // Why draws or moves were refused (by the first check that refused each), for the message
+  // when none is kept.
   std::string refusals() const {
     return std::to_string(refused_audit_) + " nearer the steel than clearance " +
            format_double(protocol_.clearance) + " m or not free along the move, " +
