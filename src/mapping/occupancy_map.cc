@@ -144,27 +144,7 @@ bool OccupancyMap::same_grid(const Eigen::AlignedBox3d& bounds, const MapParams&
   return g.origin == origin_ && g.dims == dims_ && same_params(params, params_);
 }
 
-bool OccupancyMap::in_grid(const CellIndex& c) const {
-  return c.x() >= 0 && c.y() >= 0 && c.z() >= 0 && c.x() < dims_.x() && c.y() < dims_.y() &&
-         c.z() < dims_.z();
-}
-
 bool OccupancyMap::contains(const Vec3& p) const { return in_grid(cell_of(p)); }
-
-CellIndex OccupancyMap::cell_of(const Vec3& p) const {
-  const Vec3 g = (p - origin_) / params_.resolution;
-  // Clamped so that far-away or non-finite points give an index outside the grid, not overflow.
-  const auto to_int = [](double v) {
-    if (!(v > -1e9)) return -1000000000;
-    if (!(v < 1e9)) return 1000000000;
-    return static_cast<int>(std::floor(v));
-  };
-  return CellIndex(to_int(g.x()), to_int(g.y()), to_int(g.z()));
-}
-
-Vec3 OccupancyMap::centre_of(const CellIndex& c) const {
-  return origin_ + (c.cast<double>() + Vec3::Constant(0.5)) * params_.resolution;
-}
 
 CellState OccupancyMap::state(const CellIndex& c) const {
   if (!in_grid(c)) return CellState::kUnknown;

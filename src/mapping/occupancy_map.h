@@ -322,6 +322,28 @@ void OccupancyMap::mark_occupied(const Eigen::AlignedBox3d& box, Inside&& inside
   mark(box, inside, CellState::kOccupied);
 }
 
+// The queries every eq. 13 cell and every gain ray asks, inline: called tens of millions of times
+// a run from the walks and box loops above.
+inline bool OccupancyMap::in_grid(const CellIndex& c) const {
+  return c.x() >= 0 && c.y() >= 0 && c.z() >= 0 && c.x() < dims_.x() && c.y() < dims_.y() &&
+         c.z() < dims_.z();
+}
+
+inline CellIndex OccupancyMap::cell_of(const Vec3& p) const {
+  const Vec3 g = (p - origin_) / params_.resolution;
+  // Clamped so that far-away or non-finite points give an index outside the grid, not overflow.
+  const auto to_int = [](double v) {
+    if (!(v > -1e9)) return -1000000000;
+    if (!(v < 1e9)) return 1000000000;
+    return static_cast<int>(std::floor(v));
+  };
+  return CellIndex(to_int(g.x()), to_int(g.y()), to_int(g.z()));
+}
+
+inline Vec3 OccupancyMap::centre_of(const CellIndex& c) const {
+  return origin_ + (c.cast<double>() + Vec3::Constant(0.5)) * params_.resolution;
+}
+
 inline int OccupancyMap::cells_crossed(const Vec3& origin, const Vec3& direction,
                                        double max_range) const {
   if (!in_grid(cell_of(origin))) return 0;  // as unknown_crossings() has it
