@@ -182,7 +182,8 @@ void step_with(benchmark::State& state, const char* strategy_name, bool explored
                                 .size());
     candidates = step.candidates().size();
   }
-  // Per step, over the steps run (each draws anew from the one stream).
+  // Per step, over the steps run (each draws anew from the one stream). `gains` counts the gains
+  // counted whole; the sampled NBV sets many aside part of the way (InformationGain::count_piece).
   state.counters["gains"] = benchmark::Counter(gains, benchmark::Counter::kAvgIterations);
   state.counters["motions"] = benchmark::Counter(motions, benchmark::Counter::kAvgIterations);
   state.SetLabel(std::to_string(safe) + " of " + std::to_string(candidates) +
@@ -194,7 +195,7 @@ BENCHMARK(BM_SfnnStep)->Unit(benchmark::kMillisecond);
 void BM_NnStep(benchmark::State& state) { step_with(state, "nn"); }
 BENCHMARK(BM_NnStep)->Unit(benchmark::kMillisecond);
 // Arg 0: the few scans' map, where every drawn pose's straight motion is blocked, so the step
-// checks all of them and weighs every gain; 1: the explored map, where one of the first few is
+// checks all of them and counts nearly every gain whole; 1: the explored map, where one of the first few is
 // clear, as in most of a trial's steps.
 void BM_SampledNbvStep(benchmark::State& state) {
   step_with(state, "sampled_nbv", state.range(0) == 1);
