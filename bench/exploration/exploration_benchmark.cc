@@ -195,8 +195,8 @@ BENCHMARK(BM_SfnnStep)->Unit(benchmark::kMillisecond);
 void BM_NnStep(benchmark::State& state) { step_with(state, "nn"); }
 BENCHMARK(BM_NnStep)->Unit(benchmark::kMillisecond);
 // Arg 0: the few scans' map, where every drawn pose's straight motion is blocked, so the step
-// checks all of them and counts nearly every gain whole; 1: the explored map, where one of the first few is
-// clear, as in most of a trial's steps.
+// checks all of them and counts nearly every gain whole; 1: the explored map, where one of the
+// first few is clear, as in most of a trial's steps.
 void BM_SampledNbvStep(benchmark::State& state) {
   step_with(state, "sampled_nbv", state.range(0) == 1);
 }
