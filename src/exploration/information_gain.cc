@@ -24,39 +24,24 @@ InformationGain::InformationGain(const sensor::Intrinsics& k, int ray_stride) {
   for (std::size_t i = 0; i < n; ++i) piece_order_.push_back(i * step % n);
 }
 
-namespace {
+double InformationGain::gain(const mapping::OccupancyMap& map, const Pose& X_WC) const {
+  Partial all;
+  while (all.rays < rays()) count_piece(map, X_WC, all);
+  return all.unknown;
+}
 
-// The sum over a camera's rays at X_WC of count(eye, world direction, length).
-template <typename Count>
-double sum_over_rays(const std::vector<Vec3>& directions, const std::vector<double>& lengths,
-                     const Pose& X_WC, Count&& count) {
+double InformationGain::upper_bound(const mapping::OccupancyMap& map, const Pose& X_WC) const {
   const Vec3 eye = X_WC.translation();
   const Mat3 R = X_WC.linear();
   double total = 0.0;
-  for (std::size_t i = 0; i < directions.size(); ++i) {
-    total += count(eye, R * directions[i], lengths[i]);
+  for (std::size_t i = 0; i < directions_.size(); ++i) {
+    total += map.cells_crossed(eye, R * directions_[i], lengths_[i]);
   }
   return total;
 }
 
-}  // namespace
-
-double InformationGain::gain(const mapping::OccupancyMap& map, const Pose& X_WC) const {
-  return sum_over_rays(directions_, lengths_, X_WC,
-                       [&map](const Vec3& eye, const Vec3& direction, double length) {
-                         return map.unknown_crossings(eye, direction, length);
-                       });
-}
-
-double InformationGain::upper_bound(const mapping::OccupancyMap& map, const Pose& X_WC) const {
-  return sum_over_rays(directions_, lengths_, X_WC,
-                       [&map](const Vec3& eye, const Vec3& direction, double length) {
-                         return map.cells_crossed(eye, direction, length);
-                       });
-}
-
-double InformationGain::count_piece(const mapping::OccupancyMap& map, const Pose& X_WC,
-                                    double bound, Partial& partial) const {
+void InformationGain::count_piece(const mapping::OccupancyMap& map, const Pose& X_WC,
+                                  Partial& partial) const {
   const Vec3 eye = X_WC.translation();
   const Mat3 R = X_WC.linear();
   const std::size_t end = std::min(partial.rays + kPieceRays, piece_order_.size());
@@ -67,8 +52,6 @@ double InformationGain::count_piece(const mapping::OccupancyMap& map, const Pose
     partial.unknown += cells.unknown;
     partial.crossed += cells.crossed;
   }
-  // Whole numbers far below 2^53: exact in any order.
-  return bound - partial.crossed + partial.unknown;
 }
 
 double InformationGain::full_gain(double cell) const {

@@ -33,12 +33,13 @@ class InformationGain {
     std::size_t rays = 0;  // counted so far
     double unknown = 0.0;  // their unknown cells
     double crossed = 0.0;  // the cells they cross (their share of upper_bound())
+    // The gain's bound so far: `bound` (the camera's upper_bound()) less what the counted rays
+    // fell short of it. Whole numbers far below 2^53: exact in any order.
+    double upper(double bound) const { return bound - crossed + unknown; }
   };
   static constexpr std::size_t kPieceRays = 60;
-  // Counts the next piece into `partial`; returns the gain's bound so far, `bound` (the
-  // camera's upper_bound()) less what the counted rays fell short of it.
-  double count_piece(const mapping::OccupancyMap& map, const Pose& X_WC, double bound,
-                     Partial& partial) const;
+  // Counts the next piece into `partial`.
+  void count_piece(const mapping::OccupancyMap& map, const Pose& X_WC, Partial& partial) const;
 
  private:
   std::vector<Vec3> directions_;          // unit, camera frame

@@ -103,17 +103,12 @@ Step::GainCount& Step::gain_count(int i) {
 double Step::gain(int i) {
   Candidate& c = candidate(i);
   if (std::isnan(c.gain)) {
-    // Counted whole, or the rest of a count begun by refine_gain().
-    const std::size_t at = static_cast<std::size_t>(i);
-    const GainCount* count =
-        at < gain_counts_.size() && gain_counts_[at] ? &*gain_counts_[at] : nullptr;
-    if (!count || count->partial.rays == 0) {
-      c.gain =
-          k_.gain.gain(k_.map, count ? count->X_WC : robot::camera_pose(k_.model, k_.X_WB, c.q));
-    } else {
-      while (!refine_gain(i).exact) {
-      }
+    // The rest of a count refine_gain() began, or all of it.
+    GainCount& count = gain_count(i);
+    while (count.partial.rays < k_.gain.rays()) {
+      k_.gain.count_piece(k_.map, count.X_WC, count.partial);
     }
+    c.gain = count.partial.unknown;
   }
   return c.gain;
 }
@@ -123,8 +118,8 @@ ScoreSoFar Step::refine_gain(int i) {
   if (!std::isnan(c.gain)) return {c.gain, true};
   const double bound = gain_bound(i);
   GainCount& count = gain_count(i);
-  const double value = k_.gain.count_piece(k_.map, count.X_WC, bound, count.partial);
-  if (count.partial.rays < k_.gain.rays()) return {value, false};
+  k_.gain.count_piece(k_.map, count.X_WC, count.partial);
+  if (count.partial.rays < k_.gain.rays()) return {count.partial.upper(bound), false};
   c.gain = count.partial.unknown;
   return {c.gain, true};
 }

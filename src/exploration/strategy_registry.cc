@@ -122,10 +122,6 @@ std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indic
                                        const std::function<double(int)>& score,
                                        const std::function<double(int)>& upper_bound,
                                        double floor) {
-  // The view-change rule ranks every score near the best by another measure: all are needed.
-  if (step.knowledge().params.ties.rule != TieRule::kFirst) {
-    return best_reachable(step, indices, score, floor);
-  }
   return best_reachable(
       step, indices,
       [&score](int i) {
@@ -138,6 +134,7 @@ std::optional<Decision> best_reachable(Step& step, const std::vector<int>& indic
                                        const std::function<ScoreSoFar(int)>& refine,
                                        const std::function<double(int)>& upper_bound,
                                        double floor) {
+  // The view-change rule ranks every score near the best by another measure: all are needed.
   if (step.knowledge().params.ties.rule != TieRule::kFirst) {
     const auto score = [&refine](int i) {
       ScoreSoFar s = refine(i);
