@@ -1,5 +1,5 @@
 # One folder per benchmark program; each builds build/bin/bench/<name>.
-foreach(program depth_camera robot perception exploration python)
+foreach(program depth_camera robot perception exploration frame python)
   if(program STREQUAL python AND NOT SFNN_PYTHON)
     continue()
   endif()

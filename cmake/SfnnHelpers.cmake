@@ -38,6 +38,8 @@ function(sfnn_benchmark name)
   add_executable(bench_${name} ${ARG_SOURCES})
   target_compile_options(bench_${name} PRIVATE -Wall -Wextra)
   target_link_libraries(bench_${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  # bench/common: the raw libraries' loops that more than one program measures against.
+  target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/bench)
   set_target_properties(bench_${name} PROPERTIES OUTPUT_NAME ${name})
   set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
   if(BUILD_TESTING)

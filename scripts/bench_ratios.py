@@ -28,8 +28,22 @@ TARGETS = {
     "BM_SampledNbvStep/0": 15.0,  # a map of a few scans: every motion blocked
     "BM_SampledNbvStep/1": 15.0,  # an explored map
 }
+# Stage counters of bench/frame's BM_Frame, ms per frame on one thread: (counter, at most ms).
+FRAME_TARGETS = {
+    "frame_ms": 25.0,
+    "render_ms": None,
+    "perception_ms": 5.0,
+    "normals_ms": None,
+    "planes_ms": None,
+    "detection_ms": 1.0,
+    "mapping_ms": 5.0,
+}
 # Ratios against the anchor in the same run: (what, anchor, ours, at least).
 RATIOS = [
+    ("the frame's render / raw Embree rtcIntersect16 packets, throughput, one thread",
+     "BM_RawEmbreeFrame", "BM_FrameRender", 0.95),
+    ("OctoMap insertPointCloud / the project's map, a trial's scans, one thread",
+     "BM_OctoMapFrame/iterations:1", "BM_FrameMapping", 25.0),
     ("OctoMap insertPointCloud / the project's map, ray stride 2, 1 thread",
      "BM_OctoMapInsertPointCloud/2/0/iterations:3", "BM_IntegrateScan/1/2", 25.0),
     ("OctoMap insertPointCloud discretized (as the project's map) / the project's map, stride 2",
@@ -52,6 +66,16 @@ def main():
         if target is not None:
             note = f"   target at most {target:g} ms: {'met' if t <= target else 'missed'}"
         print(f"{name:55s} {t:9.3f} ms{note}")
+    frames = [b for b in report["benchmarks"]
+              if b.get("run_type") == "iteration" and b["run_name"] == "BM_Frame"]
+    if frames:
+        print(f"\nBM_Frame, ms per frame (median of {len(frames)}), {frames[0].get('label', '')}:")
+        for counter, target in FRAME_TARGETS.items():
+            t = statistics.median(b[counter] for b in frames)
+            note = ""
+            if target is not None:
+                note = f"   target at most {target:g} ms: {'met' if t <= target else 'missed'}"
+            print(f"  {counter:20s} {t:8.2f}{note}")
     print()
     for what, anchor, ours, least in RATIOS:
         if anchor in m and ours in m:

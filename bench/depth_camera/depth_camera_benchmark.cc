@@ -6,14 +6,12 @@
 
 #include <benchmark/benchmark.h>
 #include <btBulletCollisionCommon.h>
-#include <embree3/rtcore.h>
-#include <omp.h>
 
-#include <limits>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "common/raw_embree.h"
 #include "sensor/ray_caster.h"
 #include "world/scene.h"
 
@@ -63,79 +61,18 @@ void BM_ProjectCamera(benchmark::State& state) {
                  std::to_string(f.scene.mesh.triangle_count()) + " triangles");
 }
 
-// Raw Embree: the same rays in 4x4 tiles of rtcIntersect16, keeping only tfar.
+// Raw Embree: the same rays in 4x4 tiles of rtcIntersect16, keeping only tfar (bench/common).
 void BM_RawEmbreeIntersect16(benchmark::State& state) {
   const Fixture& f = fixture(scene_name(static_cast<int>(state.range(0))));
   const int threads = static_cast<int>(state.range(1));
-  const auto& mesh = f.scene.mesh;
-  RTCDevice device = rtcNewDevice(nullptr);
-  RTCScene scene = rtcNewScene(device);
-  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 12, mesh.vertices.size()));
-  auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 12, mesh.triangles.size()));
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    for (int c = 0; c < 3; ++c) v[3 * i + c] = mesh.vertices[i][c];
-  }
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    for (int c = 0; c < 3; ++c) t[3 * i + c] = mesh.triangles[i][c];
-  }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(scene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(scene);
-
+  const sfnn::bench::RawEmbreeDepth raw(f.scene.mesh);
   const Intrinsics k = Intrinsics::structure_sensor();
-  const Eigen::Matrix3f R = f.X_WC.rotation().cast<float>();
-  const Eigen::Vector3f o = f.X_WC.translation().cast<float>();
-  std::vector<float> depth(k.pixel_count());
-  const int tiles_x = k.width / 4, tiles = tiles_x * (k.height / 4);
-  // The same per-column and per-row ray tables the project's camera uses.
-  std::vector<float> ray_x(k.width), ray_y(k.height);
-  for (int u = 0; u < k.width; ++u) ray_x[u] = static_cast<float>((u - k.cx) / k.fx);
-  for (int v = 0; v < k.height; ++v) ray_y[v] = static_cast<float>((v - k.cy) / k.fy);
+  std::vector<float> depth;
   for (auto _ : state) {
-#pragma omp parallel for schedule(dynamic, tiles_x) num_threads(threads)
-    for (int tile = 0; tile < tiles; ++tile) {
-      const int u0 = (tile % tiles_x) * 4, v0 = (tile / tiles_x) * 4;
-      RTCRayHit16 packet;
-      alignas(64) int valid[16];
-      // The same vectorised ray generation as the project's camera.
-#pragma omp simd
-      for (int i = 0; i < 16; ++i) {
-        valid[i] = -1;
-        const float x = ray_x[u0 + i % 4], y = ray_y[v0 + i / 4];
-        packet.ray.org_x[i] = o.x();
-        packet.ray.org_y[i] = o.y();
-        packet.ray.org_z[i] = o.z();
-        packet.ray.dir_x[i] = R(0, 0) * x + R(0, 1) * y + R(0, 2);
-        packet.ray.dir_y[i] = R(1, 0) * x + R(1, 1) * y + R(1, 2);
-        packet.ray.dir_z[i] = R(2, 0) * x + R(2, 1) * y + R(2, 2);
-        packet.ray.tnear[i] = 0.0f;
-        packet.ray.tfar[i] = std::numeric_limits<float>::infinity();
-        packet.ray.time[i] = 0.0f;
-        packet.ray.mask[i] = 0xFFFFFFFFu;
-        packet.ray.id[i] = 0;
-        packet.ray.flags[i] = 0;
-        packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-      }
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-      rtcIntersect16(valid, scene, &context, &packet);
-      for (int i = 0; i < 16; ++i) {
-        depth[static_cast<std::size_t>(v0 + i / 4) * k.width + u0 + i % 4] =
-            packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID ? 0.0f : packet.ray.tfar[i];
-      }
-    }
+    raw.render(k, f.X_WC, depth, threads);
     benchmark::DoNotOptimize(depth.data());
   }
   set_rays(state, k);
-  rtcReleaseScene(scene);
-  rtcReleaseDevice(device);
 }
 
 // Bullet: the same mesh as a btBvhTriangleMeshShape in a btCollisionWorld, one rayTest per pixel

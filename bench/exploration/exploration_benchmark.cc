@@ -14,7 +14,6 @@
 //   --benchmark_enable_random_interleaving=true
 
 #include <benchmark/benchmark.h>
-#include <octomap/OcTree.h>
 
 #include <chrono>
 #include <cmath>
@@ -26,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/octomap_peer.h"
 #include "core/files.h"
 #include "exploration/step.h"
 #include "exploration/strategy.h"
@@ -118,19 +118,8 @@ void BM_OctoMapInsertPointCloud(benchmark::State& state) {
   const int stride = static_cast<int>(state.range(0));
   const auto& image = f.scan.image;
   const auto& k = image.intrinsics;
-  octomap::Pointcloud cloud;
-  for (int v = 0; v < k.height; v += stride) {
-    for (int u = 0; u < k.width; u += stride) {
-      const float d = image.at(u, v);
-      if (!(d > 0)) continue;
-      const Vec3 p = image.X_WC * (k.ray(u, v) * static_cast<double>(d));
-      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                      static_cast<float>(p.z()));
-    }
-  }
-  const Vec3 eye = image.X_WC.translation();
-  const octomap::point3d origin(static_cast<float>(eye.x()), static_cast<float>(eye.y()),
-                                static_cast<float>(eye.z()));
+  const octomap::Pointcloud cloud = bench::octomap_cloud(image, stride);
+  const octomap::point3d origin = bench::octomap_origin(image);
   const bool discretize = state.range(1) != 0;
   for (auto _ : state) {
     octomap::OcTree tree(f.loaded.scenario.map.resolution);
