@@ -152,6 +152,13 @@ bool mask_plate(const perception::PlaneFrame& frame, const perception::Plane& pl
   cv::Mat1b holes(m.rh, m.rw, static_cast<std::uint8_t>(0));
   cv::fillConvexPoly(holes, hull, cv::Scalar(255));
   holes.setTo(0, m.mask);
+  // No hole reaches min_hole_pixels when all of them together do not (a third of the plates of
+  // bench/frame's trial, most of them filling their hull), and then the labelling, most of the
+  // detector's time, is not needed.
+  if (cv::countNonZero(holes) < params.min_hole_pixels) {
+    m.count = 1;  // the background alone
+    return true;
+  }
   m.count = cv::connectedComponentsWithStats(holes, m.components, m.stats, m.centroids, 4, CV_32S);
   return true;
 }

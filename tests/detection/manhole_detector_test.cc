@@ -125,5 +125,44 @@ TEST(ManholeDetector, PiecesOfThePlateMergeByTheCoplanarRuleInTheParams) {
   EXPECT_FALSE(detect_manhole(v.frame, Vec3::UnitX(), strict).found());
 }
 
+TEST(ManholeDetector, AHoleOfMinHolePixelsCountsWhenItIsAllThePlateLacks) {
+  // girder_b's plate made to fill its pixel box but for the true hole: every other pixel of the
+  // box becomes plate, so the hole is all that the plate's hull lacks, and its pixels are the
+  // holes' whole count, the bound the detector skips the labelling by.
+  auto v = test::detect_default_view("girder_b");
+  const int plate = v.found.manhole.plate;
+  ASSERT_GE(plate, 0);
+  const world::GtManhole& m = v.scene.truth.manholes[0];
+  const Vec3 minor = m.normal.cross(m.major_axis).normalized();
+  const perception::Plane& face = v.frame.planes[plate];
+  const int w = v.frame.width();
+  int hole = 0;
+  for (int y = face.box.v_min; y <= face.box.v_max; ++y) {
+    for (int x = face.box.u_min; x <= face.box.u_max; ++x) {
+      Vec3 p;
+      ASSERT_TRUE(v.frame.ray_on_plane(x, y, face, &p));
+      const double a = (p - m.centre).dot(m.major_axis) / m.semi_major;
+      const double b = (p - m.centre).dot(minor) / m.semi_minor;
+      std::int32_t& label = v.frame.labels[static_cast<std::size_t>(y) * w + x];
+      if (a * a + b * b <= 1.0) {
+        label = perception::kNoPlane;
+        ++hole;
+      } else {
+        label = plate;
+      }
+    }
+  }
+  ASSERT_GT(hole, 200);
+  ManholeParams params;
+  params.min_hole_pixels = hole;
+  const ManholeDetection at = detect_manhole(v.frame, Vec3::UnitX(), params);
+  ASSERT_TRUE(at.found()) << at.reason;
+  expect_matches_truth(at, m, 0.03);
+  params.min_hole_pixels = hole + 1;
+  const ManholeDetection above = detect_manhole(v.frame, Vec3::UnitX(), params);
+  EXPECT_EQ(above.status, ManholeStatus::kNone);
+  EXPECT_EQ(above.reason, "no hole in the plate");
+}
+
 }  // namespace
 }  // namespace sfnn::detection
