@@ -122,10 +122,13 @@ bool mask_plate(const perception::PlaneFrame& frame, const perception::Plane& pl
                 const ManholeParams& params, PlateMask* out) {
   const int w = frame.width(), h = frame.height();
   const std::vector<std::int32_t> ids = merged_plate_ids(frame, plate, params);
-  std::vector<std::uint8_t> is_plate(frame.planes.size(), 0);
+  // 255 for the plate's planes, by label + 1, so that kNoPlane (-1) reads entry 0: the mask is
+  // then one lookup a pixel, without a branch the labels' mix of planes would mispredict.
+  static_assert(perception::kNoPlane == -1);
+  std::vector<std::uint8_t> plate_value(frame.planes.size() + 1, 0);
   perception::PixelBox box = perception::PixelBox::none(w, h);
   for (const std::int32_t id : ids) {
-    is_plate[id] = 1;
+    plate_value[static_cast<std::size_t>(id) + 1] = 255;
     box.add(frame.planes[id].box);
   }
   if (box.empty()) return false;
@@ -134,13 +137,12 @@ bool mask_plate(const perception::PlaneFrame& frame, const perception::Plane& pl
   m.oy = std::max(0, box.v_min - 1);
   m.rw = std::min(w - 1, box.u_max + 1) - m.ox + 1;
   m.rh = std::min(h - 1, box.v_max + 1) - m.oy + 1;
-  m.mask = cv::Mat1b(m.rh, m.rw, static_cast<std::uint8_t>(0));
+  m.mask = cv::Mat1b(m.rh, m.rw);
+  const std::uint8_t* const value_of = plate_value.data() + 1;
   for (int y = 0; y < m.rh; ++y) {
     auto* row = m.mask.ptr<std::uint8_t>(y);
     const std::int32_t* labels = &frame.labels[static_cast<std::size_t>(y + m.oy) * w + m.ox];
-    for (int x = 0; x < m.rw; ++x) {
-      if (labels[x] != perception::kNoPlane && is_plate[labels[x]]) row[x] = 255;
-    }
+    for (int x = 0; x < m.rw; ++x) row[x] = value_of[labels[x]];
   }
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(m.mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
