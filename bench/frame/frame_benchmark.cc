@@ -8,7 +8,7 @@
 // frame at most 25 ms, perception at most 5 ms, detection at most 1 ms, integration at most 5 ms
 // and at least 25x OctoMap, the render at least 0.95x raw Embree's throughput.
 //
-//   build/bin/bench/frame --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
+//   build/bin/bench/frame --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 //       --benchmark_format=json > /tmp/frame.json
 //   scripts/bench_ratios.py /tmp/frame.json
 

@@ -26,8 +26,13 @@ InformationGain::InformationGain(const sensor::Intrinsics& k, int ray_stride) {
 
 double InformationGain::gain(const mapping::OccupancyMap& map, const Pose& X_WC) const {
   Partial all;
-  while (all.rays < rays()) count_piece(map, X_WC, all);
+  count_rest(map, X_WC, all);
   return all.unknown;
+}
+
+void InformationGain::count_rest(const mapping::OccupancyMap& map, const Pose& X_WC,
+                                 Partial& partial) const {
+  while (partial.rays < rays()) count_piece(map, X_WC, partial);
 }
 
 double InformationGain::upper_bound(const mapping::OccupancyMap& map, const Pose& X_WC) const {

@@ -40,6 +40,8 @@ class InformationGain {
   static constexpr std::size_t kPieceRays = 60;
   // Counts the next piece into `partial`.
   void count_piece(const mapping::OccupancyMap& map, const Pose& X_WC, Partial& partial) const;
+  // Counts every piece left; `partial.unknown` is then the gain.
+  void count_rest(const mapping::OccupancyMap& map, const Pose& X_WC, Partial& partial) const;
 
  private:
   std::vector<Vec3> directions_;          // unit, camera frame

@@ -105,9 +105,7 @@ double Step::gain(int i) {
   if (std::isnan(c.gain)) {
     // The rest of a count refine_gain() began, or all of it.
     GainCount& count = gain_count(i);
-    while (count.partial.rays < k_.gain.rays()) {
-      k_.gain.count_piece(k_.map, count.X_WC, count.partial);
-    }
+    k_.gain.count_rest(k_.map, count.X_WC, count.partial);
     c.gain = count.partial.unknown;
   }
   return c.gain;
