@@ -13,12 +13,24 @@
 
 namespace sfnn::experiment {
 
-std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecord>& records) {
-  std::ostringstream csv;
-  csv << "map,scenario,paper_map,protocol,steps,strategy,n,found,success_rate,success_lo,"
-         "success_hi,mean_scans,mean_lo,mean_hi,median_scans,difficulty_1,difficulty_2,"
-         "difficulty_beyond,difficulty_unmeasured\n";
-  for (const RunMap& m : run_maps(config)) {
+namespace {
+
+// One row of the curve: a map (a scene at one start protocol) and a strategy.
+struct CurveRow {
+  const RunMap* map = nullptr;
+  std::string paper_map, protocol, strategy;
+  int steps = 0;
+  std::size_t n = 0;
+  int found = 0;
+  double success_rate = 0, mean = 0, median = 0;
+  Interval success, mean_interval;
+  int difficulty_1 = 0, difficulty_2 = 0, difficulty_beyond = 0, difficulty_unmeasured = 0;
+};
+
+std::vector<CurveRow> curve_rows(const RunConfig& config, const std::vector<TrialRecord>& records,
+                                 const std::vector<RunMap>& maps) {
+  std::vector<CurveRow> curve;
+  for (const RunMap& m : maps) {
     for (const Variant& v : config.variants) {
       if (!v.factor.empty()) continue;
       const auto rows = select(records, m.label, v.name);
@@ -26,30 +38,146 @@ std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecor
       const std::vector<double> scans = table2_scans(rows);
       const std::vector<double> found = successes(rows);
       const Pooled intervals = pooled(config, rows, m.label, v.name);
-      const Interval& success = intervals.success;
-      const Interval& mean = intervals.mean;
-      int d1 = 0, d2 = 0, beyond = 0, unmeasured = 0;
+      CurveRow c;
+      c.map = &m;
+      c.paper_map = rows.front()->paper_map;
+      c.protocol = rows.front()->protocol;
+      c.steps = rows.front()->steps;
+      c.strategy = v.name;
+      c.n = rows.size();
+      c.success_rate = mean_of(found);
+      c.found = static_cast<int>(c.success_rate * static_cast<double>(rows.size()) + 0.5);
+      c.mean = mean_of(scans);
+      c.median = summarise(scans).median;
+      c.success = intervals.success;
+      c.mean_interval = intervals.mean;
       for (const TrialRecord* r : rows) {
         if (r->difficulty.empty()) {
-          ++unmeasured;
+          ++c.difficulty_unmeasured;
         } else if (r->difficulty[0] == '>') {
-          ++beyond;
+          ++c.difficulty_beyond;
         } else {
-          (r->difficulty == "1" ? d1 : d2) += 1;
+          (r->difficulty == "1" ? c.difficulty_1 : c.difficulty_2) += 1;
         }
       }
-      const TrialRecord& first = *rows.front();
-      csv << m.label << ',' << m.scenario.name << ',' << first.paper_map << ',' << first.protocol
-          << ',' << first.steps << ',' << v.name << ',' << rows.size() << ','
-          << static_cast<int>(mean_of(found) * static_cast<double>(rows.size()) + 0.5) << ','
-          << format_significant(mean_of(found)) << ',' << format_significant(success.lo) << ','
-          << format_significant(success.hi) << ',' << format_significant(mean_of(scans)) << ','
-          << format_significant(mean.lo) << ',' << format_significant(mean.hi) << ','
-          << format_significant(summarise(scans).median) << ',' << d1 << ',' << d2 << ',' << beyond
-          << ',' << unmeasured << '\n';
+      curve.push_back(std::move(c));
     }
   }
+  return curve;
+}
+
+// A column of the markdown curve: near_feature by its k, then uniform, then listed starts.
+std::string column_of(const CurveRow& c) {
+  return c.protocol == "near_feature" ? "k = " + std::to_string(c.steps) : c.protocol;
+}
+
+int column_rank(const CurveRow& c) {
+  if (c.protocol == "near_feature") return c.steps;
+  return c.protocol == "uniform" ? 1000000 : 1000001;
+}
+
+}  // namespace
+
+std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecord>& records) {
+  std::ostringstream csv;
+  csv << "map,scenario,paper_map,protocol,steps,strategy,n,found,success_rate,success_lo,"
+         "success_hi,mean_scans,mean_lo,mean_hi,median_scans,difficulty_1,difficulty_2,"
+         "difficulty_beyond,difficulty_unmeasured\n";
+  const std::vector<RunMap> maps = run_maps(config);
+  for (const CurveRow& c : curve_rows(config, records, maps)) {
+    csv << c.map->label << ',' << c.map->scenario.name << ',' << c.paper_map << ',' << c.protocol
+        << ',' << c.steps << ',' << c.strategy << ',' << c.n << ',' << c.found << ','
+        << format_significant(c.success_rate) << ',' << format_significant(c.success.lo) << ','
+        << format_significant(c.success.hi) << ',' << format_significant(c.mean) << ','
+        << format_significant(c.mean_interval.lo) << ',' << format_significant(c.mean_interval.hi)
+        << ',' << format_significant(c.median) << ',' << c.difficulty_1 << ',' << c.difficulty_2
+        << ',' << c.difficulty_beyond << ',' << c.difficulty_unmeasured << '\n';
+  }
   return csv.str();
+}
+
+std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord>& records) {
+  const std::vector<RunMap> maps = run_maps(config);
+  const std::vector<CurveRow> curve = curve_rows(config, records, maps);
+  // Rows: per scene (in the run's order) each strategy, then the starts' difficulty. Columns:
+  // the start protocols, in order of k; a second map of one scene at one protocol gets a column
+  // of its own, named by its label.
+  std::vector<std::string> scenes;
+  std::vector<std::pair<int, std::string>> columns;
+  std::map<std::pair<std::string, std::string>, std::string> column_of_map;  // scene, label
+  for (const CurveRow& c : curve) {
+    const std::string scene = c.map->scenario.name;
+    if (std::find(scenes.begin(), scenes.end(), scene) == scenes.end()) scenes.push_back(scene);
+    if (column_of_map.count({scene, c.map->label})) continue;
+    std::string column = column_of(c);
+    for (const auto& [key, taken] : column_of_map) {
+      if (key.first == scene && taken == column) column = c.map->label;
+    }
+    column_of_map[{scene, c.map->label}] = column;
+    const std::pair<int, std::string> ranked{column == c.map->label ? 2000000 : column_rank(c),
+                                             column};
+    if (std::find(columns.begin(), columns.end(), ranked) == columns.end()) {
+      columns.push_back(ranked);
+    }
+  }
+  std::stable_sort(columns.begin(), columns.end());
+  std::map<std::pair<std::string, std::string>, const CurveRow*> cell;    // (row, column)
+  std::map<std::pair<std::string, std::string>, const CurveRow*> starts;  // (scene, column)
+  std::map<std::string, std::string> row_name;                            // scene -> its prefix
+  for (const CurveRow& c : curve) {
+    const std::string scene = c.map->scenario.name;
+    const std::string column = column_of_map[{scene, c.map->label}];
+    row_name[scene] = c.paper_map.empty() ? scene : c.paper_map;
+    cell[{scene + '\n' + c.strategy, column}] = &c;
+    starts.insert({{scene, column}, &c});
+  }
+  std::ostringstream md;
+  md << "## The difficulty curve\n\nMade by `sfnn-bench run " << config.source
+     << "` (difficulty.csv, the same numbers). Each strategy from the same starts at each start "
+        "protocol: mean scans as Table II counts them [95 % percentile-bootstrap interval over the "
+        "starts], found / starts; and how far the starts are, the fewest of Algorithm 1's moves "
+        "to a pose whose ideal scan shows the feature (1 / 2 / more than 2, by a breadth-first "
+        "search to depth 2). Seed "
+     << config.seed << ".\n\n| map, strategy |";
+  for (const auto& column : columns) md << ' ' << column.second << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < columns.size(); ++i) md << "---|";
+  md << '\n';
+  for (const std::string& scene : scenes) {
+    const std::string prefix = row_name[scene] + ": ";
+    for (const Variant& v : config.variants) {
+      if (!v.factor.empty()) continue;
+      bool any = false;
+      std::ostringstream row;
+      row << "| " << prefix << v.name << " |";
+      for (const auto& column : columns) {
+        const auto it = cell.find({scene + '\n' + v.name, column.second});
+        if (it == cell.end()) {
+          row << " - |";
+          continue;
+        }
+        const CurveRow& c = *it->second;
+        any = true;
+        row << ' ' << format_fixed(c.mean, 1) << " [" << format_fixed(c.mean_interval.lo, 1) << ", "
+            << format_fixed(c.mean_interval.hi, 1) << "], " << c.found << '/' << c.n << " |";
+      }
+      if (any) md << row.str() << '\n';
+    }
+    md << "| " << prefix << "starts 1 / 2 / >2 moves from a detecting view |";
+    for (const auto& column : columns) {
+      const auto it = starts.find({scene, column.second});
+      if (it == starts.end()) {
+        md << " - |";
+        continue;
+      }
+      const CurveRow& c = *it->second;
+      md << ' ' << c.difficulty_1 << " / " << c.difficulty_2 << " / " << c.difficulty_beyond;
+      if (c.difficulty_unmeasured > 0) md << " (" << c.difficulty_unmeasured << " unmeasured)";
+      md << " |";
+    }
+    md << '\n';
+  }
+  return md.str();
 }
 
 namespace {

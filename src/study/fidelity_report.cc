@@ -173,7 +173,7 @@ void write_level_row(std::ostringstream& md, std::vector<FactorRow>& ranked, con
 
 // The ranking: each factor by the largest move of a mean it makes, over its levels, the
 // strategies and the maps.
-std::string ranking_md(const std::vector<FactorRow>& rows) {
+std::string ranking_md(const RunConfig& config, const std::vector<FactorRow>& rows) {
   struct Rank {
     std::string factor;
     double largest = 0.0;
@@ -196,8 +196,10 @@ std::string ranking_md(const std::vector<FactorRow>& rows) {
     return std::abs(a.largest) > std::abs(b.largest);
   });
   std::ostringstream md;
-  md << "\n## Ranking\n\nEach factor by the largest change of a mean it makes (level - default, "
-        "in scans), over its levels, strategies and maps.\n\n| rank | factor | largest change | "
+  md << "\n## The factors, ranked\n\nMade by `sfnn-bench run " << config.source
+     << "` (factors.md, each factor's rows and their evidence). Each factor by the largest change "
+        "of a mean it makes (level - default, in scans), over its levels, strategies and "
+        "maps.\n\n| rank | factor | largest change | "
         "where |\n|---|---|---|---|\n";
   for (std::size_t i = 0; i < ranks.size(); ++i) {
     char change[32];
@@ -238,7 +240,7 @@ std::string factors_md(const RunConfig& config, const std::vector<TrialRecord>& 
       }
     }
   }
-  md << ranking_md(ranked);
+  md << ranking_md(config, ranked);
   return md.str();
 }
 

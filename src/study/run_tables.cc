@@ -62,6 +62,7 @@ void write_tables(const RunConfig& config, const std::string& dir) {
   }
   if (config.reports_on(Report::kDifficulty)) {
     write_text_file(dir + "/difficulty.csv", difficulty_csv(config, records));
+    write_text_file(dir + "/difficulty.md", difficulty_md(config, records));
   }
   if (config.reports_on(Report::kFactors)) {
     write_text_file(dir + "/factors.md", factors_md(config, records, dir));

@@ -311,7 +311,8 @@ std::string table2_md(const RunConfig& config, const std::vector<TrialRecord>& r
         "ending early with no candidate left) is recorded as c_max. Ours over the starts of "
         "each map (the same starts for every strategy); the paper's in the row below each strategy "
         "it ran, N/A on the maps it did not run it on. Seed "
-     << config.seed << ", " << records.size() << " trials.\n";
+     << config.seed << ", " << records.size() << " trials. Made by `sfnn-bench run "
+     << config.source << "`.\n";
   const auto failed = std::count_if(records.begin(), records.end(), [](const TrialRecord& r) {
     return r.end == exploration::TrialEnd::kStrategyFailed;
   });

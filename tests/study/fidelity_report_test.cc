@@ -67,6 +67,28 @@ TEST(FidelityReport, DifficultyRowsHaveSuccessAndMeanWithIntervals) {
   EXPECT_EQ(csv.find("@"), std::string::npos) << csv;  // a factor's variant is not a curve row
 }
 
+TEST(FidelityReport, DifficultyTableHasAColumnPerKAndTheStartsUnderEachScene) {
+  const std::string dir = test::fresh_temp_dir();
+  const RunConfig c = config_in(dir);
+  // In the config's order: a_k3 before a_k1 in the records, sfnn alone at k = 3.
+  const std::vector<TrialRecord> records = {
+      record("a_k3", "sfnn", 0, 5, "found", 3),        record("a_k3", "sfnn", 1, 20, "c_max", 3),
+      record("a_k1", "sfnn", 0, 2, "found", 1),        record("a_k1", "sfnn", 1, 4, "found", 1),
+      record("a_k1", "rand", 0, 3, "found", 1),        record("a_k1", "rand", 1, 7, "c_max", 1),
+      record("a_k1", "sfnn@dq=five", 0, 9, "found", 1)};
+  const std::string md = difficulty_md(c, records);
+  EXPECT_NE(md.find("Made by `sfnn-bench run " + dir + "/c.yaml`"), std::string::npos) << md;
+  // Columns by k; the paper's letter names the scene; a strategy not run at a k is '-'.
+  EXPECT_NE(
+      md.find("\n| map, strategy | k = 1 | k = 3 |\n|---|---|---|\n"
+              "| a: sfnn | 3.0 [2.0, 4.0], 2/2 | 12.5 [5.0, 20.0], 1/2 |\n"
+              "| a: rand | 11.5 [3.0, 20.0], 1/2 | - |\n"
+              "| a: starts 1 / 2 / >2 moves from a detecting view | 1 / 0 / 1 | 1 / 0 / 1 |\n"),
+      std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("@"), std::string::npos) << md;  // a factor's variant is not a curve row
+}
+
 TEST(FidelityReport, EvidenceCountsEndsRejectionsAndRolls) {
   const std::string steps =
       "scan,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,q7_deg,backtracked,candidates_unknown,"
