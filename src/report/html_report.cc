@@ -82,11 +82,13 @@ std::string markdown_section(const std::string& dir, const std::string& file, co
                              const std::string& title) {
   const std::string md = read_if_there(dir, file);
   if (md.empty()) return "";
-  // A report that opens with its own title keeps it, one level down; else it gets one.
+  // A report that opens with its own title keeps it as the section's (a "# " one level down,
+  // a section's "## " as it is); else it gets one.
   const bool titled = md.rfind("# ", 0) == 0;
-  return "<section id=\"" + id + "\">\n" + (titled ? "" : "<h2>" + title + "</h2>\n") +
-         "<div class=\"wide\">" + markdown_to_html(md, 1) + "</div>\n<p class=\"source\">From " +
-         file + ".</p>\n</section>\n";
+  const bool section = md.rfind("## ", 0) == 0;
+  return "<section id=\"" + id + "\">\n" + (titled || section ? "" : "<h2>" + title + "</h2>\n") +
+         "<div class=\"wide\">" + markdown_to_html(md, section ? 0 : 1) +
+         "</div>\n<p class=\"source\">From " + file + ".</p>\n</section>\n";
 }
 
 std::string plots_section(const std::string& dir) {
@@ -210,7 +212,8 @@ std::string html_report(const std::string& run_dir) {
          "ground truth first had the feature in view. Rejected: the candidates each verdict "
          "turned down over the trial's choices. Click a heading to sort.</p>\n"
       << "<div class=\"wide\">" << trial_table_html(run_dir, records) << "</div>\n</section>\n";
-  html << markdown_section(run_dir, "factors.md", "factors", "Factors")
+  html << markdown_section(run_dir, "difficulty.md", "difficulty", "Difficulty curve")
+       << markdown_section(run_dir, "factors.md", "factors", "Factors")
        << markdown_section(run_dir, "calibration.md", "calibration", "Calibration")
        << markdown_section(run_dir, "evidence.md", "evidence", "Evidence");
   html << provenance_section(run_yaml);

@@ -122,5 +122,27 @@ TEST(HtmlReport, ARunWithOnlyItsTrialsGivesAPageThatSaysWhatIsMissing) {
   EXPECT_EQ(test::read_file(dir + "/report.html"), html);
 }
 
+// A report that opens with its own title keeps it as its section's only heading: factors.md's
+// "# " one level down, difficulty.md's "## " as it is; the curve comes before the factors.
+TEST(HtmlReport, EachReportOfTheRunIsOneSectionUnderItsOwnTitle) {
+  const std::string dir = test::fresh_temp_dir() + "/study";
+  std::filesystem::create_directories(dir);
+  test::write_file(dir + "/trials.csv", experiment::TrialRecord::csv_header() + "\n" +
+                                            record("b", "sfnn", 0).csv_row() + "\n");
+  test::write_file(dir + "/difficulty.md", "## The difficulty curve\n\n| a | b |\n|---|---|\n");
+  test::write_file(dir + "/factors.md", "# Study: factors\n\n## ties\n");
+  const std::string html = html_report(dir);
+  const auto curve = html.find(
+      "<section id=\"difficulty\">\n<div class=\"wide\"><h2>The difficulty "
+      "curve</h2>");
+  const auto factors =
+      html.find("<section id=\"factors\">\n<div class=\"wide\"><h2>Study: factors</h2>");
+  EXPECT_NE(curve, std::string::npos) << html;
+  EXPECT_NE(factors, std::string::npos) << html;
+  EXPECT_LT(curve, factors);
+  EXPECT_NE(html.find("<h3>ties</h3>"), std::string::npos);
+  EXPECT_EQ(html.find("<h2>Difficulty curve</h2>"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sfnn::report
