@@ -2,7 +2,8 @@
 # The main job. Sets up first (scripts/setup.sh), then, each announced with its expected time:
 #   1. Table II (configs/table2.yaml): the headline at the paper's start protocol and the
 #      uniform-start table, with plots, per-trial evidence, an OMPL export and filmstrips;
-#   2. the fidelity study (configs/fidelity.yaml): the difficulty curve and the factor table;
+#   2. the fidelity study (configs/fidelity.yaml): the difficulty curve and the factor table,
+#      whose curve and ranking then follow the two tables in results/table2/table2.md;
 #   3. the calibration of the start protocol's k (configs/calibration.yaml), which checks that its
 #      rule still gives the scenario files' k;
 #   3b. generalisation (configs/generalisation.yaml): every strategy on 30 drawn girders like
@@ -41,7 +42,7 @@ run_config() {
   rm -rf "$keep"
   mkdir -p "$keep"
   for file in table2.md summary.csv trials.csv steps.csv timing.csv run.yaml difficulty.csv \
-              factors.md calibration.md; do
+              difficulty.md factors.md calibration.md; do
     if [[ -f "$work/$file" ]]; then cp "$work/$file" "$keep/"; fi
   done
   mkdir -p "$keep/starts"
@@ -97,6 +98,16 @@ cp results/latest/fidelity/difficulty.png results/fidelity/
 "$python" scripts/trial_evidence.py results/latest/fidelity --strategy sfnn
 cp results/latest/fidelity/evidence.md results/fidelity/
 page fidelity
+# Table II's report in results/ holds the study's curve and its factor ranking after its two
+# tables, each section with the command that made it (the run's own table2.md stays as it was).
+{
+  cat results/latest/table2/table2.md
+  echo
+  cat results/latest/fidelity/difficulty.md
+  echo
+  sed -n '/^## The factors, ranked$/,$p' results/latest/fidelity/factors.md
+} > results/table2/table2.md
+page table2
 
 announce "the calibration of the start protocol's k (RAND on map a, 480 trials)" 4
 run_config calibration

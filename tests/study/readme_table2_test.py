@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The README's Table II is results/table2/table2.md: every row of the README's two tables, of its
-difficulty curve, of its generalisation table and of its ablation figures, appears in (or follows from) the reference runs'
-files, and the k it states is the calibration's."""
+difficulty curve, of its factor ranking, of its generalisation table and of its ablation figures,
+appears in (or follows from) the reference runs' files, table2.md holds the study's curve and
+ranking with their commands, and the k it states is the calibration's."""
 import csv
 import os
 import sys
@@ -66,6 +67,37 @@ def main():
             assert cell == want, (strategy, letter, column, cell, want)
         checked += 1
     assert checked == 10, f"README's difficulty table has {checked} of 10 strategy rows"
+    # ... and every row of it, the starts' rows too, is a row of the study's difficulty.md, which
+    # results/table2/table2.md holds after its two tables, as it holds the factor ranking, each
+    # section with the command that made it.
+    curve_md = open(os.path.join(ROOT, "results", "fidelity", "difficulty.md")).read()
+    for row in rows_after(readme, "### The difficulty curve"):
+        if row.startswith("| map, strategy"):
+            continue  # the README's head marks the headline's k
+        assert row in curve_md, row
+        assert row in table, row
+    for made_by in ("Made by `sfnn-bench run configs/table2.yaml`",
+                    "## The difficulty curve\n\nMade by `sfnn-bench run configs/fidelity.yaml`",
+                    "## The factors, ranked\n\nMade by `sfnn-bench run configs/fidelity.yaml`"):
+        assert made_by in table, made_by
+    assert curve_md in table
+    factors = open(os.path.join(ROOT, "results", "fidelity", "factors.md")).read()
+    ranking = factors[factors.index("## The factors, ranked"):]
+    assert table.endswith(ranking)
+    # The README's ranking is the study's: the same factor's largest change at each rank.
+    largest = {}
+    for line in ranking.splitlines():
+        parts = [p.strip() for p in line.strip("|").split("|")]
+        if len(parts) == 4 and parts[0].isdigit():
+            largest[parts[0]] = float(parts[2])
+    checked = 0
+    for row in rows_after(readme, "### The paper's open readings, as factors"):
+        parts = [p.strip() for p in row.strip("|").split("|")]
+        if not parts[0].isdigit():
+            continue
+        assert float(parts[2].split()[0]) == largest[parts[0]], (parts[0], parts[2])
+        checked += 1
+    assert checked == len(largest) == 9, (checked, sorted(largest))
     # The generalisation table's cells, from results/generalisation/summary.csv (pooled over each
     # family's scenes), and the headline's means beside them from results/table2/summary.csv.
     pooled = {(r["map"], r["strategy"]): r for r in
