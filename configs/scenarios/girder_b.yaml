@@ -31,7 +31,7 @@ scenario:
     # g_t, and g_m once the manhole detector reports a candidate: the paper's two cases as its
     # Section II-C describes them (girder_b has both features)
     objective: tunnel_then_manhole
-  # How the start poses are made (src/experiment/start_protocol.h): the paper's protocol as far
+  # How the start poses are made (src/simulation/start_protocol.h): the paper's protocol as far
   # as its text tells it, each start a few of Algorithm 1's own moves from a view that detects
   # the feature. The simulator draws a pose whose ideal scan shows the feature (the detector
   # finds it and the ground truth calls it correct), takes `steps` random moves of one joint by

@@ -25,7 +25,7 @@ scenario:
   exploration:
     delta_q_deg: 10
     objective: manhole      # g_m: the manhole alignment case
-  # How the start poses are made (src/experiment/start_protocol.h): the paper's protocol as far
+  # How the start poses are made (src/simulation/start_protocol.h): the paper's protocol as far
   # as its text tells it, each start a few of Algorithm 1's own moves from a view that detects
   # the feature. The simulator draws a pose whose ideal scan shows the feature (the detector
   # finds it and the ground truth calls it correct), takes `steps` random moves of one joint by

@@ -24,6 +24,8 @@ scenario:
   exploration:
     delta_q_deg: 10
     objective: tunnel
+  # The paper's start protocol at tunnel_a.yaml's k (configs/calibration.yaml's rule, from RAND
+  # on map a): the scenes differ, the protocol does not.
   starts:
     protocol: near_feature
     count: 20
