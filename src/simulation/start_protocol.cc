@@ -152,7 +152,8 @@ StartProtocol read_start_protocol(const ConfigNode& node) {
         .fail("protocol 'near_feature' needs near_feature: {steps: k}, k from 1 to 100");
   }
   p.difficulty_depth = m.int_value_or(
-      "difficulty_depth", NumberRule::whole_between(0, 3, "moves (0: not measured)"), 0);
+      "difficulty_depth",
+      NumberRule::whole_between(0, kMaxDifficultyDepth, "moves (0: not measured)"), 0);
   m.finish();
   return p;
 }

@@ -36,6 +36,10 @@ enum class StartProtocolKind { kUniform, kNearFeature, kListed };
 const NameTable<StartProtocolKind>& start_protocols();
 const char* to_string(StartProtocolKind kind);
 
+// The deepest difficulty search a scenario may ask for: each level multiplies the views by the
+// moves of Algorithm 1 (14 for 7 joints).
+inline constexpr int kMaxDifficultyDepth = 3;
+
 struct StartProtocol {
   StartProtocolKind kind = StartProtocolKind::kUniform;
   int count = 20;              // uniform, near_feature
@@ -50,7 +54,8 @@ struct StartProtocol {
     int max_draws = 10000;
     int max_walks = 200;  // walks from one detecting pose before another is drawn
   } near_feature;
-  // Bound of the breadth-first search for each start's difficulty; 0: not measured.
+  // Bound of the breadth-first search for each start's difficulty, at most
+  // kMaxDifficultyDepth; 0: not measured.
   int difficulty_depth = 0;
   std::vector<std::vector<double>> poses_deg;  // listed
 

@@ -1,11 +1,13 @@
 #include "study/difficulty_report.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include "core/error.h"
 #include "core/format.h"
 #include "core/random.h"
 #include "study/statistics.h"
@@ -24,7 +26,11 @@ struct CurveRow {
   int found = 0;
   double success_rate = 0, mean = 0, median = 0;
   Interval success, mean_interval;
-  int difficulty_1 = 0, difficulty_2 = 0, difficulty_beyond = 0, difficulty_unmeasured = 0;
+  // The starts by their measured difficulty: moves 0 to 3 (the search's deepest bound), more
+  // than the map's search depth, and not measured (depth 0).
+  int depth = 0;
+  std::array<int, kMaxDifficultyDepth + 1> by_moves{};
+  int beyond = 0, unmeasured = 0;
 };
 
 std::vector<CurveRow> curve_rows(const RunConfig& config, const std::vector<TrialRecord>& records,
@@ -51,13 +57,20 @@ std::vector<CurveRow> curve_rows(const RunConfig& config, const std::vector<Tria
       c.median = summarise(scans).median;
       c.success = intervals.success;
       c.mean_interval = intervals.mean;
+      c.depth = m.scenario.starts.difficulty_depth;
       for (const TrialRecord* r : rows) {
         if (r->difficulty.empty()) {
-          ++c.difficulty_unmeasured;
+          ++c.unmeasured;
         } else if (r->difficulty[0] == '>') {
-          ++c.difficulty_beyond;
+          ++c.beyond;
         } else {
-          (r->difficulty == "1" ? c.difficulty_1 : c.difficulty_2) += 1;
+          const int moves = std::stoi(r->difficulty);
+          if (moves < 0 || moves > kMaxDifficultyDepth) {
+            throw DataError("trial " + r->map + "/" + r->variant + "/" + std::to_string(r->start) +
+                            ": difficulty '" + r->difficulty + "' is not 0 to " +
+                            std::to_string(kMaxDifficultyDepth) + " moves");
+          }
+          ++c.by_moves[static_cast<std::size_t>(moves)];
         }
       }
       curve.push_back(std::move(c));
@@ -81,8 +94,8 @@ int column_rank(const CurveRow& c) {
 std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecord>& records) {
   std::ostringstream csv;
   csv << "map,scenario,paper_map,protocol,steps,strategy,n,found,success_rate,success_lo,"
-         "success_hi,mean_scans,mean_lo,mean_hi,median_scans,difficulty_1,difficulty_2,"
-         "difficulty_beyond,difficulty_unmeasured\n";
+         "success_hi,mean_scans,mean_lo,mean_hi,median_scans,difficulty_depth,difficulty_0,"
+         "difficulty_1,difficulty_2,difficulty_3,difficulty_beyond,difficulty_unmeasured\n";
   const std::vector<RunMap> maps = run_maps(config);
   for (const CurveRow& c : curve_rows(config, records, maps)) {
     csv << c.map->label << ',' << c.map->scenario.name << ',' << c.paper_map << ',' << c.protocol
@@ -90,8 +103,9 @@ std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecor
         << format_significant(c.success_rate) << ',' << format_significant(c.success.lo) << ','
         << format_significant(c.success.hi) << ',' << format_significant(c.mean) << ','
         << format_significant(c.mean_interval.lo) << ',' << format_significant(c.mean_interval.hi)
-        << ',' << format_significant(c.median) << ',' << c.difficulty_1 << ',' << c.difficulty_2
-        << ',' << c.difficulty_beyond << ',' << c.difficulty_unmeasured << '\n';
+        << ',' << format_significant(c.median) << ',' << c.depth;
+    for (const int n : c.by_moves) csv << ',' << n;
+    csv << ',' << c.beyond << ',' << c.unmeasured << '\n';
   }
   return csv.str();
 }
@@ -136,8 +150,8 @@ std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord
      << "` (difficulty.csv, the same numbers). Each strategy from the same starts at each start "
         "protocol: mean scans as Table II counts them [95 % percentile-bootstrap interval over the "
         "starts], found / starts; and how far the starts are, the fewest of Algorithm 1's moves "
-        "to a pose whose ideal scan shows the feature (1 / 2 / more than 2, by a breadth-first "
-        "search to depth 2). Seed "
+        "to a pose whose ideal scan shows the feature (by a breadth-first search to the "
+        "scenario's difficulty_depth, more than it past that). Seed "
      << config.seed << ".\n\n| map, strategy |";
   for (const auto& column : columns) md << ' ' << column.second << " |";
   md << "\n|---|";
@@ -163,16 +177,52 @@ std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord
       }
       if (any) md << row.str() << '\n';
     }
-    md << "| " << prefix << "starts 1 / 2 / >2 moves from a detecting view |";
+    // The scene's starts by their difficulty: "1 / 2 / >2" when every map of the scene searched
+    // to one depth, with 0 first if any start showed the feature itself; else each count named.
+    std::vector<const CurveRow*> of_scene;
     for (const auto& column : columns) {
       const auto it = starts.find({scene, column.second});
-      if (it == starts.end()) {
+      of_scene.push_back(it == starts.end() ? nullptr : it->second);
+    }
+    int depth = -1;
+    bool same_depth = true, any_zero = false;
+    for (const CurveRow* c : of_scene) {
+      if (c == nullptr || c->depth == 0) continue;
+      same_depth = same_depth && (depth < 0 || c->depth == depth);
+      depth = c->depth;
+      any_zero = any_zero || c->by_moves[0] > 0;
+    }
+    const bool plain = same_depth && depth > 0;
+    const int first = any_zero ? 0 : 1;
+    md << "| " << prefix << "starts ";
+    if (plain) {
+      for (int d = first; d <= depth; ++d) md << d << " / ";
+      md << '>' << depth << ' ';
+    }
+    md << "moves from a detecting view |";
+    for (const CurveRow* c : of_scene) {
+      if (c == nullptr) {
         md << " - |";
         continue;
       }
-      const CurveRow& c = *it->second;
-      md << ' ' << c.difficulty_1 << " / " << c.difficulty_2 << " / " << c.difficulty_beyond;
-      if (c.difficulty_unmeasured > 0) md << " (" << c.difficulty_unmeasured << " unmeasured)";
+      std::vector<std::string> counts;
+      for (int d = plain ? first : 0; d <= c->depth; ++d) {
+        const int n = c->by_moves[static_cast<std::size_t>(d)];
+        if (plain) {
+          counts.push_back(std::to_string(n));
+        } else if (n > 0) {
+          counts.push_back(std::to_string(d) + ": " + std::to_string(n));
+        }
+      }
+      if (c->depth > 0) {
+        counts.push_back(plain ? std::to_string(c->beyond)
+                               : ">" + std::to_string(c->depth) + ": " + std::to_string(c->beyond));
+      }
+      if (c->unmeasured > 0) counts.push_back(std::to_string(c->unmeasured) + " unmeasured");
+      md << ' ';
+      for (std::size_t i = 0; i < counts.size(); ++i) {
+        md << (i == 0 ? "" : plain ? " / " : ", ") << counts[i];
+      }
       md << " |";
     }
     md << '\n';

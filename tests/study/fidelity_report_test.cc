@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "core/files.h"
 #include "study/difficulty_report.h"
+#include "support/error_matchers.h"
 #include "support/test_support.h"
 
 namespace sfnn::experiment {
@@ -29,6 +31,14 @@ TrialRecord record(const std::string& map, const std::string& variant, int start
   r.steps = steps;
   r.difficulty = start == 0 ? "1" : ">2";
   return r;
+}
+
+// The rest of the line of `md` that begins with `head`, or "no such row".
+std::string md_row_of(const std::string& md, const std::string& head) {
+  const auto at = md.find("\n" + head);
+  if (at == std::string::npos) return "no such row";
+  const auto from = at + 1 + head.size();
+  return md.substr(from, md.find('\n', from) - from);
 }
 
 // A config of tunnel_a at k = 1 and 3, labelled, with sfnn and rand, and a factor on k = 1.
@@ -57,12 +67,14 @@ TEST(FidelityReport, DifficultyRowsHaveSuccessAndMeanWithIntervals) {
       record("a_k1", "sfnn@dq=five", 0, 9, "found", 1)};
   const std::string csv = difficulty_csv(c, records);
   // sfnn on a_k1: both found (an interval of one point), mean 3 between 2 and 4.
-  EXPECT_NE(csv.find("\na_k1,tunnel_a,a,near_feature,1,sfnn,2,2,1,1,1,3,2,4,3,1,0,1,0\n"),
+  // The starts: one 1 move from a detecting view, one more than tunnel_a's depth of 2.
+  EXPECT_NE(csv.find("\na_k1,tunnel_a,a,near_feature,1,sfnn,2,2,1,1,1,3,2,4,3,2,0,1,0,0,1,0\n"),
             std::string::npos)
       << csv;
   // rand: one of two found; scans 3 and 20 (c_max).
-  EXPECT_NE(csv.find("\na_k1,tunnel_a,a,near_feature,1,rand,2,1,0.5,0,1,11.5,3,20,11.5,1,0,1,0\n"),
-            std::string::npos)
+  EXPECT_NE(
+      csv.find("\na_k1,tunnel_a,a,near_feature,1,rand,2,1,0.5,0,1,11.5,3,20,11.5,2,0,1,0,0,1,0\n"),
+      std::string::npos)
       << csv;
   EXPECT_EQ(csv.find("@"), std::string::npos) << csv;  // a factor's variant is not a curve row
 }
@@ -87,6 +99,47 @@ TEST(FidelityReport, DifficultyTableHasAColumnPerKAndTheStartsUnderEachScene) {
       std::string::npos)
       << md;
   EXPECT_EQ(md.find("@"), std::string::npos) << md;  // a factor's variant is not a curve row
+}
+
+TEST(FidelityReport, DifficultyCountsStartsThatShowTheFeatureAndRefusesAnUnknownDepth) {
+  const RunConfig c = config_in(test::fresh_temp_dir());
+  std::vector<TrialRecord> records = {record("a_k1", "sfnn", 0, 2, "found", 1),
+                                      record("a_k1", "sfnn", 1, 4, "found", 1),
+                                      record("a_k1", "sfnn", 2, 1, "found", 1)};
+  records[1].difficulty = "2";
+  records[2].difficulty = "0";  // a listed start may show the feature itself
+  const std::string md = difficulty_md(c, records);
+  EXPECT_NE(md.find("| a: starts 0 / 1 / 2 / >2 moves from a detecting view | 1 / 1 / 1 / 0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(difficulty_csv(c, records).find(",2,1,1,1,0,0,0\n"), std::string::npos);
+  records[2].difficulty = "4";
+  EXPECT_THROW(difficulty_csv(c, records), DataError);
+  EXPECT_NE(test::error_of([&] {
+              difficulty_md(c, records);
+            }).find("trial a_k1/sfnn/2: difficulty '4' is not 0 to 3 moves"),
+            std::string::npos);
+}
+
+TEST(FidelityReport, DifficultyNamesEachCountWhereTheMapsOfASceneSearchedToOtherDepths) {
+  const std::string dir = test::fresh_temp_dir();
+  const std::string a = test::source_path("configs/scenarios/tunnel_a.yaml");
+  test::write_file(dir + "/c.yaml",
+                   "experiment:\n  name: f\n  seed: 1\n  maps:\n    - {scenario: " + a +
+                       ", paper: a, label: a_k1, set: {starts.near_feature."
+                       "steps: 1}}\n    - {scenario: " +
+                       a +
+                       ", paper: a, label: a_k3, set: {starts.near_feature."
+                       "steps: 3, starts.difficulty_depth: 1}}\n"
+                       "  strategies: [sfnn]\n  baseline: sfnn\n");
+  const RunConfig c = load_run_config(dir + "/c.yaml");
+  std::vector<TrialRecord> records = {record("a_k1", "sfnn", 0, 2, "found", 1),
+                                      record("a_k3", "sfnn", 0, 2, "found", 3),
+                                      record("a_k3", "sfnn", 1, 2, "found", 3)};
+  records[2].difficulty = ">1";
+  // a_k1 searched to 2 moves: "1" is 1 move. a_k3 to 1: one start 1 move away, one beyond.
+  EXPECT_EQ(md_row_of(difficulty_md(c, records), "| a: starts moves from a detecting view |"),
+            " 1: 1, >2: 0 | 1: 1, >1: 1 |");
 }
 
 TEST(FidelityReport, EvidenceCountsEndsRejectionsAndRolls) {

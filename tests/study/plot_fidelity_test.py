@@ -11,13 +11,13 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import plot_fidelity  # noqa: E402
 
 HEADER = ("map,scenario,paper_map,protocol,steps,strategy,n,found,success_rate,success_lo,"
-          "success_hi,mean_scans,mean_lo,mean_hi,median_scans,difficulty_1,difficulty_2,"
-          "difficulty_beyond,difficulty_unmeasured")
+          "success_hi,mean_scans,mean_lo,mean_hi,median_scans,difficulty_depth,difficulty_0,"
+          "difficulty_1,difficulty_2,difficulty_3,difficulty_beyond,difficulty_unmeasured")
 
 
 def row(label, protocol, k, strategy, success, scans):
     return (f"{label},tunnel_a,a,{protocol},{k},{strategy},20,{int(20 * success)},{success},"
-            f"{success - 0.1},{min(1, success + 0.1)},{scans},{scans - 1},{scans + 1},{scans},0,0,0,20")
+            f"{success - 0.1},{min(1, success + 0.1)},{scans},{scans - 1},{scans + 1},{scans},0,0,0,0,0,0,20")
 
 
 def main():
