@@ -105,9 +105,10 @@ class ReportInABrowser(unittest.TestCase):
         heads = table.find_elements(By.CSS_SELECTOR, "thead th")
         column = [h.text for h in heads].index("scans")
 
-        def scans():
-            return [int(r.find_elements(By.TAG_NAME, "td")[column].text)
-                    for r in table.find_elements(By.CSS_SELECTOR, "tbody tr")]
+        def scans():  # the column as shown, read in one call (a call per cell took 20 s)
+            return [int(text) for text in self.driver.execute_script(
+                "return Array.from(arguments[0].querySelectorAll('tbody tr'),"
+                " r => r.cells[arguments[1]].innerText);", table, column)]
 
         before = scans()
         with open(os.path.join(self.run_dir, "trials.csv"), newline="") as f:
