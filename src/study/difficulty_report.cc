@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/format.h"
@@ -89,6 +90,107 @@ int column_rank(const CurveRow& c) {
   return c.protocol == "uniform" ? 1000000 : 1000001;
 }
 
+// The markdown curve's layout. Rows: per scene (in the run's order) each strategy, then the
+// starts' difficulty. Columns: the start protocols, in order of k; a second map of one scene at
+// one protocol gets a column of its own, named by its label.
+struct CurveTable {
+  std::vector<std::string> scenes;
+  std::vector<std::string> columns;
+  std::map<std::string, std::string> prefix;  // scene -> its rows' name: the paper's letter
+  // By scene, strategy and column.
+  std::map<std::tuple<std::string, std::string, std::string>, const CurveRow*> cell;
+  // The row of a scene's starts in each column: every strategy's are the same starts.
+  std::vector<const CurveRow*> starts(const std::string& scene) const {
+    std::vector<const CurveRow*> row;
+    for (const std::string& column : columns) {
+      const CurveRow* found = nullptr;
+      for (const auto& [key, c] : cell) {
+        if (std::get<0>(key) == scene && std::get<2>(key) == column) found = found ? found : c;
+      }
+      row.push_back(found);
+    }
+    return row;
+  }
+};
+
+CurveTable curve_table(const std::vector<CurveRow>& curve) {
+  CurveTable t;
+  std::vector<std::pair<int, std::string>> ranked;
+  std::map<std::pair<std::string, std::string>, std::string> column_of_map;  // scene, label
+  for (const CurveRow& c : curve) {
+    const std::string& scene = c.map->scenario.name;
+    if (std::find(t.scenes.begin(), t.scenes.end(), scene) == t.scenes.end()) {
+      t.scenes.push_back(scene);
+    }
+    t.prefix[scene] = c.paper_map.empty() ? scene : c.paper_map;
+    auto [at, fresh] = column_of_map.insert({{scene, c.map->label}, column_of(c)});
+    if (fresh) {
+      for (const auto& [key, taken] : column_of_map) {
+        if (key.first == scene && key.second != c.map->label && taken == at->second) {
+          at->second = c.map->label;
+        }
+      }
+      const std::pair<int, std::string> column{
+          at->second == c.map->label ? 2000000 : column_rank(c), at->second};
+      if (std::find(ranked.begin(), ranked.end(), column) == ranked.end()) {
+        ranked.push_back(column);
+      }
+    }
+    t.cell[{scene, c.strategy, at->second}] = &c;
+  }
+  std::stable_sort(ranked.begin(), ranked.end());
+  for (const auto& column : ranked) t.columns.push_back(column.second);
+  return t;
+}
+
+// A scene's starts by their difficulty: "1 / 2 / >2" when every map of the scene searched to
+// one depth, with 0 first if any start showed the feature itself; else each count named.
+void write_starts_row(std::ostringstream& md, const std::string& prefix,
+                      const std::vector<const CurveRow*>& of_scene) {
+  int depth = -1;
+  bool same_depth = true, any_zero = false;
+  for (const CurveRow* c : of_scene) {
+    if (c == nullptr || c->depth == 0) continue;
+    same_depth = same_depth && (depth < 0 || c->depth == depth);
+    depth = c->depth;
+    any_zero = any_zero || c->by_moves[0] > 0;
+  }
+  const bool plain = same_depth && depth > 0;
+  const int first = any_zero ? 0 : 1;
+  md << "| " << prefix << "starts ";
+  if (plain) {
+    for (int d = first; d <= depth; ++d) md << d << " / ";
+    md << '>' << depth << ' ';
+  }
+  md << "moves from a detecting view |";
+  for (const CurveRow* c : of_scene) {
+    if (c == nullptr) {
+      md << " - |";
+      continue;
+    }
+    std::vector<std::string> counts;
+    for (int d = plain ? first : 0; d <= c->depth; ++d) {
+      const int n = c->by_moves[static_cast<std::size_t>(d)];
+      if (plain) {
+        counts.push_back(std::to_string(n));
+      } else if (n > 0) {
+        counts.push_back(std::to_string(d) + ": " + std::to_string(n));
+      }
+    }
+    if (c->depth > 0) {
+      counts.push_back(plain ? std::to_string(c->beyond)
+                             : ">" + std::to_string(c->depth) + ": " + std::to_string(c->beyond));
+    }
+    if (c->unmeasured > 0) counts.push_back(std::to_string(c->unmeasured) + " unmeasured");
+    md << ' ';
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      md << (i == 0 ? "" : plain ? " / " : ", ") << counts[i];
+    }
+    md << " |";
+  }
+  md << '\n';
+}
+
 }  // namespace
 
 std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecord>& records) {
@@ -113,38 +215,7 @@ std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecor
 std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord>& records) {
   const std::vector<RunMap> maps = run_maps(config);
   const std::vector<CurveRow> curve = curve_rows(config, records, maps);
-  // Rows: per scene (in the run's order) each strategy, then the starts' difficulty. Columns:
-  // the start protocols, in order of k; a second map of one scene at one protocol gets a column
-  // of its own, named by its label.
-  std::vector<std::string> scenes;
-  std::vector<std::pair<int, std::string>> columns;
-  std::map<std::pair<std::string, std::string>, std::string> column_of_map;  // scene, label
-  for (const CurveRow& c : curve) {
-    const std::string scene = c.map->scenario.name;
-    if (std::find(scenes.begin(), scenes.end(), scene) == scenes.end()) scenes.push_back(scene);
-    if (column_of_map.count({scene, c.map->label})) continue;
-    std::string column = column_of(c);
-    for (const auto& [key, taken] : column_of_map) {
-      if (key.first == scene && taken == column) column = c.map->label;
-    }
-    column_of_map[{scene, c.map->label}] = column;
-    const std::pair<int, std::string> ranked{column == c.map->label ? 2000000 : column_rank(c),
-                                             column};
-    if (std::find(columns.begin(), columns.end(), ranked) == columns.end()) {
-      columns.push_back(ranked);
-    }
-  }
-  std::stable_sort(columns.begin(), columns.end());
-  std::map<std::pair<std::string, std::string>, const CurveRow*> cell;    // (row, column)
-  std::map<std::pair<std::string, std::string>, const CurveRow*> starts;  // (scene, column)
-  std::map<std::string, std::string> row_name;                            // scene -> its prefix
-  for (const CurveRow& c : curve) {
-    const std::string scene = c.map->scenario.name;
-    const std::string column = column_of_map[{scene, c.map->label}];
-    row_name[scene] = c.paper_map.empty() ? scene : c.paper_map;
-    cell[{scene + '\n' + c.strategy, column}] = &c;
-    starts.insert({{scene, column}, &c});
-  }
+  const CurveTable t = curve_table(curve);
   std::ostringstream md;
   md << "## The difficulty curve\n\nMade by `sfnn-bench run " << config.source
      << "` (difficulty.csv, the same numbers). Each strategy from the same starts at each start "
@@ -153,20 +224,20 @@ std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord
         "to a pose whose ideal scan shows the feature (by a breadth-first search to the "
         "scenario's difficulty_depth, more than it past that). Seed "
      << config.seed << ".\n\n| map, strategy |";
-  for (const auto& column : columns) md << ' ' << column.second << " |";
+  for (const std::string& column : t.columns) md << ' ' << column << " |";
   md << "\n|---|";
-  for (std::size_t i = 0; i < columns.size(); ++i) md << "---|";
+  for (std::size_t i = 0; i < t.columns.size(); ++i) md << "---|";
   md << '\n';
-  for (const std::string& scene : scenes) {
-    const std::string prefix = row_name[scene] + ": ";
+  for (const std::string& scene : t.scenes) {
+    const std::string prefix = t.prefix.at(scene) + ": ";
     for (const Variant& v : config.variants) {
       if (!v.factor.empty()) continue;
       bool any = false;
       std::ostringstream row;
       row << "| " << prefix << v.name << " |";
-      for (const auto& column : columns) {
-        const auto it = cell.find({scene + '\n' + v.name, column.second});
-        if (it == cell.end()) {
+      for (const std::string& column : t.columns) {
+        const auto it = t.cell.find({scene, v.name, column});
+        if (it == t.cell.end()) {
           row << " - |";
           continue;
         }
@@ -177,55 +248,7 @@ std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord
       }
       if (any) md << row.str() << '\n';
     }
-    // The scene's starts by their difficulty: "1 / 2 / >2" when every map of the scene searched
-    // to one depth, with 0 first if any start showed the feature itself; else each count named.
-    std::vector<const CurveRow*> of_scene;
-    for (const auto& column : columns) {
-      const auto it = starts.find({scene, column.second});
-      of_scene.push_back(it == starts.end() ? nullptr : it->second);
-    }
-    int depth = -1;
-    bool same_depth = true, any_zero = false;
-    for (const CurveRow* c : of_scene) {
-      if (c == nullptr || c->depth == 0) continue;
-      same_depth = same_depth && (depth < 0 || c->depth == depth);
-      depth = c->depth;
-      any_zero = any_zero || c->by_moves[0] > 0;
-    }
-    const bool plain = same_depth && depth > 0;
-    const int first = any_zero ? 0 : 1;
-    md << "| " << prefix << "starts ";
-    if (plain) {
-      for (int d = first; d <= depth; ++d) md << d << " / ";
-      md << '>' << depth << ' ';
-    }
-    md << "moves from a detecting view |";
-    for (const CurveRow* c : of_scene) {
-      if (c == nullptr) {
-        md << " - |";
-        continue;
-      }
-      std::vector<std::string> counts;
-      for (int d = plain ? first : 0; d <= c->depth; ++d) {
-        const int n = c->by_moves[static_cast<std::size_t>(d)];
-        if (plain) {
-          counts.push_back(std::to_string(n));
-        } else if (n > 0) {
-          counts.push_back(std::to_string(d) + ": " + std::to_string(n));
-        }
-      }
-      if (c->depth > 0) {
-        counts.push_back(plain ? std::to_string(c->beyond)
-                               : ">" + std::to_string(c->depth) + ": " + std::to_string(c->beyond));
-      }
-      if (c->unmeasured > 0) counts.push_back(std::to_string(c->unmeasured) + " unmeasured");
-      md << ' ';
-      for (std::size_t i = 0; i < counts.size(); ++i) {
-        md << (i == 0 ? "" : plain ? " / " : ", ") << counts[i];
-      }
-      md << " |";
-    }
-    md << '\n';
+    write_starts_row(md, prefix, t.starts(scene));
   }
   return md.str();
 }
