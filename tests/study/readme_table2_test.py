@@ -71,11 +71,10 @@ def main():
     # results/table2/table2.md holds after its two tables, as it holds the factor ranking, each
     # section with the command that made it.
     curve_md = open(os.path.join(ROOT, "results", "fidelity", "difficulty.md")).read()
-    for row in rows_after(readme, "### The difficulty curve"):
-        if row.startswith("| map, strategy"):
-            continue  # the README's head marks the headline's k
-        assert row in curve_md, row
-        assert row in table, row
+    readme_curve = [r for r in rows_after(readme, "### The difficulty curve")
+                    if not r.startswith("| map, strategy")]  # the README's head marks the headline
+    assert readme_curve == [r for r in rows_after(curve_md, "| map, strategy")
+                            if not r.startswith("| map, strategy")], readme_curve
     for made_by in ("Made by `sfnn-bench run configs/table2.yaml`",
                     "## The difficulty curve\n\nMade by `sfnn-bench run configs/fidelity.yaml`",
                     "## The factors, ranked\n\nMade by `sfnn-bench run configs/fidelity.yaml`"):
