@@ -99,15 +99,13 @@ struct CurveTable {
   std::map<std::string, std::string> prefix;  // scene -> its rows' name: the paper's letter
   // By scene, strategy and column.
   std::map<std::tuple<std::string, std::string, std::string>, const CurveRow*> cell;
-  // The row of a scene's starts in each column: every strategy's are the same starts.
+  // A scene's first row in each column, for its starts: every strategy's are the same starts.
+  std::map<std::pair<std::string, std::string>, const CurveRow*> first;
   std::vector<const CurveRow*> starts(const std::string& scene) const {
     std::vector<const CurveRow*> row;
     for (const std::string& column : columns) {
-      const CurveRow* found = nullptr;
-      for (const auto& [key, c] : cell) {
-        if (std::get<0>(key) == scene && std::get<2>(key) == column) found = found ? found : c;
-      }
-      row.push_back(found);
+      const auto it = first.find({scene, column});
+      row.push_back(it == first.end() ? nullptr : it->second);
     }
     return row;
   }
@@ -137,6 +135,7 @@ CurveTable curve_table(const std::vector<CurveRow>& curve) {
       }
     }
     t.cell[{scene, c.strategy, at->second}] = &c;
+    t.first.insert({{scene, at->second}, &c});
   }
   std::stable_sort(ranked.begin(), ranked.end());
   for (const auto& column : ranked) t.columns.push_back(column.second);
@@ -191,15 +190,12 @@ void write_starts_row(std::ostringstream& md, const std::string& prefix,
   md << '\n';
 }
 
-}  // namespace
-
-std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecord>& records) {
+std::string csv_of(const std::vector<CurveRow>& curve) {
   std::ostringstream csv;
   csv << "map,scenario,paper_map,protocol,steps,strategy,n,found,success_rate,success_lo,"
          "success_hi,mean_scans,mean_lo,mean_hi,median_scans,difficulty_depth,difficulty_0,"
          "difficulty_1,difficulty_2,difficulty_3,difficulty_beyond,difficulty_unmeasured\n";
-  const std::vector<RunMap> maps = run_maps(config);
-  for (const CurveRow& c : curve_rows(config, records, maps)) {
+  for (const CurveRow& c : curve) {
     csv << c.map->label << ',' << c.map->scenario.name << ',' << c.paper_map << ',' << c.protocol
         << ',' << c.steps << ',' << c.strategy << ',' << c.n << ',' << c.found << ','
         << format_significant(c.success_rate) << ',' << format_significant(c.success.lo) << ','
@@ -212,9 +208,7 @@ std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecor
   return csv.str();
 }
 
-std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord>& records) {
-  const std::vector<RunMap> maps = run_maps(config);
-  const std::vector<CurveRow> curve = curve_rows(config, records, maps);
+std::string md_of(const RunConfig& config, const std::vector<CurveRow>& curve) {
   const CurveTable t = curve_table(curve);
   std::ostringstream md;
   md << "## The difficulty curve\n\nMade by `sfnn-bench run " << config.source
@@ -251,6 +245,23 @@ std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord
     write_starts_row(md, prefix, t.starts(scene));
   }
   return md.str();
+}
+
+}  // namespace
+
+DifficultyReports difficulty_reports(const RunConfig& config,
+                                     const std::vector<TrialRecord>& records) {
+  const std::vector<RunMap> maps = run_maps(config);
+  const std::vector<CurveRow> curve = curve_rows(config, records, maps);
+  return {csv_of(curve), md_of(config, curve)};
+}
+
+std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecord>& records) {
+  return difficulty_reports(config, records).csv;
+}
+
+std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord>& records) {
+  return difficulty_reports(config, records).md;
 }
 
 namespace {

@@ -17,6 +17,12 @@
 
 namespace sfnn::experiment {
 
+// Both files of the curve from one pass over the records (its bootstrap intervals are the cost).
+struct DifficultyReports {
+  std::string csv, md;
+};
+DifficultyReports difficulty_reports(const RunConfig& config,
+                                     const std::vector<TrialRecord>& records);
 std::string difficulty_csv(const RunConfig& config, const std::vector<TrialRecord>& records);
 std::string difficulty_md(const RunConfig& config, const std::vector<TrialRecord>& records);
 std::string calibration_md(const RunConfig& config, const std::vector<TrialRecord>& records);

@@ -61,8 +61,9 @@ void write_tables(const RunConfig& config, const std::string& dir) {
     write_text_file(dir + "/table2.md", table2_md(config, records));
   }
   if (config.reports_on(Report::kDifficulty)) {
-    write_text_file(dir + "/difficulty.csv", difficulty_csv(config, records));
-    write_text_file(dir + "/difficulty.md", difficulty_md(config, records));
+    const DifficultyReports difficulty = difficulty_reports(config, records);
+    write_text_file(dir + "/difficulty.csv", difficulty.csv);
+    write_text_file(dir + "/difficulty.md", difficulty.md);
   }
   if (config.reports_on(Report::kFactors)) {
     write_text_file(dir + "/factors.md", factors_md(config, records, dir));
