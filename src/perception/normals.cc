@@ -167,8 +167,8 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
   const auto& sampled_normals = impl_->sampled_normals;
   const int sw = sampled.width;
   normals->resize(cloud.points.size());
-  std::vector<Vec3f>& chosen = impl_->chosen_normals;
-  chosen.resize(static_cast<std::size_t>(sw));
+  impl_->chosen_normals.resize(static_cast<std::size_t>(sw));
+  Vec3f* const chosen = impl_->chosen_normals.data();
   const Vec3f* const points = cloud.points.data();
   Vec3f* const out = normals->data();
   for (int sv = 0; sv < sampled.height; ++sv) {
@@ -187,11 +187,16 @@ void NormalEstimator::compute(const OrganizedCloud& cloud, int threads,
       chosen[static_cast<std::size_t>(su)] = *n;
     }
     const int v_end = std::min((sv + 1) * step, cloud.height);
+    // Column by column of samples: a pixel's sample is then a counter, not a division by the
+    // step (which the compiler cannot turn into a shift, and which took a sixth of this loop).
     for (int v = sv * step; v < v_end; ++v) {
       const std::size_t row = static_cast<std::size_t>(v) * cloud.width;
-      for (int u = 0; u < cloud.width; ++u) {
-        const bool valid = OrganizedCloud::is_valid(points[row + u]);
-        out[row + u] = valid ? chosen[static_cast<std::size_t>(u / step)] : none;
+      for (int su = 0; su < sw; ++su) {
+        const Vec3f& n = chosen[su];
+        const int u_end = std::min((su + 1) * step, cloud.width);
+        for (int u = su * step; u < u_end; ++u) {
+          out[row + u] = OrganizedCloud::is_valid(points[row + u]) ? n : none;
+        }
       }
     }
   }
