@@ -36,7 +36,7 @@ void InformationGain::count_rest(const mapping::OccupancyMap& map, const Pose& X
 }
 
 double InformationGain::upper_bound(const mapping::OccupancyMap& map, const Pose& X_WC) const {
-  const Vec3 eye = X_WC.translation();
+  const mapping::OccupancyMap::RayOrigin eye = map.ray_origin(X_WC.translation());
   const Mat3 R = X_WC.linear();
   double total = 0.0;
   for (std::size_t i = 0; i < directions_.size(); ++i) {
@@ -47,7 +47,7 @@ double InformationGain::upper_bound(const mapping::OccupancyMap& map, const Pose
 
 void InformationGain::count_piece(const mapping::OccupancyMap& map, const Pose& X_WC,
                                   Partial& partial) const {
-  const Vec3 eye = X_WC.translation();
+  const mapping::OccupancyMap::RayOrigin eye = map.ray_origin(X_WC.translation());
   const Mat3 R = X_WC.linear();
   const std::size_t end = std::min(partial.rays + kPieceRays, piece_order_.size());
   for (; partial.rays < end; ++partial.rays) {

@@ -298,11 +298,15 @@ int OccupancyMap::unknown_crossings(const Vec3& origin, const Vec3& direction,
 
 OccupancyMap::RayCells OccupancyMap::ray_cells(const Vec3& origin, const Vec3& direction,
                                                double max_range) const {
+  return ray_cells(ray_origin(origin), direction, max_range);
+}
+
+OccupancyMap::RayCells OccupancyMap::ray_cells(const RayOrigin& origin, const Vec3& direction,
+                                               double max_range) const {
   RayCells cells;
-  if (!in_grid(cell_of(origin))) return cells;
-  const double r = params_.resolution;
-  const Vec3 a = (origin - origin_) / r;
-  const Vec3 b = (origin + direction * max_range - origin_) / r;
+  if (!origin.in_grid) return cells;
+  const Vec3& a = origin.a;
+  const Vec3 b = (origin.point + direction * max_range - origin_) / params_.resolution;
   const Traversal t = traversal(a, b);
   // The walk visits the first cell and one more at each crossing (cells_crossed()'s count).
   cells.crossed = 1 + t.left[0] + t.left[1] + t.left[2];

@@ -165,8 +165,10 @@ class OccupancyMap {
   float log_odds(const CellIndex& c) const;
 
   // Calls visit(centre, state) for every cell that is not free among those overlapping `box`
-  // (cells outside the grid count as unknown and are visited too), in the order z, y, x; stops
-  // early when visit returns false. For the safety check of eq. 13.
+  // (cells outside the grid count as unknown and are visited too); stops early when visit
+  // returns false. For the safety check of eq. 13, whose answer does not depend on the order:
+  // the grid's cells come block by block (z, y, x within each), so that a block whose cells are
+  // all free costs one test, then the cells outside the grid.
   template <typename Visit>
   void for_each_non_free(const Eigen::AlignedBox3d& box, Visit&& visit) const;
 
@@ -182,6 +184,17 @@ class OccupancyMap {
     int crossed = 0;  // cells_crossed()
   };
   RayCells ray_cells(const Vec3& origin, const Vec3& direction, double max_range) const;
+  // The same counts for many rays from one origin (a gain's 1200): what depends on the origin
+  // alone is worked out once, and each ray's count is the one the calls above give.
+  struct RayOrigin {
+    Vec3 point;
+    Vec3 a;           // in cells from the grid's corner
+    CellIndex first;  // its cell, clamped to the grid
+    bool in_grid = false;
+  };
+  RayOrigin ray_origin(const Vec3& origin) const;
+  int cells_crossed(const RayOrigin& origin, const Vec3& direction, double max_range) const;
+  RayCells ray_cells(const RayOrigin& origin, const Vec3& direction, double max_range) const;
 
   std::array<std::size_t, 3> counts() const;  // unknown, free, occupied
 
@@ -344,18 +357,31 @@ inline Vec3 OccupancyMap::centre_of(const CellIndex& c) const {
   return origin_ + (c.cast<double>() + Vec3::Constant(0.5)) * params_.resolution;
 }
 
+inline OccupancyMap::RayOrigin OccupancyMap::ray_origin(const Vec3& origin) const {
+  RayOrigin o;
+  o.point = origin;
+  o.in_grid = in_grid(cell_of(origin));
+  o.a = (origin - origin_) / params_.resolution;
+  for (int k = 0; k < 3; ++k) o.first[k] = clamped_cell(o.a[k], k);
+  return o;
+}
+
 inline int OccupancyMap::cells_crossed(const Vec3& origin, const Vec3& direction,
                                        double max_range) const {
-  if (!in_grid(cell_of(origin))) return 0;  // as unknown_crossings() has it
-  const double r = params_.resolution;
-  const Vec3 a = (origin - origin_) / r;
-  const Vec3 b = (origin + direction * max_range - origin_) / r;
+  return cells_crossed(ray_origin(origin), direction, max_range);
+}
+
+inline int OccupancyMap::cells_crossed(const RayOrigin& origin, const Vec3& direction,
+                                       double max_range) const {
+  if (!origin.in_grid) return 0;  // as unknown_crossings() has it
+  const Vec3& a = origin.a;
+  const Vec3 b = (origin.point + direction * max_range - origin_) / params_.resolution;
   // The walk visits traversal()'s first cell and one more at each crossing: the cells between
   // its first and last along each axis.
   const double t_end = exit_fraction(a, b);
   int cells = 1;
   for (int k = 0; k < 3; ++k) {
-    cells += std::abs(clamped_cell(a[k] + t_end * (b[k] - a[k]), k) - clamped_cell(a[k], k));
+    cells += std::abs(clamped_cell(a[k] + t_end * (b[k] - a[k]), k) - origin.first[k]);
   }
   return cells;
 }
@@ -478,25 +504,38 @@ template <typename Visit>
 void OccupancyMap::for_each_non_free(const Eigen::AlignedBox3d& box, Visit&& visit) const {
   const CellIndex lo = cell_of(box.min());
   const CellIndex hi = cell_of(box.max());
+  const CellIndex in_lo = lo.cwiseMax(CellIndex::Zero());
+  const CellIndex in_hi = hi.cwiseMin(dims_ - CellIndex::Ones());
+  if ((in_lo.array() <= in_hi.array()).all()) {
+    for (int bz = in_lo.z() >> kShift; bz <= in_hi.z() >> kShift; ++bz) {
+      const int z0 = std::max(in_lo.z(), bz * kBlock),
+                z1 = std::min(in_hi.z(), bz * kBlock + kLocal);
+      for (int by = in_lo.y() >> kShift; by <= in_hi.y() >> kShift; ++by) {
+        const int y0 = std::max(in_lo.y(), by * kBlock),
+                  y1 = std::min(in_hi.y(), by * kBlock + kLocal);
+        for (int bx = in_lo.x() >> kShift; bx <= in_hi.x() >> kShift; ++bx) {
+          const Block* b = block(block_id(bx * kBlock, by * kBlock, bz * kBlock));
+          if (b->free == b->in_grid) continue;  // every cell free
+          const int x0 = std::max(in_lo.x(), bx * kBlock),
+                    x1 = std::min(in_hi.x(), bx * kBlock + kLocal);
+          for (int z = z0; z <= z1; ++z) {
+            for (int y = y0; y <= y1; ++y) {
+              for (int x = x0; x <= x1; ++x) {
+                const CellState s = b->state[offset(x, y, z)];
+                if (s != CellState::kFree && !visit(centre_of(CellIndex(x, y, z)), s)) return;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  if ((lo.array() >= 0).all() && (hi.array() < dims_.array()).all()) return;
   for (int z = lo.z(); z <= hi.z(); ++z) {
     for (int y = lo.y(); y <= hi.y(); ++y) {
-      int x = lo.x();
-      while (x <= hi.x()) {
+      for (int x = lo.x(); x <= hi.x(); ++x) {
         const CellIndex c(x, y, z);
-        if (!in_grid(c)) {
-          if (!visit(centre_of(c), CellState::kUnknown)) return;
-          ++x;
-          continue;
-        }
-        const Block* b = block(block_id(x, y, z));
-        // A block whose cells are all free is skipped to its end along x.
-        if (b->free == b->in_grid) {
-          x = (x / kBlock + 1) * kBlock;
-          continue;
-        }
-        const CellState s = b->state[offset(x, y, z)];
-        if (s != CellState::kFree && !visit(centre_of(c), s)) return;
-        ++x;
+        if (!in_grid(c) && !visit(centre_of(c), CellState::kUnknown)) return;
       }
     }
   }

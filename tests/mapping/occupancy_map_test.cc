@@ -95,7 +95,9 @@ TEST(OccupancyMap, AReadingIsCastToTheCentreOfTheCellItEndsIn) {
       for (int x = 0; x < 10; ++x) {
         const CellState s = map.state(CellIndex(x, y, z));
         if (s == CellState::kFree) free.insert({x, y, z});
-        if (s == CellState::kOccupied) EXPECT_EQ(CellIndex(x, y, z), end);
+        if (s == CellState::kOccupied) {
+          EXPECT_EQ(CellIndex(x, y, z), end);
+        }
       }
     }
   }
@@ -331,6 +333,50 @@ TEST(OccupancyMap, NonFreeCellsOfABoxAreVisitedAndFreeBlocksSkipped) {
                           return true;
                         });
   EXPECT_EQ(outside, 2 * 2 * 2);
+}
+
+TEST(OccupancyMap, NonFreeCellsOfABoxAreEachCellOfItThatIsNotFree) {
+  // A map of free, occupied and unknown patches over blocks whole and partial, and boxes inside,
+  // across and outside the grid: the visits are, in some order, exactly the cells of the box
+  // whose state() is not free (outside the grid: unknown), each once.
+  MapParams params;
+  params.resolution = 0.1;
+  params.margin = 0.0;
+  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0), Vec3(2.3, 1.7, 1.9));  // 23 x 17 x 19 cells
+  OccupancyMap map(bounds, params);
+  map.mark_free(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(1.6, 1.7, 1.9)),
+                [](const Vec3& p) { return std::fmod(p.x() + 2 * p.y() + 3 * p.z(), 0.9) > 0.15; });
+  map.mark_occupied(Eigen::AlignedBox3d(Vec3(0.4, 0.2, 0.3), Vec3(0.9, 0.6, 0.5)),
+                    [](const Vec3& p) { return p.y() < 0.45; });
+  Rng rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    Vec3 a, b;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = rng.uniform(-0.4, 2.5);
+      b[k] = a[k] + rng.uniform(0.0, 0.9);
+    }
+    const Eigen::AlignedBox3d box(a, b);
+    std::multiset<std::array<long, 4>> seen, expected;
+    const auto key = [](const Vec3& centre, CellState state) {
+      return std::array<long, 4>{std::lround(centre.x() * 20), std::lround(centre.y() * 20),
+                                 std::lround(centre.z() * 20), static_cast<long>(state)};
+    };
+    map.for_each_non_free(box, [&](const Vec3& centre, CellState state) {
+      seen.insert(key(centre, state));
+      return true;
+    });
+    const CellIndex lo = map.cell_of(box.min()), hi = map.cell_of(box.max());
+    for (int z = lo.z(); z <= hi.z(); ++z) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          const CellIndex c(x, y, z);
+          const CellState state = map.state(c);
+          if (state != CellState::kFree) expected.insert(key(map.centre_of(c), state));
+        }
+      }
+    }
+    ASSERT_EQ(seen, expected) << "box " << a.transpose() << " to " << b.transpose();
+  }
 }
 
 struct TunnelScan {
