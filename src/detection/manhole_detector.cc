@@ -111,11 +111,27 @@ struct Fit {
 // The plate's pixels inside its pixel box grown by one pixel (so the hull, and every hole, is
 // inside), and the holes: connected regions of the plate's convex hull that are not plate.
 struct PlateMask {
+  // A hole of min_hole_pixels or more: its label and its pixel box [x0, x1) x [y0, y1) in the
+  // plate's box.
+  struct Hole {
+    int label = 0;
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    int first_x = 0;  // its first pixel in raster order is (first_x, y0)
+  };
   int ox = 0, oy = 0, rw = 0, rh = 0;  // the box in the image
   cv::Mat1b mask;                      // 255 on the plate
-  cv::Mat1i components;                // of the holes, 0 elsewhere
-  cv::Mat stats, centroids;
-  int count = 0;  // components, the background included
+  // The holes' bounding box and one pixel round it, inside the plate's box: each neighbour of
+  // a hole pixel is in it, or outside the plate's box.
+  cv::Rect labelled;
+  cv::Mat1i components;     // of the holes inside `labelled`, 0 elsewhere
+  std::vector<Hole> holes;  // in raster order of their first pixel
+
+  // The hole label at (x, y) of `labelled`, in the plate's box.
+  int label_at(int x, int y) const { return components(y - labelled.y, x - labelled.x); }
+  // The same anywhere in the plate's box, 0 where no hole is.
+  int component(int x, int y) const {
+    return labelled.contains(cv::Point(x, y)) ? label_at(x, y) : 0;
+  }
 };
 
 bool mask_plate(const perception::PlaneFrame& frame, const perception::Plane& plate,
@@ -157,11 +173,34 @@ bool mask_plate(const perception::PlaneFrame& frame, const perception::Plane& pl
   // No hole reaches min_hole_pixels when all of them together do not (a third of the plates of
   // bench/frame's trial, most of them filling their hull), and then the labelling, most of the
   // detector's time, is not needed.
-  if (cv::countNonZero(holes) < params.min_hole_pixels) {
-    m.count = 1;  // the background alone
-    return true;
+  if (cv::countNonZero(holes) < params.min_hole_pixels) return true;
+  // The labelling's cost follows its input's area, and the holes' bounding box is on average
+  // some three quarters of the plate's.
+  const cv::Rect tight = cv::boundingRect(holes);
+  m.labelled = cv::Rect(tight.x - 1, tight.y - 1, tight.width + 2, tight.height + 2) &
+               cv::Rect(0, 0, m.rw, m.rh);
+  cv::Mat stats, centroids;
+  const int count = cv::connectedComponentsWithStats(holes(m.labelled), m.components, stats,
+                                                     centroids, 4, CV_32S);
+  for (int c = 1; c < count; ++c) {
+    if (stats.at<int>(c, cv::CC_STAT_AREA) < params.min_hole_pixels) continue;
+    PlateMask::Hole hole;
+    hole.label = c;
+    hole.x0 = stats.at<int>(c, cv::CC_STAT_LEFT) + m.labelled.x;
+    hole.y0 = stats.at<int>(c, cv::CC_STAT_TOP) + m.labelled.y;
+    hole.x1 = hole.x0 + stats.at<int>(c, cv::CC_STAT_WIDTH);
+    hole.y1 = hole.y0 + stats.at<int>(c, cv::CC_STAT_HEIGHT);
+    m.holes.push_back(hole);
   }
-  m.count = cv::connectedComponentsWithStats(holes, m.components, m.stats, m.centroids, 4, CV_32S);
+  // Raster order of each hole's first pixel (the leftmost of its top row), whatever order OpenCV
+  // numbers them in (it promises none): which of two equal fits wins depends on it.
+  for (PlateMask::Hole& h : m.holes) {
+    h.first_x = h.x0;
+    while (m.label_at(h.first_x, h.y0) != h.label) ++h.first_x;
+  }
+  std::sort(m.holes.begin(), m.holes.end(), [](const PlateMask::Hole& a, const PlateMask::Hole& b) {
+    return std::make_pair(a.y0, a.first_x) < std::make_pair(b.y0, b.first_x);
+  });
   return true;
 }
 
@@ -169,18 +208,17 @@ bool mask_plate(const perception::PlaneFrame& frame, const perception::Plane& pl
 // neighbour), or none when anything but plate borders it: a bay of the outline, not a hole.
 std::optional<std::vector<Vec2>> hole_edge(const perception::PlaneFrame& frame,
                                            const perception::Plane& plate,
-                                           const PlateFrame& plane2d, const PlateMask& m, int c) {
-  const int x0 = m.stats.at<int>(c, cv::CC_STAT_LEFT), y0 = m.stats.at<int>(c, cv::CC_STAT_TOP);
-  const int x1 = x0 + m.stats.at<int>(c, cv::CC_STAT_WIDTH),
-            y1 = y0 + m.stats.at<int>(c, cv::CC_STAT_HEIGHT);
+                                           const PlateFrame& plane2d, const PlateMask& m,
+                                           const PlateMask::Hole& hole) {
+  const int c = hole.label;
   std::vector<Vec2> edge;
-  for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) {
-      if (m.components(y, x) != c) continue;
+  for (int y = hole.y0; y < hole.y1; ++y) {
+    for (int x = hole.x0; x < hole.x1; ++x) {
+      if (m.label_at(x, y) != c) continue;
       const int dx[4] = {-1, 1, 0, 0}, dy[4] = {0, 0, -1, 1};
       for (int k = 0; k < 4; ++k) {
         const int xx = x + dx[k], yy = y + dy[k];
-        if (xx < 0 || yy < 0 || xx >= m.rw || yy >= m.rh || m.components(yy, xx) == c) continue;
+        if (xx < 0 || yy < 0 || xx >= m.rw || yy >= m.rh || m.label_at(xx, yy) == c) continue;
         if (!m.mask(yy, xx)) return std::nullopt;
         Vec3 p;
         if (frame.ray_on_plane(0.5 * (x + xx) + m.ox, 0.5 * (y + yy) + m.oy, plate, &p)) {
@@ -258,14 +296,10 @@ Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plat
   const auto note = [&best](const std::string& reason) {
     if (!best.valid) best.detection.reason = reason;
   };
-  for (int c = 1; c < m.count; ++c) {
-    if (m.stats.at<int>(c, cv::CC_STAT_AREA) < params.min_hole_pixels) continue;
-    const int x0 = m.stats.at<int>(c, cv::CC_STAT_LEFT), y0 = m.stats.at<int>(c, cv::CC_STAT_TOP);
-    const int x1 = x0 + m.stats.at<int>(c, cv::CC_STAT_WIDTH),
-              y1 = y0 + m.stats.at<int>(c, cv::CC_STAT_HEIGHT);
+  for (const PlateMask::Hole& hole : m.holes) {
     const bool touches_border =
-        x0 + m.ox == 0 || y0 + m.oy == 0 || x1 + m.ox == w || y1 + m.oy == h;
-    const std::optional<std::vector<Vec2>> edge = hole_edge(frame, plate, plane2d, m, c);
+        hole.x0 + m.ox == 0 || hole.y0 + m.oy == 0 || hole.x1 + m.ox == w || hole.y1 + m.oy == h;
+    const std::optional<std::vector<Vec2>> edge = hole_edge(frame, plate, plane2d, m, hole);
     if (!edge) continue;
     Fit fit;
     ManholeDetection& d = fit.detection;
@@ -288,7 +322,7 @@ Fit fit_plate(const perception::PlaneFrame& frame, const perception::Plane& plat
     if (!frame.project(d.centre, &centre_px)) continue;
     const int cx = static_cast<int>(std::lround(centre_px.x())) - m.ox;
     const int cy = static_cast<int>(std::lround(centre_px.y())) - m.oy;
-    if (cx < 0 || cy < 0 || cx >= m.rw || cy >= m.rh || m.components(cy, cx) != c) {
+    if (m.component(cx, cy) != hole.label) {
       note("ellipse centre outside the hole");
       continue;
     }

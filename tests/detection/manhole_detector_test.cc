@@ -164,5 +164,61 @@ TEST(ManholeDetector, AHoleOfMinHolePixelsCountsWhenItIsAllThePlateLacks) {
   EXPECT_EQ(above.reason, "no hole in the plate");
 }
 
+TEST(ManholeDetector, OfTwoEqualHolesTheFirstInRasterOrderWins) {
+  // girder_b's plate made to fill its pixel box but for two holes of one pixel shape: the true
+  // hole, and its copy moved sideways past it and by `rows` rows. Their fits tie (whole coverage,
+  // the same edge points), and the tie goes to the hole whose first pixel comes first in raster
+  // order: the one higher up, or the left one of two with the same top row.
+  const auto v0 = test::detect_default_view("girder_b");
+  const int plate = v0.found.manhole.plate;
+  ASSERT_GE(plate, 0);
+  const world::GtManhole& m = v0.scene.truth.manholes[0];
+  const Vec3 minor = m.normal.cross(m.major_axis).normalized();
+  const perception::Plane& face = v0.frame.planes[plate];
+  const int w = v0.frame.width();
+  std::vector<std::pair<int, int>> hole;
+  int x_min = w, x_max = 0;
+  for (int y = face.box.v_min; y <= face.box.v_max; ++y) {
+    for (int x = face.box.u_min; x <= face.box.u_max; ++x) {
+      Vec3 p;
+      ASSERT_TRUE(v0.frame.ray_on_plane(x, y, face, &p));
+      const double a = (p - m.centre).dot(m.major_axis) / m.semi_major;
+      const double b = (p - m.centre).dot(minor) / m.semi_minor;
+      if (a * a + b * b > 1.0) continue;
+      hole.emplace_back(x, y);
+      x_min = std::min(x_min, x);
+      x_max = std::max(x_max, x);
+    }
+  }
+  ASSERT_GT(hole.size(), 200u);
+  const int gap = x_max - x_min + 20;
+  // The copy goes to whichever side has room for it.
+  const int dx = x_max + gap <= face.box.u_max - 5 ? gap : -gap;
+  ASSERT_GE(x_min + dx, face.box.u_min + 5);
+  for (const int rows : {0, -1, 1}) {
+    auto v = v0;
+    for (int y = face.box.v_min; y <= face.box.v_max; ++y) {
+      for (int x = face.box.u_min; x <= face.box.u_max; ++x) {
+        v.frame.labels[static_cast<std::size_t>(y) * w + x] = plate;
+      }
+    }
+    for (const auto& [x, y] : hole) {
+      ASSERT_TRUE(x + dx > face.box.u_min && x + dx < face.box.u_max && y + rows > face.box.v_min &&
+                  y + rows < face.box.v_max);
+      v.frame.labels[static_cast<std::size_t>(y) * w + x] = perception::kNoPlane;
+      v.frame.labels[static_cast<std::size_t>(y + rows) * w + x + dx] = perception::kNoPlane;
+    }
+    const ManholeDetection d = detect_manhole(v.frame, Vec3::UnitX(), ManholeParams{});
+    ASSERT_TRUE(d.found()) << d.reason;
+    EXPECT_EQ(d.coverage, 1.0);
+    const bool copy_first = rows < 0 || (rows == 0 && dx < 0);
+    if (copy_first) {
+      EXPECT_GT((d.centre - m.centre).norm(), 0.1) << "rows " << rows;
+    } else {
+      expect_matches_truth(d, m, 0.03);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sfnn::detection
