@@ -200,17 +200,15 @@ std::optional<std::pair<int, int>> SelfCollisionCheck::first_overlap(
     const Pose X =
         X_WL[static_cast<std::size_t>(into)].inverse() * X_WL[static_cast<std::size_t>(from)];
     const Ellipsoid& e = ellipsoids_[static_cast<std::size_t>(into)];
-    const Vec3& grown = grown_[static_cast<std::size_t>(into)];
-    const Vec3 inverse = grown.cwiseInverse();
-    const double reach = ellipsoids_[static_cast<std::size_t>(from)].semi_axes.maxCoeff();
-    // Cheap rejections: every surface point of `from` lies within `reach` of its centre, and the
-    // grown ellipsoid within its bounding sphere and within its box. (The box's test keeps a
-    // nanometre of margin, so that a rounding cannot reject a pair the points would catch.)
+    const Vec3 inverse = grown_[static_cast<std::size_t>(into)].cwiseInverse();
+    // Cheap rejection: the two bounding spheres apart.
     const Vec3 offset = X * ellipsoids_[static_cast<std::size_t>(from)].centre - e.centre;
-    if (offset.norm() > grown.maxCoeff() + reach) return false;
-    if ((offset.cwiseAbs() - grown).maxCoeff() > reach + 1e-9) return false;
+    if (offset.norm() > grown_[static_cast<std::size_t>(into)].maxCoeff() +
+                            ellipsoids_[static_cast<std::size_t>(from)].semi_axes.maxCoeff()) {
+      return false;
+    }
     for (const Vec3& p : surface_[static_cast<std::size_t>(from)]) {
-      if ((transform_point(X, p) - e.centre).cwiseProduct(inverse).squaredNorm() < 1.0) return true;
+      if ((X * p - e.centre).cwiseProduct(inverse).squaredNorm() < 1.0) return true;
     }
     return false;
   };

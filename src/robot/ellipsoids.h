@@ -104,18 +104,6 @@ Clearance min_algebraic_distance(const std::vector<PlacedEllipsoid>& ellipsoids,
 // clearance is the same in every pose, so a safety check against a map need not test it.
 std::vector<bool> stationary_ellipsoids(const RobotModel& model);
 
-// X * p with Eigen's arithmetic (the translation plus R p, each row's products summed left to
-// right), inline: Eigen's own call is not inlined, and it is the self-collision check's inner
-// loop. Ellipsoids.TransformPointIsEigensProductToTheBit holds the two to the same bits.
-inline Vec3 transform_point(const Pose& X, const Vec3& p) {
-  const auto& m = X.matrix();
-  Vec3 q;
-  for (int r = 0; r < 3; ++r) {
-    q[r] = m(r, 3) + ((m(r, 0) * p[0] + m(r, 1) * p[1]) + m(r, 2) * p[2]);
-  }
-  return q;
-}
-
 // The robot's own links against each other, by their ellipsoids: what the robot knows without
 // any map. Every non-adjacent pair (links a and b >= a + 2) is tested by points spread evenly on
 // each one's surface against the other grown by `margin` along its axes, so a shallow overlap

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
-
 #include "core/random.h"
 #include "robot/kinematics.h"
 #include "robot_test_util.h"
@@ -26,32 +24,6 @@ Pose skewed_pose() {
                    .toRotationMatrix();
   X.translation() = Vec3(1.2, -0.3, 0.8);
   return X;
-}
-
-TEST(Ellipsoids, TransformPointIsEigensProductToTheBit) {
-  // The self-collision check's points go through transform_point instead of Pose * p: the two
-  // must agree in every bit, on the relative poses the check makes (one link's pose seen from
-  // another's), or the check could answer differently from the one it replaced.
-  Rng rng(17);
-  const auto random_pose = [&rng] {
-    Pose X = Pose::Identity();
-    const Vec3 axis(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    X.rotate(Eigen::AngleAxisd(rng.uniform(-kPi, kPi), axis.normalized()));
-    X.pretranslate(Vec3(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)));
-    return X;
-  };
-  int compared = 0;
-  for (int k = 0; k < 2000; ++k) {
-    const Pose X = random_pose().inverse() * random_pose();
-    for (int i = 0; i < 50; ++i) {
-      const Vec3 p(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
-      const Vec3 eigen = X * p, ours = transform_point(X, p);
-      ASSERT_EQ(std::memcmp(eigen.data(), ours.data(), sizeof(double) * 3), 0)
-          << "pose " << k << ", point " << p.transpose();
-      ++compared;
-    }
-  }
-  EXPECT_EQ(compared, 100000);
 }
 
 TEST(Eq13, OnInsideAndOutsideOneEllipsoid) {
