@@ -22,6 +22,39 @@ void expect_matches_truth(const ManholeDetection& d, const world::GtManhole& m, 
   EXPECT_LT(angle_deg(d.normal, m.normal), 1.0);
 }
 
+// The pixels of the plate's box whose rays meet the plate inside the true manhole.
+std::vector<std::pair<int, int>> true_hole_pixels(const test::DetectedView& v, int plate) {
+  const world::GtManhole& m = v.scene.truth.manholes[0];
+  const Vec3 minor = m.normal.cross(m.major_axis).normalized();
+  const perception::Plane& face = v.frame.planes[plate];
+  std::vector<std::pair<int, int>> hole;
+  for (int y = face.box.v_min; y <= face.box.v_max; ++y) {
+    for (int x = face.box.u_min; x <= face.box.u_max; ++x) {
+      Vec3 p;
+      EXPECT_TRUE(v.frame.ray_on_plane(x, y, face, &p));
+      const double a = (p - m.centre).dot(m.major_axis) / m.semi_major;
+      const double b = (p - m.centre).dot(minor) / m.semi_minor;
+      if (a * a + b * b <= 1.0) hole.emplace_back(x, y);
+    }
+  }
+  return hole;
+}
+
+// The plate made to fill its pixel box but for `holes`.
+void fill_plate_but(test::DetectedView& v, int plate,
+                    const std::vector<std::pair<int, int>>& holes) {
+  const perception::PixelBox& box = v.frame.planes[plate].box;
+  const int w = v.frame.width();
+  for (int y = box.v_min; y <= box.v_max; ++y) {
+    for (int x = box.u_min; x <= box.u_max; ++x) {
+      v.frame.labels[static_cast<std::size_t>(y) * w + x] = plate;
+    }
+  }
+  for (const auto& [x, y] : holes) {
+    v.frame.labels[static_cast<std::size_t>(y) * w + x] = perception::kNoPlane;
+  }
+}
+
 TEST(ManholeDetector, StatusNamesBothWays) {
   test::expect_two_way_names(manhole_statuses(), ManholeStatus::kFound,
                              [](ManholeStatus s) { return to_string(s); });
@@ -133,32 +166,15 @@ TEST(ManholeDetector, AHoleOfMinHolePixelsCountsWhenItIsAllThePlateLacks) {
   const int plate = v.found.manhole.plate;
   ASSERT_GE(plate, 0);
   const world::GtManhole& m = v.scene.truth.manholes[0];
-  const Vec3 minor = m.normal.cross(m.major_axis).normalized();
-  const perception::Plane& face = v.frame.planes[plate];
-  const int w = v.frame.width();
-  int hole = 0;
-  for (int y = face.box.v_min; y <= face.box.v_max; ++y) {
-    for (int x = face.box.u_min; x <= face.box.u_max; ++x) {
-      Vec3 p;
-      ASSERT_TRUE(v.frame.ray_on_plane(x, y, face, &p));
-      const double a = (p - m.centre).dot(m.major_axis) / m.semi_major;
-      const double b = (p - m.centre).dot(minor) / m.semi_minor;
-      std::int32_t& label = v.frame.labels[static_cast<std::size_t>(y) * w + x];
-      if (a * a + b * b <= 1.0) {
-        label = perception::kNoPlane;
-        ++hole;
-      } else {
-        label = plate;
-      }
-    }
-  }
-  ASSERT_GT(hole, 200);
+  const std::vector<std::pair<int, int>> hole = true_hole_pixels(v, plate);
+  ASSERT_GT(hole.size(), 200u);
+  fill_plate_but(v, plate, hole);
   ManholeParams params;
-  params.min_hole_pixels = hole;
+  params.min_hole_pixels = static_cast<int>(hole.size());
   const ManholeDetection at = detect_manhole(v.frame, Vec3::UnitX(), params);
   ASSERT_TRUE(at.found()) << at.reason;
   expect_matches_truth(at, m, 0.03);
-  params.min_hole_pixels = hole + 1;
+  params.min_hole_pixels = static_cast<int>(hole.size()) + 1;
   const ManholeDetection above = detect_manhole(v.frame, Vec3::UnitX(), params);
   EXPECT_EQ(above.status, ManholeStatus::kNone);
   EXPECT_EQ(above.reason, "no hole in the plate");
@@ -173,41 +189,27 @@ TEST(ManholeDetector, OfTwoEqualHolesTheFirstInRasterOrderWins) {
   const int plate = v0.found.manhole.plate;
   ASSERT_GE(plate, 0);
   const world::GtManhole& m = v0.scene.truth.manholes[0];
-  const Vec3 minor = m.normal.cross(m.major_axis).normalized();
-  const perception::Plane& face = v0.frame.planes[plate];
-  const int w = v0.frame.width();
-  std::vector<std::pair<int, int>> hole;
-  int x_min = w, x_max = 0;
-  for (int y = face.box.v_min; y <= face.box.v_max; ++y) {
-    for (int x = face.box.u_min; x <= face.box.u_max; ++x) {
-      Vec3 p;
-      ASSERT_TRUE(v0.frame.ray_on_plane(x, y, face, &p));
-      const double a = (p - m.centre).dot(m.major_axis) / m.semi_major;
-      const double b = (p - m.centre).dot(minor) / m.semi_minor;
-      if (a * a + b * b > 1.0) continue;
-      hole.emplace_back(x, y);
-      x_min = std::min(x_min, x);
-      x_max = std::max(x_max, x);
-    }
-  }
+  const perception::PixelBox& box = v0.frame.planes[plate].box;
+  const std::vector<std::pair<int, int>> hole = true_hole_pixels(v0, plate);
   ASSERT_GT(hole.size(), 200u);
+  int x_min = box.u_max, x_max = box.u_min;
+  for (const auto& [x, y] : hole) {
+    x_min = std::min(x_min, x);
+    x_max = std::max(x_max, x);
+  }
   const int gap = x_max - x_min + 20;
   // The copy goes to whichever side has room for it.
-  const int dx = x_max + gap <= face.box.u_max - 5 ? gap : -gap;
-  ASSERT_GE(x_min + dx, face.box.u_min + 5);
+  const int dx = x_max + gap <= box.u_max - 5 ? gap : -gap;
+  ASSERT_GE(x_min + dx, box.u_min + 5);
   for (const int rows : {0, -1, 1}) {
-    auto v = v0;
-    for (int y = face.box.v_min; y <= face.box.v_max; ++y) {
-      for (int x = face.box.u_min; x <= face.box.u_max; ++x) {
-        v.frame.labels[static_cast<std::size_t>(y) * w + x] = plate;
-      }
-    }
+    std::vector<std::pair<int, int>> holes = hole;
     for (const auto& [x, y] : hole) {
-      ASSERT_TRUE(x + dx > face.box.u_min && x + dx < face.box.u_max && y + rows > face.box.v_min &&
-                  y + rows < face.box.v_max);
-      v.frame.labels[static_cast<std::size_t>(y) * w + x] = perception::kNoPlane;
-      v.frame.labels[static_cast<std::size_t>(y + rows) * w + x + dx] = perception::kNoPlane;
+      ASSERT_TRUE(x + dx > box.u_min && x + dx < box.u_max && y + rows > box.v_min &&
+                  y + rows < box.v_max);
+      holes.emplace_back(x + dx, y + rows);
     }
+    auto v = v0;
+    fill_plate_but(v, plate, holes);
     const ManholeDetection d = detect_manhole(v.frame, Vec3::UnitX(), ManholeParams{});
     ASSERT_TRUE(d.found()) << d.reason;
     EXPECT_EQ(d.coverage, 1.0);
