@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -65,7 +66,12 @@ std::vector<CurveRow> curve_rows(const RunConfig& config, const std::vector<Tria
         } else if (r->difficulty[0] == '>') {
           ++c.beyond;
         } else {
-          const int moves = std::stoi(r->difficulty);
+          // Whole moves, digits only: the records may come back from a user's files.
+          const std::string& text = r->difficulty;
+          const bool digits = text.size() <= 2 &&
+                              std::all_of(text.begin(), text.end(),
+                                          [](unsigned char ch) { return std::isdigit(ch) != 0; });
+          const int moves = digits ? std::stoi(text) : -1;
           if (moves < 0 || moves > kMaxDifficultyDepth) {
             throw DataError("trial " + r->map + "/" + r->variant + "/" + std::to_string(r->start) +
                             ": difficulty '" + r->difficulty + "' is not 0 to " +

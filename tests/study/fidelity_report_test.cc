@@ -119,6 +119,15 @@ TEST(FidelityReport, DifficultyCountsStartsThatShowTheFeatureAndRefusesAnUnknown
               difficulty_md(c, records);
             }).find("trial a_k1/sfnn/2: difficulty '4' is not 0 to 3 moves"),
             std::string::npos);
+  // From an edited record: no number, or a number with more after it.
+  for (const std::string bad : {"x2", "2x", "-1"}) {
+    records[2].difficulty = bad;
+    EXPECT_NE(test::error_of([&] {
+                difficulty_csv(c, records);
+              }).find("difficulty '" + bad + "' is not 0 to 3 moves"),
+              std::string::npos)
+        << bad;
+  }
 }
 
 TEST(FidelityReport, DifficultyNamesEachCountWhereTheMapsOfASceneSearchedToOtherDepths) {
