@@ -45,8 +45,10 @@ class _Discrete:
         choices = np.arange(self.n) if mask is None else np.flatnonzero(mask)
         return int(self._rng.choice(choices))
 
-    def contains(self, x):
-        return isinstance(x, (int, np.integer)) and 0 <= int(x) < self.n
+    def contains(self, x):  # as gymnasium's: an int, or a numpy integer scalar or 0-d array
+        integer = isinstance(x, int) or (isinstance(x, (np.generic, np.ndarray)) and x.shape == ()
+                                         and np.issubdtype(x.dtype, np.integer))
+        return integer and 0 <= int(x) < self.n
 
 
 class _Box:
@@ -113,17 +115,23 @@ class GirderEnv(gymnasium.Env if gymnasium else object):
 
     def reset(self, seed=None, options=None):
         options = dict(options or {})
+        unknown = set(options) - {"start", "q_deg"}
+        if unknown or len(options) > 1:
+            raise ValueError(f"GirderEnv.reset: options {options!r}: give at most one of "
+                             "'start' (a scenario start index) and 'q_deg' (joint angles, degrees)")
         if seed is not None:
+            from . import _seed
+            seed = _seed(seed, "GirderEnv.reset: seed")
             self.np_random = np.random.default_rng(seed)
             if hasattr(self.action_space, "seed"):
                 self.action_space.seed(seed)
         if "q_deg" in options:
-            obs = self._episode.reset(q_deg=list(options["q_deg"]), seed=seed)
+            obs = self._episode.reset(q_deg=options["q_deg"], seed=seed)
         else:
             start = options.get("start")
             if start is None:
                 start = int(self.np_random.integers(self._episode.start_count))
-            obs = self._episode.reset(start=int(start), seed=seed)
+            obs = self._episode.reset(start=start, seed=seed)
         return self._observe(obs, {"verdict": "", "move": None, "end": None})
 
     def step(self, action):

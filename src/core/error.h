@@ -12,6 +12,7 @@ enum class ExitCode : int {
   kDataError = 65,  // a config, mesh or image that exists but is wrong
   kNoInput = 66,    // a named input file does not exist or cannot be opened
   kIoError = 74,    // an output could not be written
+  kConfig = 78,     // the environment is wrong: a package missing, PYTHONHOME astray
 };
 
 // Base of every error the project raises for bad input or failed I/O. Programming errors use
@@ -43,6 +44,11 @@ class MissingInputError : public Error {
 class IoError : public Error {
  public:
   explicit IoError(const std::string& message) : Error(ExitCode::kIoError, message) {}
+};
+
+class ConfigError : public Error {
+ public:
+  explicit ConfigError(const std::string& message) : Error(ExitCode::kConfig, message) {}
 };
 
 }  // namespace sfnn

@@ -34,3 +34,7 @@ target_link_libraries(sfnn_python_strategy PUBLIC sfnn::exploration
 target_include_directories(sfnn_python_strategy PUBLIC ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(sfnn_python_strategy PROPERTIES CXX_VISIBILITY_PRESET hidden)
 target_compile_options(sfnn_python_strategy PRIVATE -Wall -Wextra)
+# The embedded interpreter takes its prefix (and so its packages) from this executable, not from
+# the first python3 on PATH.
+target_compile_definitions(sfnn_python_strategy PRIVATE
+                           SFNN_PYTHON_EXECUTABLE="${Python_EXECUTABLE}")

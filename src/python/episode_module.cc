@@ -106,13 +106,15 @@ class Episode {
       throw std::invalid_argument("step: give a neighbour index or q_deg, one of them");
     }
     exploration::Episode& e = trial_->episode();
+    const int before = e.scans();
     std::string verdict = exploration::to_string(exploration::Verdict::kChosen);
     if (index) {
       e.step_to_neighbour(*index);
     } else {
       verdict = exploration::to_string(e.step_to(checked_q(*q_deg, "step: q_deg")));
     }
-    return py::make_tuple(observation(), info(verdict));
+    // Refused (visited, unsafe): the robot stays, and no move or scan is this step's.
+    return py::make_tuple(observation(), info(verdict, e.scans() > before));
   }
 
   py::tuple step_strategy() {
@@ -120,13 +122,20 @@ class Episode {
     trial_->step_strategy();
     const bool moved = trial_->episode().scans() > before;
     // Not moved: the strategy found no candidate, and the episode ended (info's end says so).
-    return py::make_tuple(observation(), info(moved ? "chosen" : ""));
+    return py::make_tuple(observation(), info(moved ? "chosen" : "", moved));
   }
 
   void end_without_candidate() {
     exploration::Episode& e = trial_->episode();
     exploration::Step step = e.begin_step();
-    step.examine_neighbours(/*check_motion=*/true);
+    const std::vector<int> around = step.examine_neighbours(/*check_motion=*/true);
+    for (std::size_t i = 0; i < around.size(); ++i) {
+      if (step.candidate(around[i]).verdict == exploration::Verdict::kSafe) {
+        throw std::invalid_argument("end_without_candidate: neighbour " + std::to_string(i) +
+                                    " is safe; an episode ends for want of a candidate only "
+                                    "when none is");
+      }
+    }
     e.end_without_candidate(step);
   }
 
@@ -177,13 +186,14 @@ class Episode {
     return q;
   }
 
-  py::dict info(const std::string& verdict) {
+  // `moved`: this step made a move and a scan, whose audit and times it reports.
+  py::dict info(const std::string& verdict, bool moved) {
     const experiment::SimulatedWorld& world = trial_->world();
     exploration::Episode& e = trial_->episode();
     py::dict d;
     d["verdict"] = verdict;
     py::object move = py::none();
-    const int scan = e.scans() - 1;
+    const int scan = moved ? e.scans() - 1 : -1;
     int collisions = 0;
     for (const experiment::MoveAudit& m : world.moves()) {
       collisions += m.collision;
@@ -196,7 +206,7 @@ class Episode {
     }
     d["move"] = move;  // the ground-truth audit of the move to this scan
     d["collisions"] = collisions;
-    d["times"] = times_dict(e.observation().times);
+    d["times"] = moved ? py::object(times_dict(e.observation().times)) : py::none();
     d["end"] = end();
     d["found"] = e.result().found;
     return d;

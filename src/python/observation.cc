@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <stdexcept>
 
 #include "exploration/safety.h"
@@ -119,6 +120,27 @@ py::list candidate_list(const std::vector<exploration::Candidate>& candidates,
     out.append(d);
   }
   return out;
+}
+
+std::optional<long long> index_value(py::handle value) {
+  // numpy's bool still converts (with a DeprecationWarning), but True is no neighbour's index.
+  if (PyBool_Check(value.ptr()) ||
+      py::isinstance(value, py::module_::import("numpy").attr("bool_"))) {
+    return std::nullopt;
+  }
+  PyObject* index = PyNumber_Index(value.ptr());
+  if (index == nullptr) {
+    PyErr_Clear();
+    return std::nullopt;
+  }
+  int overflow = 0;
+  const long long i = PyLong_AsLongLongAndOverflow(index, &overflow);
+  Py_DECREF(index);
+  if (overflow != 0) {
+    return overflow > 0 ? std::numeric_limits<long long>::max()
+                        : std::numeric_limits<long long>::min();
+  }
+  return i;
 }
 
 }  // namespace sfnn::python

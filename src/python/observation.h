@@ -56,4 +56,9 @@ pybind11::list candidate_list(const std::vector<exploration::Candidate>& candida
                               const exploration::ObjectiveInput& input,
                               const ObjectiveScores& scores);
 
+// A candidate's index as Python code gives it: whatever operator.index takes (an int, numpy's
+// integer scalars, a 0-d integer array), but not a bool; nothing for anything else (3.0, "3").
+// An int past long long's range comes back clamped to it, so that it fails any range test.
+std::optional<long long> index_value(pybind11::handle value);
+
 }  // namespace sfnn::python

@@ -5,11 +5,14 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -25,25 +28,64 @@ namespace {
 
 // Started once, by the first thread that needs it, and left running to the program's end (its
 // objects outlive the trials; finalising under worker threads is not worth the risk).
+// What the embedded interpreter is, for messages: the executable it takes its prefix from.
+std::string interpreter_text() {
+  return std::string("the embedded Python ") + PY_VERSION + " (" SFNN_PYTHON_EXECUTABLE ")";
+}
+
+void start_interpreter() {
+  PyConfig config;
+  PyConfig_InitIsolatedConfig(&config);  // pybind11's own settings, less two:
+  config.isolated = 0;
+  config.use_environment = 1;  // PYTHONPATH still reaches a policy's imports
+  // Ctrl-C stops the run as it does without Python: a policy's KeyboardInterrupt would only
+  // fail one trial and let the run go on.
+  config.install_signal_handlers = 0;
+  // The interpreter the build found, not the first python3 on PATH: an activated virtual
+  // environment would become the prefix, and its packages (without numpy) the policy's.
+  const PyStatus status =
+      PyConfig_SetBytesString(&config, &config.program_name, SFNN_PYTHON_EXECUTABLE);
+  if (PyStatus_Exception(status) != 0) {
+    PyConfig_Clear(&config);
+    throw std::runtime_error(status.err_msg != nullptr ? status.err_msg : "no program name");
+  }
+  py::initialize_interpreter(&config);
+}
+
 void ensure_interpreter() {
   static std::once_flag once;
   std::call_once(once, [] {
     if (Py_IsInitialized()) return;
-    py::initialize_interpreter();
+    const char* home = std::getenv("PYTHONHOME");
+    const std::string environment =
+        home != nullptr ? std::string(" (PYTHONHOME is '") + home + "')" : std::string();
+    try {
+      start_interpreter();
+    } catch (const std::exception& e) {
+      throw ConfigError("python strategies: " + interpreter_text() + " did not start: " + e.what() +
+                        environment);
+    }
     // pybind11 looks numpy's C API up in a function-local static on its first array. Done here,
     // before any other thread can call a policy: two trials' first observations deadlock
     // otherwise (one waits in the static's guard holding the GIL, the other inside it for the GIL).
-    py::module_::import("numpy");
-    (void)py::array_t<std::uint16_t>(1);
-    (void)py::array_t<float>(1);
-    (void)py::array_t<double>(1);
+    try {
+      py::module_::import("numpy");
+      (void)py::array_t<std::uint16_t>(1);
+      (void)py::array_t<float>(1);
+      (void)py::array_t<double>(1);
+    } catch (const py::error_already_set& e) {
+      throw ConfigError("python strategies: " + interpreter_text() + " has no numpy: " + e.what() +
+                        environment + "; install Debian's python3-numpy (scripts/setup.sh does)");
+    }
     PyEval_SaveThread();  // every call below takes the GIL itself
   });
 }
 
 // Stops a policy that runs past its time: at the deadline it raises TimeoutError in the policy's
 // thread. Python checks for it between bytecodes, so a policy blocked inside one C call
-// (time.sleep) stops when that call returns.
+// (time.sleep) stops when that call returns. A policy that catches it and runs on (a retry loop
+// under `except Exception`) gets, every second after, a PolicyTimeout, which derives from
+// BaseException as KeyboardInterrupt does, so that only a bare `except:` can hold it.
 class Watchdog {
  public:
   // Never destroyed: its thread waits to the program's end.
@@ -78,6 +120,7 @@ class Watchdog {
   void watch(unsigned long id, std::chrono::steady_clock::time_point deadline) {
     std::lock_guard<std::mutex> lock(mutex_);
     deadlines_[id] = deadline;
+    ++serial_[id];
     fired_.erase(id);
     wake_.notify_one();
   }
@@ -105,12 +148,24 @@ class Watchdog {
       if (wake_.wait_until(lock, first->second) == std::cv_status::no_timeout) continue;
       const unsigned long id = first->first;
       if (deadlines_.count(id) == 0 || deadlines_[id] > std::chrono::steady_clock::now()) continue;
-      deadlines_.erase(id);
+      const bool again = fired_.count(id) > 0;
+      const std::uint64_t serial = serial_[id];
+      deadlines_[id] = std::chrono::steady_clock::now() + std::chrono::seconds(1);
       fired_.insert(id);
       lock.unlock();
       {
         py::gil_scoped_acquire gil;
-        PyThreadState_SetAsyncExc(id, PyExc_TimeoutError);
+        // The policy's thread ends a watch, or starts the next, only under the GIL: a watch
+        // still the same now is still running, and the exception cannot land in a later call.
+        bool running = false;
+        {
+          std::lock_guard<std::mutex> check(mutex_);
+          running = deadlines_.count(id) > 0 && serial_[id] == serial;
+        }
+        // Made once, under the GIL; never freed (see ensure_interpreter()).
+        static PyObject* const policy_timeout =
+            PyErr_NewException("sfnn_bench.PolicyTimeout", PyExc_BaseException, nullptr);
+        if (running) PyThreadState_SetAsyncExc(id, again ? policy_timeout : PyExc_TimeoutError);
       }
       lock.lock();
     }
@@ -120,6 +175,7 @@ class Watchdog {
   std::condition_variable wake_;
   std::map<unsigned long, std::chrono::steady_clock::time_point> deadlines_;
   std::set<unsigned long> fired_;
+  std::map<unsigned long, std::uint64_t> serial_;  // watches begun, per thread
 };
 
 // FUNCTION of FILE, each file executed once (call with the GIL).
@@ -206,22 +262,24 @@ class PythonStrategy final : public exploration::Strategy {
                                            ", whose score is not a number");
       }
     }
-    if (!py::isinstance<py::int_>(index) || py::isinstance<py::bool_>(index)) {
-      throw exploration::StrategyFailure(at + "returned " + std::string(py::repr(answer)) +
-                                         "; expected a candidate's index, (index, score) or None");
+    const std::optional<long long> i = index_value(index);
+    if (!i) {
+      throw exploration::StrategyFailure(
+          at + "returned " + std::string(py::repr(answer)) + " (" +
+          std::string(py::str(py::type::of(index).attr("__name__"))) +
+          "); expected a candidate's index (an integer), (index, score) or None");
     }
-    const long i = index.cast<long>();
-    if (i < 0 || i >= static_cast<long>(around.size())) {
-      throw exploration::StrategyFailure(at + "returned index " + std::to_string(i) + " of " +
-                                         std::to_string(around.size()) + " candidates");
+    if (*i < 0 || *i >= static_cast<long long>(around.size())) {
+      throw exploration::StrategyFailure(at + "returned index " + std::string(py::repr(index)) +
+                                         " of " + std::to_string(around.size()) + " candidates");
     }
-    const exploration::Candidate& c = step.candidate(around[static_cast<std::size_t>(i)]);
+    const exploration::Candidate& c = step.candidate(around[static_cast<std::size_t>(*i)]);
     if (c.verdict != exploration::Verdict::kSafe) {
-      throw exploration::StrategyFailure(at + "returned candidate " + std::to_string(i) +
+      throw exploration::StrategyFailure(at + "returned candidate " + std::to_string(*i) +
                                          ", which is " + exploration::to_string(c.verdict) + " (" +
                                          exploration::reason(c.verdict) + ")");
     }
-    return exploration::Decision{around[static_cast<std::size_t>(i)], score, -1};
+    return exploration::Decision{around[static_cast<std::size_t>(*i)], score, -1};
   }
 
  private:

@@ -113,6 +113,7 @@ def test_a_joint_target_is_checked_before_the_robot_moves():
     obs = env.reset(start=0)
     _, info = env.step(q_deg=obs["q_deg"])  # where it is: visited
     assert info["verdict"] == "visited" and env.scans == 1
+    assert info["move"] is None and info["times"] is None  # no move, no scan
     with pytest.raises(ValueError, match="limit"):
         env.step(q_deg=[400.0] + obs["q_deg"][1:])
     with pytest.raises(ValueError, match="7 joints"):
@@ -120,6 +121,44 @@ def test_a_joint_target_is_checked_before_the_robot_moves():
     target = next(c["q_deg"] for c in env.candidates() if c["safe"])
     _, info = env.step(q_deg=target)
     assert info["verdict"] == "chosen" and env.scans == 2
+    assert info["move"]["collision"] in (False, True) and info["times"]["scan_ms"] >= 0
+    _, info = env.step(q_deg=target)  # there again: refused, and the last move is not this one's
+    assert info["verdict"] == "visited" and info["move"] is None and info["times"] is None
+
+
+def test_an_index_is_an_integer_of_any_kind_and_nothing_else(tmp_path):
+    env = episode("tunnel_a", seed=1)
+    env.reset(start=np.int32(0))
+    safe = [c["index"] for c in env.candidates() if c["safe"]]
+    _, info = env.step(np.int64(safe[0]))  # what np.argmax and friends return
+    assert info["verdict"] == "chosen" and env.scans == 2
+    for bad in (np.float32(safe[0]), float(safe[0]), True, str(safe[0]), np.array([safe[0]])):
+        with pytest.raises(TypeError, match="step: index: expected an integer"):
+            env.step(bad)
+    for bad in (-1, 14, 2**40):
+        with pytest.raises(ValueError, match="the neighbours are 0 to 13"):
+            env.step(bad)
+    with pytest.raises(ValueError, match="starts are 0 to"):
+        env.reset(start=2**40)
+    with pytest.raises(TypeError, match="reset: start: expected an integer"):
+        env.reset(start=2.9)
+    with pytest.raises(TypeError, match="q_deg: expected a sequence of joint angles"):
+        env.reset(q_deg="abc")
+    for bad in (-1, 2**64):
+        with pytest.raises(ValueError, match="not a seed"):
+            episode("tunnel_a", seed=bad)
+    assert env.scans == 2  # nothing refused moved it
+    env.write(tmp_path / "written")  # a path, as the constructor takes
+    assert (tmp_path / "written" / "steps.csv").read_text() == env.steps_csv()
+
+
+def test_an_episode_ends_for_want_of_a_candidate_only_when_none_is_safe():
+    env = episode("tunnel_a", seed=1)
+    env.reset(start=0)
+    assert any(c["safe"] for c in env.candidates())
+    with pytest.raises(ValueError, match="is safe"):
+        env.end_without_candidate()
+    assert not env.done
 
 
 def test_the_same_seed_gives_the_same_bytes_and_another_seed_other_noise():
@@ -174,3 +213,36 @@ def test_a_run_folder_loads_as_typed_dataframes_with_its_provenance():
     assert run.provenance["libraries"]["embree"].startswith("3.")
     with pytest.raises(FileNotFoundError, match="run folder"):
         sfnn_bench.results.load(SOURCE / "configs")
+
+
+def test_a_damaged_run_folder_is_refused_naming_the_file_and_line(tmp_path):
+    source = SOURCE / "results" / "table2"
+    trials = (source / "trials.csv").read_text()
+    lines = trials.split("\n")
+    flag_row = (source / "steps.csv").read_text().split("\n")
+    flag = flag_row[0].split(",").index("move_collision")
+    row = flag_row[1].split(",")
+    row[flag] = "yes"
+    damages = {
+        "cut off": ("trials.csv", trials[:-2], "ends in the middle of a line"),
+        "empty": ("trials.csv", "", "empty"),
+        "a row too wide": ("trials.csv", "\n".join(lines[:3] + [lines[3] + ",x"] + lines[4:]),
+                           r"trials\.csv:4: 21 fields where the header has 20"),
+        "a flag not 0 or 1": ("steps.csv", "\n".join([flag_row[0], ",".join(row)] + flag_row[2:]),
+                              "column 'move_collision': expected 0 or 1, got 'yes'"),
+        "run.yaml not a map": ("run.yaml", "hello\n", "run.yaml: expected a map"),
+        "run: not a map": ("run.yaml", "run: hello\n", "key 'run': expected a map"),
+    }
+    for name, (file, text, message) in damages.items():
+        folder = tmp_path / name.replace(" ", "_").replace(":", "")
+        folder.mkdir()
+        for table in ("trials.csv", "steps.csv", "run.yaml"):
+            (folder / table).write_text((source / table).read_text())
+        (folder / file).write_text(text)
+        with pytest.raises(ValueError, match=message):
+            sfnn_bench.results.load(folder)
+    bare = tmp_path / "running"
+    bare.mkdir()
+    (bare / "trials.csv").write_text(trials)
+    (bare / "run.yaml").write_text("run:\n")
+    assert sfnn_bench.results.load(bare).provenance == {}

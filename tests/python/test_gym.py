@@ -80,6 +80,25 @@ def test_an_unsafe_or_foreign_action_is_refused_with_its_reason():
         with pytest.raises(ValueError, match=verdict):
             env.step(int(unsafe[0]))
     assert env.episode.scans == 1
+    with pytest.raises(ValueError, match="at most one of 'start'"):
+        env.reset(options={"strat": 1})  # a misspelt key does not draw a random start
+    with pytest.raises(ValueError, match="at most one of 'start'"):
+        env.reset(options={"start": 1, "q_deg": [0.0] * 7})
+    with pytest.raises(TypeError, match="start: expected an integer"):
+        env.reset(options={"start": 2.9})
+    with pytest.raises(ValueError, match="not a seed"):
+        env.reset(seed=-1)
+
+
+def test_an_action_may_be_a_numpy_integer_or_a_0d_array_as_a_policy_returns_it():
+    env = make("tunnel_a")
+    _, info = env.reset(seed=3, options={"start": 0})
+    action = np.flatnonzero(info["action_mask"])[0]  # numpy's int64
+    assert env.action_space.contains(np.array(action)) and env.action_space.contains(action)
+    assert not env.action_space.contains(np.array([action])) and not env.action_space.contains(
+        float(action))
+    _, reward, _, _, info = env.step(np.array(action))
+    assert reward == -1.0 and info["scans"] == 2
 
 
 def test_gymnasiums_own_spaces_when_it_is_installed():

@@ -2,8 +2,11 @@
 resume and thresholds treat a Python strategy as a built-in one; a broken policy fails before
 any trial, naming its file."""
 
+import os
+import signal
 import subprocess
 import textwrap
+import time
 
 import pandas
 import pytest
@@ -43,19 +46,26 @@ KEYS = ["map", "start", "scans", "found", "end", "collisions", "min_distance_m",
 
 
 def test_a_python_copy_of_sfnn_makes_sfnns_trials(cli, tmp_path):
-    config = write_run(tmp_path, '[sfnn, "python:sfnn_copy.py:choose"]')
+    # The second copy answers in numpy's integers and floats, as np.argmax and friends give them.
+    (tmp_path / "sfnn_numpy.py").write_text("import numpy\n" + SFNN_COPY.replace(
+        '(best["index"], best["objective"])',
+        '(numpy.int64(best["index"]), numpy.float64(best["objective"]))'))
+    config = write_run(tmp_path,
+                       '[sfnn, "python:sfnn_copy.py:choose", "python:sfnn_numpy.py:choose"]')
     run(cli, "run", config, "--out", tmp_path / "out", "--threads", 2)
     trials = pandas.read_csv(tmp_path / "out" / "trials.csv")
-    assert set(trials["strategy"]) == {"sfnn", "sfnn_copy"}
-    assert set(trials["registered_strategy"]) == {"sfnn", "python:sfnn_copy.py:choose"}
-    ours = trials[trials["strategy"] == "sfnn_copy"][KEYS].reset_index(drop=True)
-    theirs = trials[trials["strategy"] == "sfnn"][KEYS].reset_index(drop=True)
-    pandas.testing.assert_frame_equal(ours, theirs)
+    assert set(trials["strategy"]) == {"sfnn", "sfnn_copy", "sfnn_numpy"}
+    assert set(trials["registered_strategy"]) == {
+        "sfnn", "python:sfnn_copy.py:choose", "python:sfnn_numpy.py:choose"}
     steps = pandas.read_csv(tmp_path / "out" / "steps.csv")
     q = [f"q{j}_deg" for j in range(1, 8)] + ["score", "tunnel", "manhole"]
-    pandas.testing.assert_frame_equal(
-        steps[steps["strategy"] == "sfnn_copy"][q].reset_index(drop=True),
-        steps[steps["strategy"] == "sfnn"][q].reset_index(drop=True))
+    theirs = trials[trials["strategy"] == "sfnn"][KEYS].reset_index(drop=True)
+    for copy in ("sfnn_copy", "sfnn_numpy"):
+        ours = trials[trials["strategy"] == copy][KEYS].reset_index(drop=True)
+        pandas.testing.assert_frame_equal(ours, theirs)
+        pandas.testing.assert_frame_equal(
+            steps[steps["strategy"] == copy][q].reset_index(drop=True),
+            steps[steps["strategy"] == "sfnn"][q].reset_index(drop=True))
     assert "sfnn_copy" in (tmp_path / "out" / "table2.md").read_text()
 
 
@@ -90,6 +100,14 @@ def test_shards_resume_and_thresholds_take_a_python_strategy(cli, tmp_path):
      "    return (unsafe or candidates)[0]['index']\n", ", which is "),
     ("def choose(obs, candidates):\n    while True:\n        pass\n",
      "took longer than step_timeout_s 0.5 s"),
+    # A retry loop that swallows the TimeoutError is stopped all the same.
+    ("def choose(obs, candidates):\n    while True:\n        try:\n            sum(range(99))\n"
+     "        except Exception:\n            continue\n",
+     "took longer than step_timeout_s 0.5 s"),
+    ("def choose(obs, candidates):\n    return 2**70\n",
+     "returned index 1180591620717411303424 of 14 candidates"),
+    ("def choose(obs, candidates):\n    return 3.0\n",
+     "returned 3.0 (float); expected a candidate's index"),
 ])
 def test_a_failing_policy_fails_its_trials_with_the_reason_and_the_run_goes_on(
         cli, tmp_path, policy, message):
@@ -140,3 +158,55 @@ def test_explore_takes_a_python_strategy(cli, tmp_path):
     b = pandas.read_csv(tmp_path / "b" / "steps.csv")
     q = [f"q{j}_deg" for j in range(1, 8)] + ["score"]
     pandas.testing.assert_frame_equal(a[q], b[q])
+
+
+def test_ctrl_c_stops_a_run_with_a_python_strategy_as_it_stops_any_other(cli, tmp_path):
+    # The embedded interpreter leaves SIGINT alone: a KeyboardInterrupt in the policy would fail
+    # one trial (strategy_failed, counted as c_max) and let the run go on.
+    (tmp_path / "slow.py").write_text(textwrap.dedent("""\
+        import pathlib, time
+        def choose(obs, candidates):
+            pathlib.Path(__file__).with_name("started").touch()
+            time.sleep(0.2)
+            return next((c["index"] for c in candidates if c["safe"]), None)
+        """))
+    config = write_run(tmp_path, '["python:slow.py:choose"]', starts=4)
+    running = subprocess.Popen([cli, "-q", "run", str(config), "--out", str(tmp_path / "out"),
+                                "--threads", "1"], stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    try:
+        deadline = time.monotonic() + 120
+        while not (tmp_path / "started").exists() and running.poll() is None:
+            assert time.monotonic() < deadline, "the policy was never called"
+            time.sleep(0.05)
+        running.send_signal(signal.SIGINT)
+        assert running.wait(timeout=20) == -signal.SIGINT
+    finally:
+        running.kill()
+    assert "KeyboardInterrupt" not in running.stderr.read()
+    assert not list((tmp_path / "out").glob("trials/*/*/*/trial.yaml"))  # none failed, none done
+
+
+def test_the_embedded_python_is_debians_whatever_python3_is_first_on_path(cli, tmp_path):
+    # An activated virtual environment (without numpy) first on PATH: the policy still runs on
+    # the interpreter the build found, with its numpy.
+    subprocess.run(["/usr/bin/python3", "-m", "venv", "--without-pip", str(tmp_path / "venv")],
+                   check=True)
+    (tmp_path / "policy.py").write_text(
+        "import numpy\ndef choose(obs, candidates):\n"
+        "    return int(numpy.flatnonzero([c['safe'] for c in candidates])[0])\n")
+    scenario = SOURCE / "configs" / "scenarios" / "tunnel_a.yaml"
+    args = [cli, "-q", "explore", "--scenario", str(scenario), "--strategy",
+            f"python:{tmp_path}/policy.py:choose", "--start", "0", "--threads", "1"]
+    env = dict(os.environ, PATH=f"{tmp_path / 'venv' / 'bin'}:{os.environ['PATH']}")
+    done = subprocess.run(args + ["--out", str(tmp_path / "venv_out")], env=env,
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "strategy_failed" not in (tmp_path / "venv_out" / "trial.yaml").read_text()
+    # One that cannot start is the environment's fault, said as such (EX_CONFIG), not a bug.
+    env = dict(os.environ, PYTHONHOME=str(tmp_path / "nowhere"))
+    failed = subprocess.run(args + ["--out", str(tmp_path / "home_out")], env=env,
+                            capture_output=True, text=True)
+    assert failed.returncode == 78, failed.stderr
+    assert "the embedded Python" in failed.stderr and "did not start" in failed.stderr
+    assert f"PYTHONHOME is '{tmp_path / 'nowhere'}'" in failed.stderr
