@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "core/plain_name.h"
 #include "core/random.h"
 #include "robot/attachment.h"
 #include "robot/collision/collision_world.h"
@@ -71,7 +72,7 @@ Scenario read_scenario(const ConfigNode& root) {
   const MapReader map(section);
   Scenario s;
   s.source = root.file();
-  s.name = map.string("name");
+  s.name = plain_name(map, "name");  // a map label by default
   s.scene_file = world::scene_reference(
       map.get("scene", "a scene file, or FAMILY.yaml#I for scene I of a family"));
   s.urdf = map.file("robot", "URDF");

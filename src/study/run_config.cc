@@ -1,11 +1,14 @@
 #include "study/run_config.h"
 
+#include "study/table2_report.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <set>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/plain_name.h"
 #include "exploration/strategy.h"
 #include "study/records.h"
 #include "world/scene_family.h"
@@ -50,7 +53,7 @@ MapEntry read_map_entry(const ConfigNode& node) {
     m.get("scenes").fail("'scenes' counts a family's scenes: give the family file in 'family:'");
   }
   if (!e.family_file.empty()) e.family_name = world::load_scene_family(e.family_file).name;
-  e.label = m.string_or("label", "");
+  e.label = plain_name_or(m, "label", "");
   e.paper_map = m.string_or("paper", "");
   e.starts = m.int_value_or("starts", NumberRule::non_negative_integer("starts"), 0);
   e.table = m.string_or("table", "");
@@ -94,7 +97,7 @@ std::string short_name(const std::string& strategy) {
 Variant read_variant(const ConfigNode& node) {
   const MapReader m(node);
   Variant v;
-  v.name = m.string("name");
+  v.name = plain_name(m, "name");
   v.strategy = strategy_name(m.get("strategy", "a strategy's name"));
   v.overrides = read_set(m);
   refuse_start_keys(v.overrides);
@@ -108,7 +111,7 @@ Variant read_variant(const ConfigNode& node) {
 Factor::Level read_level(const ConfigNode& node) {
   const MapReader m(node);
   Factor::Level level;
-  level.name = m.string("name");
+  level.name = plain_name(m, "name");
   level.reading = m.string("reading");
   level.overrides = read_set(m);
   refuse_start_keys(level.overrides);
@@ -125,7 +128,7 @@ Factor::Level read_level(const ConfigNode& node) {
 Factor read_factor(const ConfigNode& node, const std::vector<std::string>& default_strategies) {
   const MapReader m(node);
   Factor f;
-  f.name = m.string("name");
+  f.name = plain_name(m, "name");
   f.default_reading = m.string("default");
   f.strategies = default_strategies;
   if (const auto strategies = m.find("strategies")) {
@@ -151,6 +154,11 @@ std::vector<Variant> read_variants(const ConfigNode& section, const MapReader& m
       Variant v;
       v.strategy = strategy_name(node);
       v.name = short_name(v.strategy);
+      if (!is_plain_name(v.name)) {
+        node.fail("strategy '" + v.strategy + "' would run under the name '" + v.name +
+                  "', which is not " + kPlainNameRule + ": rename its file, or give it a " +
+                  "name in 'variants:'");
+      }
       if (!names.insert(v.name).second) node.fail("strategy '" + v.name + "' is listed twice");
       variants.push_back(v);
     }
@@ -265,6 +273,7 @@ RunConfig read_run_config(const ConfigNode& root, const std::string& text) {
   if (const auto factors = map.find("factors")) read_factors(*factors, c);
   if (const auto paper = map.find("paper_table")) {
     c.paper_table = paper->to_existing_file("paper table");
+    (void)read_paper_table(c.paper_table);  // read by the reports, after the trials: checked now
   }
   c.baseline = map.string_or("baseline", c.variants.front().name);
   bool known = false;

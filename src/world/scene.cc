@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
+#include "core/plain_name.h"
 #include "core/yaml_writer.h"
 #include "world/box_girder.h"
 #include "world/mesh_io.h"
@@ -79,18 +80,7 @@ BaseSite read_base_site(const ConfigNode& node) {
 namespace {
 
 // The name becomes file names (`scene` writes <name>.ply): one plain component, no path.
-std::string read_scene_name(const MapReader& map) {
-  const std::string name = map.string("name");
-  const bool plain = !name.empty() && name.front() != '.' && name.size() <= 100 &&
-                     std::all_of(name.begin(), name.end(), [](unsigned char c) {
-                       return std::isalnum(c) || c == '_' || c == '-' || c == '.';
-                     });
-  if (!plain) {
-    map.get("name").fail_expected(
-        "a name of letters, digits, '_', '-' and '.' (not first), at most 100 characters");
-  }
-  return name;
-}
+std::string read_scene_name(const MapReader& map) { return plain_name(map, "name"); }
 
 std::vector<BaseSite> read_base_sites(const ConfigNode& list) {
   std::vector<BaseSite> bases;

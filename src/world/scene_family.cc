@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/format.h"
+#include "core/plain_name.h"
 #include "core/random.h"
 #include "core/yaml_writer.h"
 
@@ -138,7 +139,7 @@ SceneFamily read_scene_family(const ConfigNode& root) {
   const MapReader f(node);
   SceneFamily s;
   s.source = root.file();
-  s.name = f.string("name");
+  s.name = plain_name(f, "name");  // a map label by default
   s.description = f.string_or("description", "");
   s.seed = static_cast<std::uint64_t>(
       f.integer_or("seed", NumberRule::non_negative_integer("a seed"), 1));

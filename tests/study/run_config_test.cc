@@ -197,6 +197,54 @@ TEST_F(RunConfigTest, AStrategyOfARegisteredSchemeRunsUnderItsFilesStem) {
   EXPECT_NE(error("  maps:\n" + map("tunnel_a") + "  strategies: [\"nobody:p.py:choose\"]\n")
                 .find("nobody:p.py:choose"),
             std::string::npos);
+  // A stem that is no plain name (trials/<map>/<name>/, and a CSV field) is refused.
+  EXPECT_NE(error("  maps:\n" + map("tunnel_a") + "  strategies: [\"test_scheme:a,b.py:choose\"]\n")
+                .find("strategy 'test_scheme:a,b.py:choose' would run under the name 'a,b', which "
+                      "is not a name of letters"),
+            std::string::npos);
+}
+
+// The paper's table is read by the reports after every trial: a bad one is refused at once.
+TEST_F(RunConfigTest, APaperTableIsReadBeforeAnyTrial) {
+  test::write_file(dir_ + "/paper.csv", "strategy,map,mean,sd\nsfnn,a,9.8\n");
+  EXPECT_EQ(error("  maps:\n" + map("tunnel_a") + "  strategies: [sfnn]\n  paper_table: " + dir_ +
+                  "/paper.csv\n"),
+            dir_ + "/paper.csv:2: expected strategy,map,mean,sd");
+}
+
+// Every name that becomes a folder or file of the run, or an unquoted CSV field, is one plain
+// path component: the scenario's (through a map's set: as well), a map's label, a variant's, a
+// factor's and its levels'. Refused at its key before any work, so nothing lands outside --out.
+TEST_F(RunConfigTest, NamesThatBecomeFoldersArePlainNames) {
+  const std::string rule =
+      ": expected a name of letters, digits, '_', '-' and '.' (not first), at most 100 "
+      "characters, got ";
+  const std::string fidelity_factor =
+      "  factors:\n    maps: [tunnel_a]\n    strategies: [sfnn]\n    list:\n      - name: F\n"
+      "        default: a\n"
+      "        levels:\n          - {name: L, reading: r, set: {c_max: 5}}\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"  maps:\n" + map("tunnel_a", ", set: {name: \"../../x\"}") + "  strategies: [sfnn]\n",
+       "key 'scenario.name'" + rule + "\"../../x\""},
+      {"  maps:\n" + map("tunnel_a", ", set: {name: \"a,b\\\"c\"}") + "  strategies: [sfnn]\n",
+       "key 'scenario.name'" + rule + "\"a,b\"c\""},
+      {"  maps:\n" + map("tunnel_a", ", label: ../lbl") + "  strategies: [sfnn]\n",
+       "key 'experiment.maps[0].label'" + rule + "\"../lbl\""},
+      {"  maps:\n" + map("tunnel_a") + "  variants:\n    - {name: ../vv, strategy: sfnn}\n",
+       "key 'experiment.variants[0].name'" + rule + "\"../vv\""},
+      {"  maps:\n" + map("tunnel_a") + "  strategies: [sfnn]\n" +
+           std::string(fidelity_factor).replace(fidelity_factor.find("name: F"), 7, "name: F/G"),
+       "key 'experiment.factors.list[0].name'" + rule + "\"F/G\""},
+      {"  maps:\n" + map("tunnel_a") + "  strategies: [sfnn]\n" +
+           std::string(fidelity_factor)
+               .replace(fidelity_factor.find("name: L"), 7, "name: \"L,M\""),
+       "key 'experiment.factors.list[0].levels[0].name'" + rule + "\"L,M\""},
+  };
+  for (const auto& [body, message] : cases) {
+    const std::string e = error(body);
+    EXPECT_NE(e.find(message), std::string::npos) << e;
+    EXPECT_EQ(e.rfind(dir_ + "/c.yaml:", 0), 0u) << e;  // at its line in the run config
+  }
 }
 
 }  // namespace
