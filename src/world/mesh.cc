@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/format.h"
 
 namespace sfnn::world {
 
@@ -66,9 +67,19 @@ void validate_mesh(const TriangleMesh& mesh, const std::string& source) {
     throw DataError(source + ": mesh has " + std::to_string(mesh.triangles.size()) +
                     " triangles but labels for " + std::to_string(mesh.triangle_part.size()));
   }
+  // Float vertices a millimetre apart at 10 km, and Embree aborts on rays from beyond about
+  // 1e18 m, which the eyes' limit (near the mesh) then keeps far off.
+  constexpr float kMaxCoordinate = 1e4f;
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (!mesh.vertices[i].allFinite()) {
+    const Vec3f& v = mesh.vertices[i];
+    if (!v.allFinite()) {
       throw DataError(source + ": vertex " + std::to_string(i) + " is not a finite point");
+    }
+    if (v.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      throw DataError(source + ": vertex " + std::to_string(i) + " at (" + format_number(v.x()) +
+                      ", " + format_number(v.y()) + ", " + format_number(v.z()) +
+                      ") m lies more than 10 km from the origin along an axis (a mesh in other "
+                      "units? mesh.scale gives metres per unit)");
     }
   }
   std::size_t degenerate = 0;

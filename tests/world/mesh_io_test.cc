@@ -80,6 +80,20 @@ TEST(MeshIo, ScaleConvertsUnits) {
   EXPECT_NEAR(mesh.triangle_area(0), 0.5, 1e-6);
 }
 
+// A vertex far out passed every check, and let an eye (near the mesh's bounds) reach where
+// Embree aborts. Refused past 10 km of the origin, after the scale, so a mesh in mm still loads.
+TEST(MeshIo, AVertexMoreThan10KmOutIsRefusedAfterTheScale) {
+  const std::string path = test::fresh_temp_dir() + "/far.obj";
+  test::write_file(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 -10001\nf 1 2 3\nf 1 2 4\n");
+  EXPECT_EQ(error_of([&] { read_mesh_file(path); }),
+            path +
+                ": vertex 3 at (0, 0, -10001) m lies more than 10 km from the origin along an "
+                "axis (a mesh in other units? mesh.scale gives metres per unit)");
+  EXPECT_EQ(read_mesh_file(path, 0.001).triangle_count(), 2u);  // the same mesh in mm
+  test::write_file(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 -10000\nf 1 2 3\nf 1 2 4\n");
+  EXPECT_EQ(read_mesh_file(path).triangle_count(), 2u);  // at the limit
+}
+
 TEST(MeshIo, SidecarErrorsNameTheKey) {
   const std::string dir = test::fresh_temp_dir();
   test::write_file(dir + "/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
