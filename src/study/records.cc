@@ -146,21 +146,52 @@ std::vector<RunMap> run_maps(const RunConfig& config) {
   return maps;
 }
 
-std::vector<TrialRecord> read_trial_records(const RunConfig& config, const std::string& dir) {
-  std::vector<TrialRecord> records;
+namespace {
+
+// visit(map label, variant, start, its folder) for each trial of the run, in the tables' order.
+template <typename Visit>
+void for_each_trial(const RunConfig& config, const std::string& dir, Visit&& visit) {
   for (const RunMap& m : run_maps(config)) {
     for (int k = 0; k < m.starts; ++k) {
       for (const Variant& v : config.variants) {
-        if (!v.runs_on(m.label)) continue;
-        const std::string file = trial_dir(dir, m.label, v.name, k) + "/record.csv";
-        if (!fs::exists(file)) continue;
-        const std::vector<std::string> lines = split(read_text_file(file, "trial record"), '\n');
-        if (lines.size() < 2) throw DataError(file + ": expected a header and a row");
-        records.push_back(TrialRecord::from_csv_row(lines[1], file + ":2"));
+        if (v.runs_on(m.label)) visit(m.label, v.name, k, trial_dir(dir, m.label, v.name, k));
       }
     }
   }
+}
+
+}  // namespace
+
+std::vector<TrialRecord> read_trial_records(const RunConfig& config, const std::string& dir) {
+  std::vector<TrialRecord> records;
+  for_each_trial(
+      config, dir,
+      [&](const std::string& map, const std::string& variant, int start,
+          const std::string& folder) {
+        const std::string file = folder + "/record.csv";
+        if (!fs::exists(file)) return;
+        const std::vector<std::string> lines = split(read_text_file(file, "trial record"), '\n');
+        if (lines.size() < 2) throw DataError(file + ": expected a header and a row");
+        TrialRecord r = TrialRecord::from_csv_row(lines[1], file + ":2");
+        // The tables find a trial's other files by its record: one copied into another
+        // trial's folder would send them to files that are not its own.
+        if (r.map != map || r.variant != variant || r.start != start) {
+          throw DataError(file + ":2: the record of map '" + r.map + "', strategy '" + r.variant +
+                          "', start " + std::to_string(r.start) + ", in the folder of map '" + map +
+                          "', strategy '" + variant + "', start " + std::to_string(start));
+        }
+        records.push_back(std::move(r));
+      });
   return records;
+}
+
+std::vector<std::string> missing_trials(const RunConfig& config, const std::string& dir) {
+  std::vector<std::string> missing;
+  for_each_trial(config, dir,
+                 [&](const std::string&, const std::string&, int, const std::string& folder) {
+                   if (!fs::exists(folder + "/record.csv")) missing.push_back(folder);
+                 });
+  return missing;
 }
 
 std::vector<TrialRecord> read_trials_csv(const std::string& dir) {

@@ -82,6 +82,18 @@ TEST(RunCli, ShardsRunApartAndMerge) {
   const auto merged = test::run_cli("merge " + dir + "/a " + dir + "/b --out " + dir + "/m");
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   EXPECT_EQ(test::read_file(dir + "/all/trials.csv"), test::read_file(dir + "/m/trials.csv"));
+  // A shard alone (or twice) is not the run: refused before any table, its trials kept.
+  for (const std::string& given : {dir + "/a", dir + "/a " + dir + "/a"}) {
+    const std::string out = dir + "/part" + std::to_string(given.size());
+    const auto part = test::run_cli("merge " + given + " --out " + out);
+    EXPECT_EQ(part.exit_code, 2) << part.output;
+    EXPECT_NE(part.output.find("trials are in none of the folders given (trials/"),
+              std::string::npos)
+        << part.output;
+    EXPECT_NE(part.output.find("give the folder of every shard"), std::string::npos) << part.output;
+    EXPECT_FALSE(fs::exists(out + "/trials.csv"));
+    EXPECT_TRUE(fs::exists(out + "/trials"));
+  }
   auto r = test::run_cli("run " + config + " --out " + dir + "/x --shard 2/2");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--shard 2/2: expected 0 <= I < N"), std::string::npos) << r.output;

@@ -128,6 +128,14 @@ TEST(Runner, AResumedRunRedoesNothingFinishedAndGivesTheSameFiles) {
   EXPECT_EQ(fs::last_write_time(dir + "/part/trials/lab_c/sfnn/start_0/record.csv"), kept);
   EXPECT_EQ(test::read_file(dir + "/whole/trials.csv"), test::read_file(dir + "/part/trials.csv"));
   EXPECT_NE(test::read_file(dir + "/part/run.yaml").find("trials_run_now: 2"), std::string::npos);
+  // A record copied into another trial's folder would send the tables to that trial's files.
+  const std::string record = dir + "/part/trials/lab_c/sfnn/start_0/record.csv";
+  fs::copy_file(dir + "/part/trials/lab_c/rand/start_1/record.csv", record,
+                fs::copy_options::overwrite_existing);
+  EXPECT_EQ(test::error_of([&] { read_trial_records(config, dir + "/part"); }),
+            record +
+                ":2: the record of map 'lab_c', strategy 'rand', start 1, in the folder of map "
+                "'lab_c', strategy 'sfnn', start 0");
 }
 
 TEST(Runner, AFolderHoldsOneRun) {
