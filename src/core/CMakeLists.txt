@@ -2,7 +2,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 
 sfnn_library(core
-  SOURCES config.cc config_overrides.cc files.cc format.cc log.cc map_reader.cc number_rule.cc
+  SOURCES config.cc config_overrides.cc csv_row.cc files.cc format.cc log.cc map_reader.cc number_rule.cc
           random.cc threads.cc types.cc yaml_writer.cc
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp OpenMP::OpenMP_CXX)

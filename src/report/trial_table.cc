@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "core/csv_row.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
@@ -97,26 +98,23 @@ std::vector<TrialSteps> trial_steps(const std::string& run_dir,
   const std::vector<std::string> lines = split(read_text_file(file, "the run's steps"), '\n');
   if (lines.empty() || lines[0].empty()) return steps;
   const StepColumns c = step_columns(lines[0], file);
+  const std::vector<std::string> columns = split(lines[0], ',');
   for (std::size_t l = 1; l < lines.size(); ++l) {
-    const std::vector<std::string> cells = split(lines[l], ',');
-    if (cells.size() <= c.manhole) continue;  // the last, empty line
-    try {
-      const auto it = index.find({cells[c.map], cells[c.strategy], std::stoi(cells[c.start])});
-      if (it == index.end()) continue;
-      TrialSteps& s = steps[it->second];
-      const int count = std::stoi(cells[c.scan]) + 1;  // Table II's: the start scan is scan 1
-      if (cells[c.tunnel] == "1" && s.tunnel_in_view == 0) s.tunnel_in_view = count;
-      if (cells[c.manhole] == "1" && s.manhole_in_view == 0) s.manhole_in_view = count;
-      if (s.rejected.empty()) {
-        for (const auto& [name, at] : c.verdicts) s.rejected.emplace_back(name, 0);
-      }
-      for (std::size_t v = 0; v < c.verdicts.size(); ++v) {
-        const std::string& n = cells[c.verdicts[v].second];
-        s.rejected[v].second += n.empty() ? 0 : std::stoi(n);
-      }
-    } catch (const std::logic_error&) {  // as records.cc reads trials.csv
-      throw DataError(file + ":" + std::to_string(l + 1) +
-                      ": a field that is not a number where one is expected");
+    std::vector<std::string> fields = split(lines[l], ',');
+    if (fields.size() <= c.manhole) continue;  // the last, empty line
+    const CsvRow cells(std::move(fields), columns, file + ":" + std::to_string(l + 1));
+    const auto it = index.find({cells.text(c.map), cells.text(c.strategy), cells.integer(c.start)});
+    if (it == index.end()) continue;
+    TrialSteps& s = steps[it->second];
+    const int count = cells.integer(c.scan) + 1;  // Table II's: the start scan is scan 1
+    if (cells.text(c.tunnel) == "1" && s.tunnel_in_view == 0) s.tunnel_in_view = count;
+    if (cells.text(c.manhole) == "1" && s.manhole_in_view == 0) s.manhole_in_view = count;
+    if (s.rejected.empty()) {
+      for (const auto& [name, at] : c.verdicts) s.rejected.emplace_back(name, 0);
+    }
+    for (std::size_t v = 0; v < c.verdicts.size(); ++v) {
+      const std::size_t at = c.verdicts[v].second;
+      s.rejected[v].second += cells.text(at).empty() ? 0 : cells.integer(at);
     }
   }
   return steps;

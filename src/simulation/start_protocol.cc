@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/csv_row.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "robot/kinematics.h"
@@ -55,55 +56,35 @@ std::string starts_csv(const std::vector<StartPose>& starts, int dof) {
 
 std::vector<StartPose> read_starts_csv(const std::string& text, const std::string& file, int dof) {
   std::vector<StartPose> starts;
-  std::size_t begin = 0;
-  int line = 0;
-  const auto fields = [](const std::string& row, char by) {
-    std::vector<std::string> out(1);
-    for (const char c : row) {
-      if (c == by) {
-        out.emplace_back();
-      } else {
-        out.back().push_back(c);
-      }
-    }
-    return out;
-  };
-  while (begin < text.size()) {
-    const std::size_t end = std::min(text.find('\n', begin), text.size());
-    const std::string row = text.substr(begin, end - begin);
-    begin = end + 1;
-    if (++line == 1 || row.empty()) continue;
-    const std::string where = file + ":" + std::to_string(line);
-    const std::vector<std::string> c = fields(row, ',');
-    const std::size_t n = static_cast<std::size_t>(dof);
-    if (c.size() != n + 9) {
+  const std::vector<std::string> lines = split(text, '\n');
+  const std::vector<std::string> columns = split(lines.front(), ',');
+  const std::size_t n = static_cast<std::size_t>(dof);
+  for (std::size_t line = 1; line < lines.size(); ++line) {
+    const std::string& row = lines[line];
+    if (row.empty()) continue;
+    const std::string where = file + ":" + std::to_string(line + 1);
+    std::vector<std::string> fields = split(row, ',');
+    if (fields.size() != n + 9) {
       throw DataError(where + ": expected " + std::to_string(n + 9) + " fields, got " +
-                      std::to_string(c.size()));
+                      std::to_string(fields.size()));
     }
+    const CsvRow c(std::move(fields), columns, where);
     StartPose s;
-    try {
-      const auto kind = value_of(start_protocols(), c[1]);
-      if (!kind) throw DataError(where + ": unknown protocol '" + c[1] + "'");
-      s.protocol = *kind;
-      s.steps = std::stoi(c[2]);
-      for (std::size_t j = 0; j < n; ++j) s.q_deg.push_back(std::stod(c[3 + j]));
-      s.q = robot::q_from_degrees(s.q_deg);
-      if (!c[3 + n].empty()) {
-        std::vector<double> source;
-        for (const std::string& d : fields(c[3 + n], ';')) source.push_back(std::stod(d));
-        s.source_deg = source;
-      }
-      s.difficulty_depth = std::stoi(c[4 + n]);
-      const std::string& d = c[5 + n];
-      s.difficulty = d.empty()     ? StartPose::kNotMeasured
-                     : d[0] == '>' ? s.difficulty_depth + 1
-                                   : std::stoi(d);
-      s.draws = std::stoi(c[6 + n]);
-      s.walks = std::stoi(c[7 + n]);
-      s.difficulty_views = std::stoi(c[8 + n]);
-    } catch (const std::logic_error&) {
-      throw DataError(where + ": a field that is not a number where one is expected");
-    }
+    const auto kind = value_of(start_protocols(), c.text(1));
+    if (!kind) c.fail(1, "one of " + joined_names(start_protocols()));
+    s.protocol = *kind;
+    s.steps = c.integer(2);
+    for (std::size_t j = 0; j < n; ++j) s.q_deg.push_back(c.number(3 + j));
+    s.q = robot::q_from_degrees(s.q_deg);
+    if (!c.text(3 + n).empty()) s.source_deg = c.numbers(3 + n, ';');
+    s.difficulty_depth = c.integer(4 + n);
+    const std::string& d = c.text(5 + n);
+    s.difficulty = d.empty()                                       ? StartPose::kNotMeasured
+                   : d == ">" + std::to_string(s.difficulty_depth) ? s.difficulty_depth + 1
+                                                                   : c.integer(5 + n);
+    s.draws = c.integer(6 + n);
+    s.walks = c.integer(7 + n);
+    s.difficulty_views = c.integer(8 + n);
     starts.push_back(std::move(s));
   }
   return starts;

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/csv_row.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/format.h"
@@ -63,47 +64,38 @@ std::string TrialRecord::csv_row() const {
 }
 
 TrialRecord TrialRecord::from_csv_row(const std::string& row, const std::string& where) {
-  std::vector<std::string> c = split(row, ',');
-  if (c.size() == kFieldsWithoutScene) c.insert(c.begin() + 1, "0");
-  if (c.size() != kFields) {
+  static const std::vector<std::string> columns = split(csv_header(), ',');
+  std::vector<std::string> fields = split(row, ',');
+  if (fields.size() == kFieldsWithoutScene) fields.insert(fields.begin() + 1, "0");
+  if (fields.size() != kFields) {
     throw DataError(where + ": expected " + std::to_string(kFields) + " fields, got " +
-                    std::to_string(c.size()));
+                    std::to_string(fields.size()));
   }
-  try {
-    TrialRecord r;
-    r.map = c[0];
-    r.scene = std::stoi(c[1]);
-    r.paper_map = c[2];
-    r.variant = c[3];
-    r.strategy = c[4];
-    r.start = std::stoi(c[5]);
-    r.seed = std::stoull(c[6]);
-    r.c_max = std::stoi(c[7]);
-    r.scans = std::stoi(c[8]);
-    r.scans_table2 = std::stoi(c[9]);
-    r.found = c[10];
-    const auto end = value_of(exploration::trial_ends(), c[11]);
-    if (!end) {
-      throw DataError(where + ": field 'end': expected one of " +
-                      joined_names(exploration::trial_ends()) + ", got '" + c[11] + "'");
-    }
-    r.end = *end;
-    r.false_detections = std::stoi(c[12]);
-    r.collisions = std::stoi(c[13]);
-    r.min_distance = c[14].empty() ? std::numeric_limits<double>::infinity() : std::stod(c[14]);
-    for (const std::string& d : split(c[15], ';')) {
-      if (!d.empty()) r.q_start_deg.push_back(std::stod(d));
-    }
-    r.protocol = c[16];
-    r.steps = std::stoi(c[17]);
-    for (const std::string& d : split(c[18], ';')) {
-      if (!d.empty()) r.source_deg.push_back(std::stod(d));
-    }
-    r.difficulty = c[19];
-    return r;
-  } catch (const std::logic_error&) {
-    throw DataError(where + ": a field that is not a number where one is expected");
-  }
+  const CsvRow c(std::move(fields), columns, where);
+  TrialRecord r;
+  r.map = c.text(0);
+  r.scene = c.integer(1);
+  r.paper_map = c.text(2);
+  r.variant = c.text(3);
+  r.strategy = c.text(4);
+  r.start = c.integer(5);
+  r.seed = c.unsigned_integer(6);
+  r.c_max = c.integer(7);
+  r.scans = c.integer(8);
+  r.scans_table2 = c.integer(9);
+  r.found = c.text(10);
+  const auto end = value_of(exploration::trial_ends(), c.text(11));
+  if (!end) c.fail(11, "one of " + joined_names(exploration::trial_ends()));
+  r.end = *end;
+  r.false_detections = c.integer(12);
+  r.collisions = c.integer(13);
+  r.min_distance = c.text(14).empty() ? std::numeric_limits<double>::infinity() : c.number(14);
+  r.q_start_deg = c.numbers(15, ';');
+  r.protocol = c.text(16);
+  r.steps = c.integer(17);
+  r.source_deg = c.numbers(18, ';');
+  r.difficulty = c.text(19);
+  return r;
 }
 
 std::string trial_dir(const std::string& root, const std::string& map, const std::string& variant,

@@ -86,7 +86,11 @@ TEST(TrialTable, TheEvidenceOfEachTrialFromTheRunsSteps) {
   test::write_file(dir + "/steps.csv",
                    "map,strategy,start,scan,tunnel_visible,manhole_visible\nb,sfnn,zero,0,0,0\n");
   EXPECT_EQ(test::error_of([&] { trial_steps(dir, records); }),
-            dir + "/steps.csv:2: a field that is not a number where one is expected");
+            dir + "/steps.csv:2: column 'start': expected an integer, got \"zero\"");
+  test::write_file(dir + "/steps.csv",
+                   "map,strategy,start,scan,tunnel_visible,manhole_visible\nb,sfnn,0,2x,0,0\n");
+  EXPECT_EQ(test::error_of([&] { trial_steps(dir, records); }),
+            dir + "/steps.csv:2: column 'scan': expected an integer, got \"2x\"");
   test::write_file(dir + "/steps.csv", "map,strategy,start,scan\n");
   EXPECT_NE(test::error_of([&] {
               trial_steps(dir, records);

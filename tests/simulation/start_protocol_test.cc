@@ -208,9 +208,21 @@ TEST(StartProtocol, StartsSurviveTheirCsv) {
   EXPECT_EQ(back[1].difficulty, StartPose::kNotMeasured);
   EXPECT_EQ(test::error_of([] { read_starts_csv("h\n0,uniform,0,1\n", "s.csv", 7); }),
             "s.csv:2: expected 16 fields, got 4");
-  EXPECT_EQ(test::error_of(
-                [] { read_starts_csv("h\n0,sideways,0,1,2,3,4,5,6,7,,0,,1,0,0\n", "s.csv", 7); }),
-            "s.csv:2: unknown protocol 'sideways'");
+  const std::string header = csv.substr(0, csv.find('\n') + 1);  // errors name its columns
+  EXPECT_EQ(test::error_of([&] {
+              read_starts_csv(header + "0,sideways,0,1,2,3,4,5,6,7,,0,,1,0,0\n", "s.csv", 7);
+            }),
+            "s.csv:2: column 'protocol': expected one of uniform, near_feature, listed, got "
+            "\"sideways\"");
+  // A number is the whole field: an edited "2x" is refused, not read as 2.
+  std::string edited = csv;
+  edited.replace(edited.find(",2,>2,17,"), 9, ",2,>2,17x,");
+  EXPECT_EQ(test::error_of([&] { read_starts_csv(edited, "s.csv", 7); }),
+            "s.csv:2: column 'draws': expected an integer, got \"17x\"");
+  edited = csv;
+  edited.replace(edited.find(",2,>2,17,"), 9, ",2,>3,17,");  // not the search's bound
+  EXPECT_EQ(test::error_of([&] { read_starts_csv(edited, "s.csv", 7); }),
+            "s.csv:2: column 'difficulty': expected an integer, got \">3\"");
 }
 
 TEST(StartProtocol, KeysAreReadStrictly) {

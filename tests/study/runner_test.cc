@@ -223,8 +223,15 @@ TEST(Runner, TablesFromKnownRecords) {
   std::string row = records[1].csv_row();
   row.replace(row.find(",c_max,"), 7, ",gave_up,");
   EXPECT_EQ(test::error_of([&] { TrialRecord::from_csv_row(row, "x.csv:3"); }),
-            "x.csv:3: field 'end': expected one of found, c_max, no_candidate, strategy_failed, "
-            "got 'gave_up'");
+            "x.csv:3: column 'end': expected one of found, c_max, no_candidate, strategy_failed, "
+            "got \"gave_up\"");
+  // A number is the whole field: "2x" was read as 2 scans.
+  std::vector<std::string> fields = split(records[1].csv_row(), ',');
+  const std::string scans = fields[8] += "x";
+  row.clear();
+  for (const std::string& f : fields) row += (row.empty() ? "" : ",") + f;
+  EXPECT_EQ(test::error_of([&] { TrialRecord::from_csv_row(row, "x.csv:4"); }),
+            "x.csv:4: column 'scans': expected an integer, got \"" + scans + "\"");
 }
 
 // A family map's records pooled over its scenes: summary.csv counts the scenes and gives the
