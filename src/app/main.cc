@@ -21,10 +21,13 @@ int main(int argc, char** argv) {
 #ifdef SFNN_WITH_PYTHON
   sfnn::python::register_python_strategies();
 #endif
-  bool quiet = false;
-  app.add_flag("-q,--quiet", quiet, "Print errors only");
-  app.parse_complete_callback([&quiet]() {
+  bool quiet = false, verbose = false;
+  CLI::Option* quiet_flag = app.add_flag("-q,--quiet", quiet, "Print errors only");
+  app.add_flag("-v,--verbose", verbose, "Print debug lines too (a family scene's redraws)")
+      ->excludes(quiet_flag);
+  app.parse_complete_callback([&quiet, &verbose]() {
     if (quiet) sfnn::set_log_level(sfnn::LogLevel::kWarning);
+    if (verbose) sfnn::set_log_level(sfnn::LogLevel::kDebug);
   });
   sfnn::app::add_check_command(app);
   sfnn::app::add_detect_command(app);

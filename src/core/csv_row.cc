@@ -56,8 +56,8 @@ std::vector<double> CsvRow::numbers(std::size_t i, char by) const {
 
 void CsvRow::fail(std::size_t i, const std::string& expected) const {
   const std::string name = i < columns_.size() ? columns_[i] : "#" + std::to_string(i + 1);
-  throw DataError(where_ + ": column '" + name + "': expected " + expected + ", got \"" +
-                  text(i) + "\"");
+  throw DataError(where_ + ": column '" + name + "': expected " + expected + ", got \"" + text(i) +
+                  "\"");
 }
 
 }  // namespace sfnn

@@ -112,7 +112,14 @@ std::vector<RunMap> run_maps(const RunConfig& config) {
     m.label = map_label(entry, m.scenario);
     const int all = m.scenario.start_count();
     m.scenes = entry.family_file.empty() ? 1 : entry.scenes;
-    m.starts_per_scene = entry.starts > 0 ? std::min(all, entry.starts) : all;
+    if (entry.starts > all) {
+      throw DataError(config.source + ": map '" + m.label +
+                      "' asks for starts: " + std::to_string(entry.starts) +
+                      ", and its scenario makes " + std::to_string(all) +
+                      " (its set: may give more: {starts.count: " + std::to_string(entry.starts) +
+                      "})");
+    }
+    m.starts_per_scene = entry.starts > 0 ? entry.starts : all;
     m.starts = m.scenes * m.starts_per_scene;
     maps.push_back(std::move(m));
   }

@@ -194,9 +194,11 @@ void run_experiment(const RunConfig& config, const RunOptions& options) {
   const Stopwatch wall;
   RunCounts counts;
   counts.started_utc = utc_now();
+  // The scenes, robots and bases are loaded before the folder is claimed, so that a mistake in
+  // them leaves no half-made run behind.
+  const RunScenarios scenarios(config);
   claim_folder(config, options.out_dir, options.resume);
   counts.threads = worker_count(options.threads);
-  const RunScenarios scenarios(config);
   const auto starts = start_poses(scenarios, options.out_dir, counts.threads, options.quiet);
   const std::vector<TrialTask> tasks =
       shard_tasks(config, options, scenarios, &counts.trials_in_shard);

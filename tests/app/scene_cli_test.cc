@@ -54,5 +54,27 @@ TEST(SceneCli, WrongUseOfAFamilyIsAUsageErrorAndABadFileNamesItsKey) {
       << bad.output;
 }
 
+// -v prints the debug lines, a family scene's redraws among them; without it they stay quiet.
+TEST(SceneCli, VerboseListsTheRedraws) {
+  std::string text = test::read_file(source_path("families/girder_b_like.yaml"));
+  text.replace(text.find("width: [1.5, 2.4]"), 17, "width: 1.5");
+  text.replace(text.find("hole_width: [0.45, 0.60]"), 24, "hole_width: [0.3, 1.4]");
+  const std::string dir = test::fresh_temp_dir();
+  test::write_file(dir + "/wide_holes.yaml", text);
+  int redrawn = 0;
+  for (int i = 0; i < 6; ++i) {
+    const std::string args = "scene --family " + dir + "/wide_holes.yaml --index " +
+                             std::to_string(i) + " --out " + dir + "/" + std::to_string(i);
+    const auto verbose = run_cli("-v " + args);
+    ASSERT_EQ(verbose.exit_code, 0) << verbose.output;
+    redrawn += verbose.output.find("debug: redrawn: each hole leaves 0.05 m of plate round it") !=
+               std::string::npos;
+    const auto plain = run_cli(args);
+    EXPECT_EQ(plain.output.find("debug:"), std::string::npos) << plain.output;
+  }
+  EXPECT_GT(redrawn, 0);
+  EXPECT_EQ(run_cli("-q -v validate " + dir + "/wide_holes.yaml").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace sfnn

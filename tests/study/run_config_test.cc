@@ -204,6 +204,17 @@ TEST_F(RunConfigTest, AStrategyOfARegisteredSchemeRunsUnderItsFilesStem) {
             std::string::npos);
 }
 
+// More starts than the scenario makes was quietly the scenario's count.
+TEST_F(RunConfigTest, AMapAsksForNoMoreStartsThanItsScenarioMakes) {
+  EXPECT_EQ(error("  maps:\n" + map("lab_c", ", starts: 50") + "  strategies: [sfnn]\n"),
+            dir_ +
+                "/c.yaml: map 'lab_c' asks for starts: 50, and its scenario makes 10 (its set: "
+                "may give more: {starts.count: 50})");
+  const RunConfig more = read("  maps:\n" + map("lab_c", ", starts: 50, set: {starts.count: 50}") +
+                              "  strategies: [sfnn]\n");
+  EXPECT_EQ(run_maps(more).front().starts, 50);
+}
+
 // The paper's table is read by the reports after every trial: a bad one is refused at once.
 TEST_F(RunConfigTest, APaperTableIsReadBeforeAnyTrial) {
   test::write_file(dir_ + "/paper.csv", "strategy,map,mean,sd\nsfnn,a,9.8\n");

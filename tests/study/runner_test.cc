@@ -138,6 +138,21 @@ TEST(Runner, AResumedRunRedoesNothingFinishedAndGivesTheSameFiles) {
                 "'lab_c', strategy 'sfnn', start 0");
 }
 
+// A scene-level mistake (a base the scene has not, given in a map's set:) is found before the
+// folder is claimed: no half-made run is left to refuse the corrected config.
+TEST(Runner, AMistakeInAScenesSetUpLeavesNoFolder) {
+  const std::string dir = test::fresh_temp_dir();
+  std::string text = test::read_file(small_config(dir));
+  text.replace(text.find("starts: 2}"), 10, "starts: 2, set: {base: nowhere}}");
+  test::write_file(dir + "/nowhere.yaml", text);
+  const RunConfig config = load_run_config(dir + "/nowhere.yaml");
+  EXPECT_NE(test::error_of([&] {
+              run_experiment(config, options(dir + "/run", 1));
+            }).find("has no base 'nowhere'"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(dir + "/run"));
+}
+
 TEST(Runner, AFolderHoldsOneRun) {
   const std::string dir = test::fresh_temp_dir();
   const RunConfig config = load_run_config(small_config(dir));
