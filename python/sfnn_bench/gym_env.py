@@ -12,7 +12,9 @@ The contract (gymnasium.Env's):
 - reward: -1 for every scan the action costs; no other term. An episode's return is minus the
   scans after the start scan, so maximising it is the paper's measure (scans to detection).
 - terminated: the key feature is detected (end "found"), or no action is safe (end
-  "no_candidate"); truncated: c_max scans taken without detection (end "c_max").
+  "no_candidate"); truncated: c_max scans taken without detection (end "c_max"). The start scan
+  alone can end an episode (c_max 1, or nothing safe to take from the start): reset()'s
+  info["end"] then says so, and step() raises until the next reset().
 - obs: {"depth": uint16 H x W (mm, 0 = no return), "q_deg": float32 (dof,), "camera_pose":
   float32 4 x 4 (camera to world), "map": int64 (3,) unknown, free, occupied cells}; info holds
   the whole Episode observation (planes, detection), the candidates, and the move's audit.

@@ -200,6 +200,9 @@ py::object load_function(const std::string& spec, const std::string& base_dir) {
       const py::module_ util = py::module_::import("importlib.util");
       const py::object spec_object = util.attr("spec_from_file_location")(
           "sfnn_policy_" + std::to_string(modules->size()), key);
+      if (spec_object.is_none()) {  // importlib knows no loader for the file's suffix
+        throw DataError(file.string() + ": not a Python file (expected python:FILE.py:FUNCTION)");
+      }
       py::object module = util.attr("module_from_spec")(spec_object);
       spec_object.attr("loader").attr("exec_module")(module);
       found = modules->emplace(key, module).first;

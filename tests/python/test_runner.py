@@ -141,6 +141,13 @@ def test_a_policy_that_does_not_load_stops_the_run_before_any_trial(cli, tmp_pat
     assert not (tmp_path / "out" / "trials").exists()
 
 
+def test_a_policy_file_that_is_not_python_fails_before_any_trial(cli, tmp_path):
+    config = write_run(tmp_path, '["python:run.yaml:choose"]', starts=1)
+    failed = run(cli, "run", config, "--out", tmp_path / "out", check=False)
+    assert failed.returncode == 65, failed.stderr
+    assert "run.yaml: not a Python file (expected python:FILE.py:FUNCTION)" in failed.stderr
+
+
 def test_a_missing_policy_file_fails_before_any_trial(cli, tmp_path):
     config = write_run(tmp_path, '["python:nowhere.py:choose"]', starts=1)
     failed = run(cli, "run", config, "--out", tmp_path / "out", check=False)
