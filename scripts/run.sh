@@ -50,6 +50,23 @@ run_config() {
   rm -f "$keep"/starts/*.timing.csv
 }
 
+# Table II's report in results/ holds the fidelity study's curve and its factor ranking after
+# its two tables, each section with the command that made it (the run's own table2.md stays as
+# it was): the study's kept in results/fidelity, the reference until the study runs again, so
+# that --table2-only leaves them in place.
+table2_with_fidelity() {
+  {
+    cat results/latest/table2/table2.md
+    if [[ -f results/fidelity/difficulty.md && -f results/fidelity/factors.md ]]; then
+      echo
+      cat results/fidelity/difficulty.md
+      echo
+      sed -n '/^## The factors, ranked$/,$p' results/fidelity/factors.md
+    fi
+  } > results/table2/table2.md.new
+  mv results/table2/table2.md.new results/table2/table2.md
+}
+
 # The run's one page, results/$1/report.html, from the files kept there (once they are all in).
 page() {
   "$cli" -q report "results/$1"
@@ -87,6 +104,7 @@ for trial in "${filmstrips[@]}"; do
   cmp "$dir/steps.csv" "results/latest/table2/trials/$map/$strategy/start_$start/steps.csv"
   cp "$dir/filmstrip.png" "results/table2/filmstrips/${map}_${strategy}_start${start}.png"
 done
+table2_with_fidelity
 page table2
 echo "run: Table II in results/table2/table2.md (every file in results/latest/table2/)"
 [[ "${1:-}" == --table2-only ]] && exit 0
@@ -98,15 +116,7 @@ cp results/latest/fidelity/difficulty.png results/fidelity/
 "$python" scripts/trial_evidence.py results/latest/fidelity --strategy sfnn
 cp results/latest/fidelity/evidence.md results/fidelity/
 page fidelity
-# Table II's report in results/ holds the study's curve and its factor ranking after its two
-# tables, each section with the command that made it (the run's own table2.md stays as it was).
-{
-  cat results/latest/table2/table2.md
-  echo
-  cat results/latest/fidelity/difficulty.md
-  echo
-  sed -n '/^## The factors, ranked$/,$p' results/latest/fidelity/factors.md
-} > results/table2/table2.md
+table2_with_fidelity
 page table2
 
 announce "the calibration of the start protocol's k (RAND on map a, 480 trials)" 4

@@ -193,7 +193,17 @@ void ConfigNode::fail_expected(const std::string& expected) const {
 std::string ConfigNode::describe() const {
   switch (kind()) {
     case Kind::kNull: return "nothing";
-    case Kind::kSequence: return "a list";
+    case Kind::kSequence: {
+      // A short list of plain values is shown (an inverted range says which way round it was).
+      const std::vector<ConfigNode> items = elements();
+      const bool plain = items.size() <= 8 &&
+                         std::all_of(items.begin(), items.end(),
+                                     [](const ConfigNode& i) { return i.kind() == Kind::kScalar; });
+      if (!plain || items.empty()) return "a list";
+      std::string out = "[";
+      for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i].describe();
+      return out + "]";
+    }
     case Kind::kMap: return "a map";
     case Kind::kScalar: break;
   }
@@ -215,7 +225,8 @@ std::int64_t ConfigNode::to_integer(const NumberRule& rule) const {
   NumberRule integer_rule = rule;
   integer_rule.integer = true;
   const double value = to_number(integer_rule);
-  if (std::abs(value) > 9.0e15) fail_expected(rule.expected);
+  // Beyond, a YAML number is a double that no longer holds every integer.
+  if (std::abs(value) > 9.0e15) fail_expected(rule.expected + ", at most 9e15 in size");
   return static_cast<std::int64_t>(value);
 }
 

@@ -195,7 +195,8 @@ void add_chain_links(const UrdfRobot& urdf, const std::vector<std::string>& chai
     }
     if (link.collision.empty()) {
       throw DataError(urdf.where_link(name) + "link '" + name +
-                      "' has no <collision> geometry (every link of the chain needs some)");
+                      "' has no <collision> geometry that urdfdom could read (every link of the "
+                      "chain needs a box, cylinder or sphere, each size a positive number)");
     }
     data->links.push_back(Link{name, link.collision});
   }

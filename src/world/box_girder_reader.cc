@@ -101,11 +101,16 @@ BoxGirderParams::ManholePlate read_manhole_plate(const ConfigNode& node, const B
     const auto v = read_numbers(*offset, NumberRule::any("metres"), 2);
     mp.hole_offset = Vec2(v[0], v[1]);
   }
-  // The hole must leave a rim of plate all round it.
+  // The hole must leave a rim of plate all round it; the key blamed is the size that cannot,
+  // else the offset that moves it too far.
   constexpr double kRim = 0.05;
-  if (std::abs(mp.hole_offset.x()) + mp.hole_width / 2 > p.width / 2 - kRim ||
+  const bool wide = mp.hole_width / 2 > p.width / 2 - kRim;
+  const bool tall = mp.hole_height / 2 > p.height / 2 - kRim;
+  if (wide || tall || std::abs(mp.hole_offset.x()) + mp.hole_width / 2 > p.width / 2 - kRim ||
       std::abs(mp.hole_offset.y()) + mp.hole_height / 2 > p.height / 2 - kRim) {
-    (offset ? *offset : m.get("hole_width"))
+    (wide   ? m.get("hole_width")
+     : tall ? m.get("hole_height")
+            : *offset)
         .fail("expected a hole that leaves at least 0.05 m of plate on every side inside a " +
               format_double(p.width) + " m x " + format_double(p.height) + " m tunnel");
   }

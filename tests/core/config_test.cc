@@ -50,7 +50,7 @@ TEST(Config, QuotedNumberIsAString) {
 TEST(Config, WrongTypes) {
   const MapReader map(parse("a: [1, 2]\nb: {x: 1}\nc: yes\nd:\n"));
   EXPECT_EQ(error_of([&] { map.number("a", NumberRule::any()); }),
-            "test.yaml:1:4: key 'a': expected a number, got a list");
+            "test.yaml:1:4: key 'a': expected a number, got [1, 2]");
   EXPECT_EQ(error_of([&] { map.string("b"); }),
             "test.yaml:2:4: key 'b': expected a string, got a map");
   EXPECT_EQ(error_of([&] { map.boolean("c"); }),
@@ -65,6 +65,15 @@ TEST(Config, IntegerRejectsFraction) {
   const MapReader map(parse("n: 2.5\n"));
   EXPECT_EQ(error_of([&] { map.integer("n", NumberRule::positive_integer("plates")); }),
             "test.yaml:1:4: key 'n': expected a positive integer (plates), got 2.5");
+}
+
+// Past 9e15 a YAML number no longer holds every integer: the limit is said, not just the rule.
+TEST(Config, AnIntegerPast9e15SaysTheLimit) {
+  const MapReader map(parse("seed: 9007199254740991\nok: 9000000000000000\n"));
+  EXPECT_EQ(error_of([&] { map.integer("seed", NumberRule::non_negative_integer("a seed")); }),
+            "test.yaml:1:7: key 'seed': expected an integer >= 0 (a seed), at most 9e15 in size, "
+            "got 9007199254740991");
+  EXPECT_EQ(map.integer("ok", NumberRule::non_negative_integer("a seed")), 9000000000000000);
 }
 
 TEST(Config, MissingRequiredKey) {

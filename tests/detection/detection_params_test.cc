@@ -44,7 +44,7 @@ TEST(DetectionParams, WrittenYamlReadsBackTheSame) {
 TEST(DetectionParams, ErrorsNameFileLineKeyAndExpectation) {
   EXPECT_EQ(error_of([] { parse("detection:\n  tunnel:\n    width: [3, 1]\n"); }),
             "detection.yaml:3:12: key 'detection.tunnel.width': expected [min, max] with min <= "
-            "max, got a list");
+            "max, got [3, 1]");
   EXPECT_EQ(
       error_of([] { parse("detection:\n  tunnel:\n    height: [1, 2, 3]\n"); }),
       "detection.yaml:3:13: key 'detection.tunnel.height': expected a list of 2 numbers, got 3");

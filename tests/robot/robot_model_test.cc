@@ -306,9 +306,17 @@ TEST(RobotModelErrors, LinkWithoutCollisionGeometry) {
   const std::size_t begin = xml.find("<collision>", link);
   const std::size_t end = xml.find("</collision>", link) + std::string("</collision>").size();
   xml.erase(begin, end - begin);
-  EXPECT_EQ(error_of_xml(xml), link_line(xml, "thigh_b") +
-                                   "link 'thigh_b' has no <collision> geometry (every link of the "
-                                   "chain needs some)");
+  const std::string message = link_line(xml, "thigh_b") +
+                              "link 'thigh_b' has no <collision> geometry that urdfdom could read "
+                              "(every link of the chain needs a box, cylinder or sphere, each size "
+                              "a positive number)";
+  EXPECT_EQ(error_of_xml(xml), message);
+  // urdfdom drops a collision whose size is no number (radius="nan"), so the link has none.
+  std::string nan_radius = climber_xml();
+  const std::size_t at = nan_radius.find("radius=\"", nan_radius.find("<link name=\"thigh_b\">"));
+  ASSERT_NE(at, std::string::npos);
+  nan_radius.replace(at + 8, nan_radius.find('"', at + 8) - at - 8, "nan");
+  EXPECT_EQ(error_of_xml(nan_radius), message);
 }
 
 TEST(RobotModelErrors, WhatOnlyUrdfdomRefusesKeepsItsReason) {

@@ -109,7 +109,7 @@ TEST(SceneFamily, AFamilyThatCannotKeepARuleIsRefusedWithIt) {
             std::string::npos);
   EXPECT_EQ(test::error_of([] { edited("    length: [9.0, 15.0]", "    length: [9.0, 8.0]"); }),
             "family.yaml:21:13: key 'family.tunnel.length': expected [min, max] with min <= max, "
-            "got a list");
+            "got [9.0, 8.0]");
   EXPECT_NE(test::error_of([] {
               edited("  seed: 11\n", "  seed: 11\n  colour: red\n");
             }).find("unknown key 'family.colour'"),

@@ -84,6 +84,20 @@ TEST(Scene, HoleTooBigForPlate) {
   EXPECT_EQ(error_of([&] { scene_from(text); }),
             "scene.yaml:7:28: key 'scene.box_girder.manhole_plates[0].hole_width': expected a "
             "hole that leaves at least 0.05 m of plate on every side inside a 1.2 m x 1 m tunnel");
+  // The size that cannot fit is blamed, though an offset is given; the offset when it moves a
+  // hole that fits too far.
+  const std::string rule =
+      "expected a hole that leaves at least 0.05 m of plate on every side inside a 1.2 m x 1 m "
+      "tunnel";
+  const std::string plate = std::string(kMinimal) + "    manhole_plates:\n      - {x: 2, ";
+  EXPECT_EQ(error_of([&] {
+              scene_from(plate + "hole_width: 0.5, hole_height: 0.95, hole_offset: [0, 0]}\n");
+            }),
+            "scene.yaml:7:46: key 'scene.box_girder.manhole_plates[0].hole_height': " + rule);
+  EXPECT_EQ(error_of([&] {
+              scene_from(plate + "hole_width: 0.5, hole_height: 0.5, hole_offset: [0.4, 0]}\n");
+            }),
+            "scene.yaml:7:64: key 'scene.box_girder.manhole_plates[0].hole_offset': " + rule);
 }
 
 TEST(Scene, BaseNormalMustBeUnit) {
