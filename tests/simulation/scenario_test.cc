@@ -387,7 +387,7 @@ TEST(Scenario, ThePriorIsOneFieldList) {
                   "prior.yaml"));
             }),
             "prior.yaml:1:49: key 'boxes[1].max': expected a corner above 'min' on every axis, got "
-            "a list");
+            "[1, 1, 1]");
 }
 
 }  // namespace
