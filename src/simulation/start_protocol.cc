@@ -57,6 +57,7 @@ std::string starts_csv(const std::vector<StartPose>& starts, int dof) {
 std::vector<StartPose> read_starts_csv(const std::string& text, const std::string& file, int dof) {
   std::vector<StartPose> starts;
   const std::vector<std::string> lines = split(text, '\n');
+  if (lines.empty()) return starts;  // an empty file holds no start: they are drawn again
   const std::vector<std::string> columns = split(lines.front(), ',');
   const std::size_t n = static_cast<std::size_t>(dof);
   for (std::size_t line = 1; line < lines.size(); ++line) {

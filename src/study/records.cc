@@ -113,11 +113,13 @@ std::vector<RunMap> run_maps(const RunConfig& config) {
     const int all = m.scenario.start_count();
     m.scenes = entry.family_file.empty() ? 1 : entry.scenes;
     if (entry.starts > all) {
+      const bool listed = m.scenario.starts.kind == StartProtocolKind::kListed;
       throw DataError(config.source + ": map '" + m.label +
                       "' asks for starts: " + std::to_string(entry.starts) +
                       ", and its scenario makes " + std::to_string(all) +
-                      " (its set: may give more: {starts.count: " + std::to_string(entry.starts) +
-                      "})");
+                      (listed ? " (its listed protocol makes one start a pose given)"
+                              : " (its set: may give more: {starts.count: " +
+                                    std::to_string(entry.starts) + "})"));
     }
     m.starts_per_scene = entry.starts > 0 ? entry.starts : all;
     m.starts = m.scenes * m.starts_per_scene;

@@ -214,6 +214,7 @@ TEST(StartProtocol, StartsSurviveTheirCsv) {
             }),
             "s.csv:2: column 'protocol': expected one of uniform, near_feature, listed, got "
             "\"sideways\"");
+  EXPECT_TRUE(read_starts_csv("", "s.csv", 7).empty());  // an emptied file: drawn again
   // A number is the whole field: an edited "2x" is refused, not read as 2.
   std::string edited = csv;
   edited.replace(edited.find(",2,>2,17,"), 9, ",2,>2,17x,");

@@ -213,6 +213,13 @@ TEST_F(RunConfigTest, AMapAsksForNoMoreStartsThanItsScenarioMakes) {
   const RunConfig more = read("  maps:\n" + map("lab_c", ", starts: 50, set: {starts.count: 50}") +
                               "  strategies: [sfnn]\n");
   EXPECT_EQ(run_maps(more).front().starts, 50);
+  const std::string listed =
+      ", starts: 3, set: {starts: {protocol: listed, poses: [[0, 0, 0, 0, 0, 0, 0], "
+      "[0, 0, 0, 0, 0, 0, 10]]}}";
+  EXPECT_EQ(error("  maps:\n" + map("lab_c", listed) + "  strategies: [sfnn]\n"),
+            dir_ +
+                "/c.yaml: map 'lab_c' asks for starts: 3, and its scenario makes 2 (its listed "
+                "protocol makes one start a pose given)");
 }
 
 // The paper's table is read by the reports after every trial: a bad one is refused at once.
