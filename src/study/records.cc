@@ -186,13 +186,14 @@ std::vector<TrialRecord> read_trial_records(const RunConfig& config, const std::
   return records;
 }
 
-std::vector<std::string> missing_trials(const RunConfig& config, const std::string& dir) {
-  std::vector<std::string> missing;
+TrialFolders trial_folders(const RunConfig& config, const std::string& dir) {
+  TrialFolders folders;
   for_each_trial(config, dir,
                  [&](const std::string&, const std::string&, int, const std::string& folder) {
-                   if (!fs::exists(folder + "/record.csv")) missing.push_back(folder);
+                   ++folders.all;
+                   if (!fs::exists(folder + "/record.csv")) folders.missing.push_back(folder);
                  });
-  return missing;
+  return folders;
 }
 
 std::vector<TrialRecord> read_trials_csv(const std::string& dir) {

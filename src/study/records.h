@@ -77,9 +77,13 @@ TrialRecord record_of(const TrialRun& run, const RunMap& map, const std::string&
 
 // The records of the finished trials of a run folder, in the canonical order.
 std::vector<TrialRecord> read_trial_records(const RunConfig& config, const std::string& dir);
-// The folders of the run's trials (every map's starts by every variant run on it) that hold no
-// record.csv, in the order read_trial_records reads them.
-std::vector<std::string> missing_trials(const RunConfig& config, const std::string& dir);
+// The run's trials (every map's starts by every variant run on it) in a folder: how many the run
+// has, and the folders of those without a record.csv, in the order read_trial_records reads them.
+struct TrialFolders {
+  int all = 0;
+  std::vector<std::string> missing;
+};
+TrialFolders trial_folders(const RunConfig& config, const std::string& dir);
 // Records of trials.csv as a run wrote it (`dir`/trials.csv).
 std::vector<TrialRecord> read_trials_csv(const std::string& dir);
 std::string trials_csv(const std::vector<TrialRecord>& records);

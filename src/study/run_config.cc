@@ -1,7 +1,5 @@
 #include "study/run_config.h"
 
-#include "study/table2_report.h"
-
 #include <algorithm>
 #include <filesystem>
 #include <set>
@@ -11,6 +9,7 @@
 #include "core/plain_name.h"
 #include "exploration/strategy.h"
 #include "study/records.h"
+#include "study/table2_report.h"
 #include "world/scene_family.h"
 
 namespace sfnn::experiment {

@@ -248,18 +248,16 @@ void merge_runs(const std::vector<std::string>& dirs, const std::string& out_dir
     }
   }
   // Tables of a part of the run would read as the run's own: every shard must be given.
-  const std::vector<std::string> missing = missing_trials(config, out_dir);
-  if (!missing.empty()) {
-    const int all = static_cast<int>(read_trial_records(config, out_dir).size() + missing.size());
+  const TrialFolders folders = trial_folders(config, out_dir);
+  if (const std::vector<std::string>& missing = folders.missing; !missing.empty()) {
     throw UsageError(
-        "merge: " + std::to_string(missing.size()) + " of the run's " + std::to_string(all) +
-        " trials are in none of the folders given (" +
+        "merge: " + std::to_string(missing.size()) + " of the run's " +
+        std::to_string(folders.all) + " trials are in none of the folders given (" +
         fs::relative(missing.front(), out_dir).string() + (missing.size() > 1 ? " and more" : "") +
         "): give the folder of every shard (the trials copied so far are in " + out_dir + ")");
   }
   write_tables(config, out_dir);
-  const int trials = static_cast<int>(read_trial_records(config, out_dir).size());
-  write_text_file(out_dir + "/run.yaml", merged_run_yaml(config, dirs, trials));
+  write_text_file(out_dir + "/run.yaml", merged_run_yaml(config, dirs, folders.all));
 }
 
 }  // namespace sfnn::experiment
